@@ -1,0 +1,40 @@
+# rotproof: exact verifier for 3D rotations (GiNaC + CLN, Catch2 tests).
+cmake_minimum_required(VERSION 3.20)
+project(rotproof VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROTPROOF_WERROR "Treat warnings as errors" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warnings live on an interface target that our own targets link PRIVATE, so consumers of
+# rotproof::core never inherit them.
+add_library(rotproof_warnings INTERFACE)
+target_compile_options(rotproof_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
+  $<$<BOOL:${ROTPROOF_WERROR}>:-Werror>)
+
+configure_file(src/rotproof/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rotproof/version.hpp @ONLY)
+
+add_subdirectory(src/rotproof)
+add_subdirectory(proofs)
+add_subdirectory(src/report)
+add_subdirectory(src/cli)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
+endif()

@@ -1,0 +1,17 @@
+# rotproof_core: exact numbers, conventions, symbolic matrices, grid, encodings, table.
+add_library(rotproof_core
+  angles.cpp
+  certificate.cpp
+  convention.cpp
+  encodings.cpp
+  euler.cpp
+  exact.cpp
+  exact_matrix.cpp
+  grid.cpp
+  symbolic.cpp
+  table_builder.cpp)
+add_library(rotproof::core ALIAS rotproof_core)
+target_include_directories(rotproof_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+target_link_libraries(rotproof_core PUBLIC PkgConfig::GINAC PRIVATE rotproof_warnings)

@@ -1,0 +1,26 @@
+/// @file
+/// 3x3 matrices and 3-vectors of exact numbers, with the few operations the proofs need.
+#pragma once
+
+#include "rotproof/exact.hpp"
+
+#include <array>
+#include <string>
+
+namespace rotproof {
+
+using exact_vector = std::array<exact, 3>;
+using exact_matrix = std::array<std::array<exact, 3>, 3>;  ///< row-major: m[row][column]
+
+exact_matrix identity_matrix();
+exact_matrix transpose(const exact_matrix& m);
+exact_matrix operator*(const exact_matrix& a, const exact_matrix& b);
+exact determinant(const exact_matrix& m);
+bool is_identity(const exact_matrix& m);
+
+/// "[[a, b, c], [d, e, f], [g, h, i]]" with canonical entries.
+std::string to_string(const exact_matrix& m);
+/// "(a, b, c)" with canonical entries.
+std::string to_string(const exact_vector& v);
+
+}  // namespace rotproof

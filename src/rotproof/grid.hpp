@@ -1,0 +1,33 @@
+/// @file
+/// The grid of exact angle triples and the exact matrices a symbolic rotation takes there.
+#pragma once
+
+#include "rotproof/exact_matrix.hpp"
+#include "rotproof/symbolic.hpp"
+
+#include <array>
+#include <vector>
+
+namespace rotproof {
+
+struct grid_point {
+  std::array<int, 3> degrees;  ///< each in [0, 360)
+  exact_matrix matrix;
+};
+
+/// Every triple of multiples of step in [0, 360), in lexicographic order.
+/// Precondition: step is a positive multiple of 15 dividing 360 (else std::invalid_argument).
+std::vector<std::array<int, 3>> grid_triples(int step);
+
+/// The matrix m evaluated exactly at every grid triple.
+std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step);
+
+/// Distinct matrices among the points, each with the triples that reach it (sorted), in order
+/// of first appearance.
+struct matrix_class {
+  exact_matrix matrix;
+  std::vector<std::array<int, 3>> triples;
+};
+std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points);
+
+}  // namespace rotproof

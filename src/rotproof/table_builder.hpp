@@ -1,0 +1,18 @@
+/// @file
+/// Builds the orientation table of a convention on the exact angle grid.
+#pragma once
+
+#include "rotproof/convention.hpp"
+#include "rotproof/orientation_table.hpp"
+
+namespace rotproof {
+
+/// The distinct orientations of the grid with the given step, each with canonical angles,
+/// exact matrix, quaternion, axis-angle, singular flag and the grid triples that reach it.
+/// Table order: by canonical angles taken in [0, 360), the last angle most significant
+/// (for heading-attitude-bank: heading 0, 90, 180, -90 for each (attitude, bank) of
+/// (0, 0), (90, 0), (-90, 0), (0, 90), (0, 180), (0, -90)).
+/// Precondition: step = 90 (finer grids need half angles off the 15-degree lattice).
+orientation_table build_orientation_table(const convention& conv, int step = 90);
+
+}  // namespace rotproof
