@@ -1,1 +1,15 @@
-# placeholder
+# rotproof_proofs: one file per theorem, plus the registry and shared proof helpers.
+add_library(rotproof_proofs
+  closed_form.cpp
+  encodings.cpp
+  gimbal_lock.cpp
+  grid.cpp
+  orthogonality.cpp
+  proof_support.cpp
+  registry.cpp
+  singularities.cpp
+  twenty_four.cpp
+  unit_determinant.cpp)
+add_library(rotproof::proofs ALIAS rotproof_proofs)
+target_include_directories(rotproof_proofs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(rotproof_proofs PUBLIC rotproof::core PRIVATE rotproof_warnings)

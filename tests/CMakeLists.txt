@@ -1,1 +1,17 @@
-# placeholder
+# Test suites: one Catch2 executable per module directory, plus CLI and golden-report tests.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# rotproof_catch_test(NAME SOURCES... [LIBS libs...]): a Catch2 executable registered with CTest.
+function(rotproof_catch_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain rotproof_warnings ${ARG_LIBS})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(report)
+add_subdirectory(proofs)
+add_subdirectory(cli)
+add_subdirectory(golden)

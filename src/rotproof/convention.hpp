@@ -22,6 +22,8 @@ struct convention {
 
   /// The axis sequence as letters, e.g. "YZX".
   std::string sequence_string() const;
+  /// The matrix as a product, e.g. "Ry(heading) Rz(attitude) Rx(bank)".
+  std::string product_string() const;
   std::string frame_string() const { return kind == frame::intrinsic ? "intrinsic" : "extrinsic"; }
 };
 

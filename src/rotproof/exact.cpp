@@ -250,6 +250,12 @@ exact cos_degrees(int degrees) {
   return cos_first_quadrant(d / 15);
 }
 
-exact sin_degrees(int degrees) { return cos_degrees(90 - degrees); }
+exact sin_degrees(int degrees) {
+  if (degrees % 15 != 0) {
+    throw std::domain_error("sin_degrees(): " + std::to_string(degrees) +
+                            " is not a multiple of 15 degrees");
+  }
+  return cos_degrees(90 - degrees);  // sin t = cos(90 - t)
+}
 
 }  // namespace rotproof

@@ -1,0 +1,89 @@
+/// @file
+/// Theorem encodings: for each tabulated orientation the half-angle quaternion, the axis-angle
+/// pair and the canonical angles all rebuild exactly the tabulated matrix.
+#include "proof_support.hpp"
+
+namespace rotproof {
+namespace {
+
+// Baker's half-angle formula for heading-attitude-bank, written out as stated (1 = heading,
+// 2 = attitude, 3 = bank), independently of the quaternion products in the core.
+quaternion half_angle_quaternion(const std::array<int, 3>& angles) {
+  for (const int a : angles)
+    if (a % 30 != 0) throw std::invalid_argument("half_angle_quaternion(): angle not a multiple of 30");
+  const exact c1 = cos_degrees(angles[0] / 2), s1 = sin_degrees(angles[0] / 2);
+  const exact c2 = cos_degrees(angles[1] / 2), s2 = sin_degrees(angles[1] / 2);
+  const exact c3 = cos_degrees(angles[2] / 2), s3 = sin_degrees(angles[2] / 2);
+  return quaternion{c1 * c2 * c3 - s1 * s2 * s3, s1 * s2 * c3 + c1 * c2 * s3, s1 * c2 * c3 + c1 * s2 * s3,
+                    c1 * s2 * c3 - s1 * c2 * s3};
+}
+
+std::string quaternion_string(const quaternion& q) {
+  return "(" + q.w.to_string() + ", " + q.x.to_string() + ", " + q.y.to_string() + ", " + q.z.to_string() + ")";
+}
+
+bool in_canonical_ranges(const std::array<int, 3>& a) {
+  return a[0] > -180 && a[0] <= 180 && a[1] >= -90 && a[1] <= 90 && a[2] > -180 && a[2] <= 180 &&
+         (a[1] != 90 && a[1] != -90 ? true : a[2] == 0);
+}
+
+// The first failed check for one orientation, or "".
+std::string check_orientation(const orientation& o, const proof_input& in) {
+  const exact_matrix& m = o.matrix;
+  const quaternion formula = canonical_sign(half_angle_quaternion(o.angles));
+  if (!(canonical_sign(o.q) == o.q)) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
+  if (!(o.q == formula)) {
+    return "quaternion " + quaternion_string(o.q) + " differs from the half-angle formula " + quaternion_string(formula);
+  }
+  const exact norm = o.q.w * o.q.w + o.q.x * o.q.x + o.q.y * o.q.y + o.q.z * o.q.z;
+  if (norm != exact(1)) return "quaternion " + quaternion_string(o.q) + " has norm^2 " + norm.to_string();
+  if (to_matrix(o.q) != m) {
+    return "quaternion " + quaternion_string(o.q) + " gives " + to_string(to_matrix(o.q)) + ", not " + to_string(m);
+  }
+  const exact_vector& n = o.rotation.axis;
+  const exact length = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  if (length != exact(1)) return "axis " + to_string(n) + " has length^2 " + length.to_string();
+  if (o.rotation.angle_degrees < 0 || o.rotation.angle_degrees > 180)
+    return "axis-angle angle " + std::to_string(o.rotation.angle_degrees) + " is outside [0, 180]";
+  if (to_matrix(o.rotation) != m) {
+    return "axis-angle " + to_string(n) + ", " + std::to_string(o.rotation.angle_degrees) + " gives " +
+           to_string(to_matrix(o.rotation)) + ", not " + to_string(m);
+  }
+  if (!in_canonical_ranges(o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
+  const exact_matrix rebuilt = evaluate(in.rotation, in.sym, o.angles);
+  if (rebuilt != m) {
+    return "angles " + describe_angles(in.conv, o.angles) + " give " + to_string(rebuilt) + ", not " + to_string(m);
+  }
+  return "";
+}
+
+}  // namespace
+
+certificate prove_encodings(const proof_input& in) {
+  certificate c;
+  c.name = "encodings";
+  c.statement = "for each of the " + std::to_string(in.table.orientations.size()) +
+                " orientations the half-angle quaternion (w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3, "
+                "y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3) and the axis-angle pair rebuild exactly its "
+                "matrix, and so do its canonical angles";
+  c.method = "exact arithmetic: quaternion -> matrix, Rodrigues' formula for axis-angle, and "
+             "substitution of the canonical angles into the symbolic matrix";
+  c.outcome = verdict::proven;
+  for (const orientation& o : in.table.orientations) {
+    const std::string failure = check_orientation(o, in);
+    c.steps.push_back({"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles),
+                       "q = " + quaternion_string(o.q) + ", axis " + to_string(o.rotation.axis) + " angle " +
+                           std::to_string(o.rotation.angle_degrees) + ": " + (failure.empty() ? "all rebuild " + to_string(o.matrix) : failure)});
+    if (!failure.empty() && c.outcome == verdict::proven) {
+      c.outcome = verdict::refuted;
+      c.counterexample = "orientation " + std::to_string(o.index) + ": " + failure;
+    }
+  }
+  if (in.table.orientations.empty()) {
+    c.outcome = verdict::refuted;
+    c.counterexample = "the table has no orientations";
+  }
+  return c;
+}
+
+}  // namespace rotproof

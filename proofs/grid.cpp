@@ -1,0 +1,53 @@
+/// @file
+/// Theorem grid: each of the 64 quarter-turn combinations gives an exact integer matrix that is
+/// orthogonal with determinant 1.
+#include "proof_support.hpp"
+
+#include "rotproof/grid.hpp"
+
+namespace rotproof {
+namespace {
+
+// Why the matrix at this point fails, or "" when it passes.
+std::string grid_failure(const exact_matrix& m) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const exact& e = m[i][j];
+      if (!e.is_rational() || cln::denominator(e.rational_value()) != 1) {
+        return "entry (" + std::to_string(i) + ", " + std::to_string(j) + ") = " + e.to_string() +
+               " is not an integer";
+      }
+    }
+  }
+  const exact_matrix gram = transpose(m) * m;
+  if (!is_identity(gram)) return "R^T R = " + to_string(gram) + ", not I";
+  const exact det = determinant(m);
+  if (det != exact(1)) return "det R = " + det.to_string() + ", not 1";
+  return "";
+}
+
+}  // namespace
+
+certificate prove_grid(const proof_input& in) {
+  const int step = 90;
+  certificate c;
+  c.name = "grid";
+  c.statement = "each of the 64 combinations of " + in.conv.angle_names[0] + ", " + in.conv.angle_names[1] +
+                ", " + in.conv.angle_names[2] +
+                " in {0, 90, 180, 270} degrees gives an exact integer matrix R with R^T R = I and det R = 1";
+  c.method = "substitute the exact cosines and sines into the symbolic matrix and check each "
+             "matrix in exact arithmetic";
+  c.outcome = verdict::proven;
+  for (const grid_point& p : evaluate_grid(in.rotation, in.sym, step)) {
+    const std::string failure = grid_failure(p.matrix);
+    c.steps.push_back({describe_angles(in.conv, p.degrees),
+                       to_string(p.matrix) + (failure.empty() ? ": orthogonal, det 1" : ": " + failure)});
+    if (!failure.empty() && c.outcome == verdict::proven) {
+      c.outcome = verdict::refuted;
+      c.counterexample = describe_angles(in.conv, p.degrees) + ": R = " + to_string(p.matrix) + ", " + failure;
+    }
+  }
+  return c;
+}
+
+}  // namespace rotproof

@@ -1,0 +1,54 @@
+/// @file
+/// Zero tests and exact counterexample search shared by the theorems.
+#include "proof_support.hpp"
+
+#include "rotproof/grid.hpp"
+
+namespace rotproof {
+
+bool vanishes_identically(const GiNaC::matrix& m, const angle_symbols& sym) {
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j)
+      if (!reduce_trig(m(i, j), sym).is_zero()) return false;
+  return true;
+}
+
+std::string describe_angles(const convention& conv, const std::array<int, 3>& degrees) {
+  std::string out;
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) out += ", ";
+    out += conv.angle_names[i] + " = " + std::to_string(degrees[i]);
+  }
+  return out;
+}
+
+std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const proof_input& in,
+                                              const std::string& what) {
+  for (const int step : {90, 45, 30, 15}) {
+    for (const auto& t : grid_triples(step)) {
+      const GiNaC::exmap values = angle_values(in.sym, t);
+      for (unsigned i = 0; i < residual.rows(); ++i) {
+        for (unsigned j = 0; j < residual.cols(); ++j) {
+          const exact value = to_exact(residual(i, j).subs(values));
+          if (value.is_zero()) continue;
+          return describe_angles(in.conv, t) + ": entry (" + std::to_string(i) + ", " +
+                 std::to_string(j) + ") of " + what + " is " + value.to_string() + ", not 0";
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in,
+                     const std::string& what) {
+  c.outcome = verdict::refuted;
+  if (auto point = find_nonzero_point(residual, in, what)) {
+    c.counterexample = *point;
+  } else {
+    c.counterexample = "no grid point shows it, but the normal form of " + what + " is " +
+                       canonical_string(reduce_trig(residual, in.sym), in.sym) + ", not 0";
+  }
+}
+
+}  // namespace rotproof

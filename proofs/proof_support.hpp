@@ -1,0 +1,30 @@
+/// @file
+/// Shared pieces of the proofs: zero tests on symbolic matrices and exact counterexample search.
+#pragma once
+
+#include "theorem.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace rotproof {
+
+/// True when every entry's trig normal form is 0, i.e. the matrix vanishes for all real angles.
+bool vanishes_identically(const GiNaC::matrix& m, const angle_symbols& sym);
+
+/// "heading = 90, attitude = 0, bank = 180" for the convention's angle names.
+std::string describe_angles(const convention& conv, const std::array<int, 3>& degrees);
+
+/// An exact point where the residual matrix is not zero, searched on the grids of step 90,
+/// 45, 30 and 15 degrees in turn: "<angles>: entry (i, j) of <what> is <value>, not 0".
+/// nullopt if every grid point gives 0 (the residual may still be non-zero elsewhere).
+std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const proof_input& in,
+                                              const std::string& what);
+
+/// Refutes c with a witness: the grid point from find_nonzero_point, or, failing that, the
+/// residual's non-zero normal form (which alone shows the identity fails somewhere).
+void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in,
+                     const std::string& what);
+
+}  // namespace rotproof

@@ -1,0 +1,32 @@
+/// @file
+/// The list of theorems and the genuine proof input.
+#include "theorem.hpp"
+
+#include "rotproof/table_builder.hpp"
+
+namespace rotproof {
+
+proof_input make_proof_input(const convention& conv) {
+  proof_input in{conv, make_angle_symbols(conv), {}, {}, {}, build_orientation_table(conv)};
+  in.product = rotation_matrix(conv, in.sym);
+  in.closed_form = heading_attitude_bank_closed_form(in.sym);
+  in.rotation = in.product;
+  return in;
+}
+
+const std::vector<theorem>& all_theorems() {
+  static const std::vector<theorem> theorems{
+      {"closed-form", prove_closed_form},   {"orthogonality", prove_orthogonality},
+      {"unit-determinant", prove_unit_determinant}, {"grid", prove_grid},
+      {"twenty-four", prove_twenty_four},   {"singularities", prove_singularities},
+      {"gimbal-lock", prove_gimbal_lock},   {"encodings", prove_encodings}};
+  return theorems;
+}
+
+const theorem* find_theorem(const std::string& name) {
+  for (const theorem& t : all_theorems())
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+}  // namespace rotproof

@@ -1,0 +1,54 @@
+/// @file
+/// The theorem registry and the input every theorem examines (normally the true matrices;
+/// tests hand in corrupted ones and expect "refuted").
+#pragma once
+
+#include "rotproof/certificate.hpp"
+#include "rotproof/convention.hpp"
+#include "rotproof/orientation_table.hpp"
+#include "rotproof/symbolic.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rotproof {
+
+struct proof_input {
+  convention conv;
+  angle_symbols sym;
+  GiNaC::matrix product;      ///< the product of elementary rotations
+  GiNaC::matrix closed_form;  ///< the stated entry-by-entry closed form
+  GiNaC::matrix rotation;     ///< the matrix the other theorems examine (normally = product)
+  orientation_table table;    ///< the table whose encodings are checked
+};
+
+/// The genuine input for a convention: product, its stated closed form, and its table.
+proof_input make_proof_input(const convention& conv);
+
+struct theorem {
+  std::string name;  ///< command-line name, e.g. "orthogonality"
+  certificate (*prove)(const proof_input&);
+};
+
+/// Every theorem, in the order `rotproof prove` runs them.
+const std::vector<theorem>& all_theorems();
+
+/// The theorem with this name, or nullptr.
+const theorem* find_theorem(const std::string& name);
+
+// One per file in proofs/.
+certificate prove_closed_form(const proof_input& in);
+certificate prove_orthogonality(const proof_input& in);
+certificate prove_unit_determinant(const proof_input& in);
+certificate prove_grid(const proof_input& in);
+certificate prove_twenty_four(const proof_input& in);
+certificate prove_singularities(const proof_input& in);
+certificate prove_gimbal_lock(const proof_input& in);
+certificate prove_encodings(const proof_input& in);
+
+/// The heading-attitude-bank closed form as stated (c = cos, s = sin; h, a, b):
+/// [[ch*ca, -ch*sa*cb + sh*sb, ch*sa*sb + sh*cb], [sa, ca*cb, -ca*sb],
+///  [-sh*ca, sh*sa*cb + ch*sb, -sh*sa*sb + ch*cb]].
+GiNaC::matrix heading_attitude_bank_closed_form(const angle_symbols& sym);
+
+}  // namespace rotproof

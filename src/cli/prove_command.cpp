@@ -1,0 +1,43 @@
+/// @file
+/// The prove subcommand.
+#include "prove_command.hpp"
+
+#include "exit_codes.hpp"
+#include "output.hpp"
+#include "report/certificate_json.hpp"
+#include "report/certificate_text.hpp"
+#include "theorem.hpp"
+
+namespace rotproof::cli {
+
+void setup_prove(CLI::App& app, prove_options& options) {
+  std::vector<std::string> names;
+  std::string listing;
+  for (const theorem& t : all_theorems()) {
+    names.push_back(t.name);
+    listing += (listing.empty() ? "" : ", ") + t.name;
+  }
+  CLI::App* sub = app.add_subcommand(
+      "prove", "Prove the theorems about heading-attitude-bank and print their certificates");
+  sub->add_option("name", options.theorem, "Run only this theorem: " + listing)
+      ->check(CLI::IsMember(names));
+  sub->add_option("--format", options.format, "Output format: text or json (default text)")
+      ->check(CLI::IsMember({"text", "json"}));
+  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout");
+  sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
+              "2 bad command line, 3 the output file could not be written.");
+}
+
+int run_prove(const prove_options& options) {
+  const proof_input input = make_proof_input(heading_attitude_bank());
+  std::vector<certificate> certificates;
+  for (const theorem& t : all_theorems())
+    if (options.theorem.empty() || options.theorem == t.name) certificates.push_back(t.prove(input));
+  emit(options.output, options.format == "json" ? certificates_to_json(certificates)
+                                                : certificates_to_text(certificates));
+  for (const certificate& c : certificates)
+    if (c.outcome != verdict::proven) return exit_refuted;
+  return exit_ok;
+}
+
+}  // namespace rotproof::cli

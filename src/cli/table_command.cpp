@@ -1,0 +1,36 @@
+/// @file
+/// The table subcommand.
+#include "table_command.hpp"
+
+#include "exit_codes.hpp"
+#include "output.hpp"
+#include "report/table_csv.hpp"
+#include "report/table_json.hpp"
+#include "report/table_latex.hpp"
+#include "report/table_markdown.hpp"
+#include "rotproof/table_builder.hpp"
+
+namespace rotproof::cli {
+
+void setup_table(CLI::App& app, table_options& options) {
+  CLI::App* sub = app.add_subcommand(
+      "table", "Write the 24 distinct orientations of the 90-degree grid with exact matrices, "
+               "quaternions, axis-angle pairs, canonical angles and the combinations reaching each");
+  sub->add_option("--format", options.format, "Output format: md, json, csv or tex (default md)")
+      ->check(CLI::IsMember({"md", "json", "csv", "tex"}));
+  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout");
+  sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.");
+}
+
+int run_table(const table_options& options) {
+  const orientation_table table = build_orientation_table(heading_attitude_bank());
+  std::string text;
+  if (options.format == "json") text = table_to_json(table);
+  else if (options.format == "csv") text = table_to_csv(table);
+  else if (options.format == "tex") text = table_to_latex(table);
+  else text = table_to_markdown(table);
+  emit(options.output, text);
+  return exit_ok;
+}
+
+}  // namespace rotproof::cli
