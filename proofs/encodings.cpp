@@ -30,6 +30,7 @@ bool in_canonical_ranges(const std::array<int, 3>& a) {
 // The first failed check for one orientation, or "".
 std::string check_orientation(const orientation& o, const proof_input& in) {
   const exact_matrix& m = o.matrix;
+  if (!in_canonical_ranges(o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
   const quaternion formula = canonical_sign(half_angle_quaternion(o.angles));
   if (!(canonical_sign(o.q) == o.q)) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
   if (!(o.q == formula)) {
@@ -49,7 +50,6 @@ std::string check_orientation(const orientation& o, const proof_input& in) {
     return "axis-angle " + to_string(n) + ", " + std::to_string(o.rotation.angle_degrees) + " gives " +
            to_string(to_matrix(o.rotation)) + ", not " + to_string(m);
   }
-  if (!in_canonical_ranges(o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
   const exact_matrix rebuilt = evaluate(in.rotation, in.sym, o.angles);
   if (rebuilt != m) {
     return "angles " + describe_angles(in.conv, o.angles) + " give " + to_string(rebuilt) + ", not " + to_string(m);

@@ -43,7 +43,7 @@ certificate prove_gimbal_lock(const proof_input& in) {
     c.steps.push_back({"difference at " + label + ", normal form",
                        canonical_string(reduce_trig(residual, in.sym), in.sym)});
     if (c.outcome == verdict::proven && !vanishes_identically(residual, in.sym)) {
-      refute_identity(c, residual, in, "the difference at " + label);
+      refute_identity(c, residual, in, "the difference at " + label, std::make_pair(1, pole * 90));
     }
   }
   return c;

@@ -23,9 +23,13 @@ std::string describe_angles(const convention& conv, const std::array<int, 3>& de
 }
 
 std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const proof_input& in,
-                                              const std::string& what) {
+                                              const std::string& what, const pinned_angle& pinned) {
   for (const int step : {90, 45, 30, 15}) {
-    for (const auto& t : grid_triples(step)) {
+    for (auto t : grid_triples(step)) {
+      if (pinned) {
+        if (t[pinned->first] != 0) continue;  // visit each point once, then move it to the pin
+        t[pinned->first] = pinned->second;
+      }
       const GiNaC::exmap values = angle_values(in.sym, t);
       for (unsigned i = 0; i < residual.rows(); ++i) {
         for (unsigned j = 0; j < residual.cols(); ++j) {
@@ -41,9 +45,9 @@ std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, con
 }
 
 void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in,
-                     const std::string& what) {
+                     const std::string& what, const pinned_angle& pinned) {
   c.outcome = verdict::refuted;
-  if (auto point = find_nonzero_point(residual, in, what)) {
+  if (auto point = find_nonzero_point(residual, in, what, pinned)) {
     c.counterexample = *point;
   } else {
     c.counterexample = "no grid point shows it, but the normal form of " + what + " is " +

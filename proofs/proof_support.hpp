@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace rotproof {
 
@@ -19,12 +20,15 @@ std::string describe_angles(const convention& conv, const std::array<int, 3>& de
 /// An exact point where the residual matrix is not zero, searched on the grids of step 90,
 /// 45, 30 and 15 degrees in turn: "<angles>: entry (i, j) of <what> is <value>, not 0".
 /// nullopt if every grid point gives 0 (the residual may still be non-zero elsewhere).
+/// pinned = {angle index, degrees} searches only points with that angle at that value (for a
+/// residual that was derived at that value).
+using pinned_angle = std::optional<std::pair<int, int>>;
 std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const proof_input& in,
-                                              const std::string& what);
+                                              const std::string& what, const pinned_angle& pinned = {});
 
 /// Refutes c with a witness: the grid point from find_nonzero_point, or, failing that, the
 /// residual's non-zero normal form (which alone shows the identity fails somewhere).
 void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in,
-                     const std::string& what);
+                     const std::string& what, const pinned_angle& pinned = {});
 
 }  // namespace rotproof

@@ -15,6 +15,6 @@ enum exit_code : int {
 /// Shown at the end of `rotproof --help`.
 inline constexpr const char* exit_code_help =
     "Exit status: 0 success (prove: all theorems proven), 1 a theorem refuted or undecided,\n"
-    "2 bad command line, 3 an output file could not be written, 4 internal error.";
+    "2 bad command line, 3 an output file could not be written, 4 internal error.\n";
 
 }  // namespace rotproof::cli

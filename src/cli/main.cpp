@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
                "R = Ry(heading) Rz(attitude) Rx(bank))",
                "rotproof"};
   app.set_version_flag("--version", std::string("rotproof ") + rotproof::version_string);
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);  // zero is reported below, more clearly than CLI11 would
   app.footer(exit_code_help);
   prove_options prove;
   table_options table;
@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
     return exit_usage;
   }
 
+  if (app.get_subcommands().empty()) {
+    std::cerr << "rotproof: a subcommand is required: prove or table\nRun with --help for more information.\n";
+    return exit_usage;
+  }
   try {
     if (app.got_subcommand("prove")) return run_prove(prove);
     return run_table(table);

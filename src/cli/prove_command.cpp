@@ -20,12 +20,14 @@ void setup_prove(CLI::App& app, prove_options& options) {
   CLI::App* sub = app.add_subcommand(
       "prove", "Prove the theorems about heading-attitude-bank and print their certificates");
   sub->add_option("name", options.theorem, "Run only this theorem: " + listing)
+      ->type_name("NAME")
       ->check(CLI::IsMember(names));
   sub->add_option("--format", options.format, "Output format: text or json (default text)")
       ->check(CLI::IsMember({"text", "json"}));
-  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout");
+  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
+      ->type_name("FILE");
   sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
-              "2 bad command line, 3 the output file could not be written.");
+              "2 bad command line, 3 the output file could not be written.\n");
 }
 
 int run_prove(const prove_options& options) {

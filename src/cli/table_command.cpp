@@ -18,8 +18,9 @@ void setup_table(CLI::App& app, table_options& options) {
                "quaternions, axis-angle pairs, canonical angles and the combinations reaching each");
   sub->add_option("--format", options.format, "Output format: md, json, csv or tex (default md)")
       ->check(CLI::IsMember({"md", "json", "csv", "tex"}));
-  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout");
-  sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.");
+  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
+      ->type_name("FILE");
+  sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
 }
 
 int run_table(const table_options& options) {

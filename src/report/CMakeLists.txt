@@ -1,1 +1,14 @@
-# placeholder
+# rotproof_report: emitters (json, markdown, csv, latex, certificate text and json) and the
+# atomic file writer. Reads plain data from rotproof::core; never includes GiNaC.
+add_library(rotproof_report
+  atomic_file.cpp
+  certificate_json.cpp
+  certificate_text.cpp
+  table_csv.cpp
+  table_json.cpp
+  table_latex.cpp
+  table_markdown.cpp)
+add_library(rotproof::report ALIAS rotproof_report)
+target_link_libraries(rotproof_report
+  PUBLIC rotproof::core nlohmann_json::nlohmann_json
+  PRIVATE rotproof_warnings)

@@ -72,7 +72,7 @@ GiNaC::ex to_ex(const exact& value) {
   GiNaC::ex sum = 0;
   for (const auto& [n, c] : value.terms()) {
     const GiNaC::ex coefficient = GiNaC::numeric(cln::cl_N(c));
-    sum += n == 1UL ? coefficient : coefficient * GiNaC::sqrt(GiNaC::numeric(static_cast<long>(n)));
+    sum += n == 1UL ? coefficient : coefficient * GiNaC::sqrt(GiNaC::ex(GiNaC::numeric(static_cast<long>(n))));  // ex: GiNaC::sqrt(numeric) rounds to a float
   }
   return sum;
 }

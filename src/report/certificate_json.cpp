@@ -1,0 +1,42 @@
+/// @file
+/// JSON emitter for theorem certificates.
+#include "report/certificate_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace rotproof {
+
+std::string certificates_to_json(const std::vector<certificate>& certificates) {
+  using json = nlohmann::ordered_json;
+  json theorems = json::array();
+  int proven = 0;
+  int refuted = 0;
+  int undecided = 0;
+  for (const certificate& c : certificates) {
+    json steps = json::array();
+    for (const proof_step& s : c.steps) steps.push_back(json{{"description", s.description}, {"result", s.result}});
+    json theorem = json::object();
+    theorem["name"] = c.name;
+    theorem["statement"] = c.statement;
+    theorem["method"] = c.method;
+    theorem["steps"] = std::move(steps);
+    theorem["verdict"] = to_string(c.outcome);
+    // A counterexample on a proven theorem would be meaningless, so its absence is the signal.
+    if (c.outcome == verdict::refuted) theorem["counterexample"] = c.counterexample;
+    theorems.push_back(std::move(theorem));
+    switch (c.outcome) {
+      case verdict::proven: ++proven; break;
+      case verdict::refuted: ++refuted; break;
+      case verdict::undecided: ++undecided; break;
+    }
+  }
+  json document = json::object();
+  document["theorems"] = std::move(theorems);
+  document["summary"] = json{{"theorems", certificates.size()},
+                             {"proven", proven},
+                             {"refuted", refuted},
+                             {"undecided", undecided}};
+  return document.dump(2) + "\n";
+}
+
+}  // namespace rotproof

@@ -1,0 +1,19 @@
+/// @file
+/// Theorem certificates as plain text, for people reading proofs.txt or a terminal.
+#pragma once
+
+#include "rotproof/certificate.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rotproof {
+
+/// Every certificate (name, statement, method, numbered steps, verdict, and the counterexample
+/// when refuted), a blank line between them, then a blank line and summary_line() with "\n".
+std::string certificates_to_text(const std::vector<certificate>& certificates);
+
+/// "8 theorems: 8 proven, 0 refuted, 0 undecided" (no newline).
+std::string summary_line(const std::vector<certificate>& certificates);
+
+}  // namespace rotproof

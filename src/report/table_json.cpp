@@ -1,0 +1,66 @@
+/// @file
+/// JSON emitter for the orientation table.
+#include "report/table_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace rotproof {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// Strings, not numbers: a JSON number cannot hold sqrt(2)/2 exactly, and consumers (SymPy,
+// Maxima) parse the canonical form directly.
+json exact_row(const std::array<exact, 3>& values) {
+  json row = json::array();
+  for (const exact& v : values) row.push_back(v.to_string());
+  return row;
+}
+
+json orientation_json(const orientation& o, const std::array<std::string, 3>& names) {
+  json angles = json::object();
+  for (std::size_t i = 0; i < 3; ++i) angles[names[i]] = o.angles[i];
+
+  json matrix = json::array();
+  for (const auto& row : o.matrix) matrix.push_back(exact_row(row));
+
+  json combinations = json::array();
+  for (const auto& triple : o.combinations) combinations.push_back(json::array({triple[0], triple[1], triple[2]}));
+
+  json result = json::object();
+  result["index"] = o.index;
+  result["angles"] = std::move(angles);
+  result["matrix"] = std::move(matrix);
+  result["quaternion"] = json{{"w", o.q.w.to_string()},
+                              {"x", o.q.x.to_string()},
+                              {"y", o.q.y.to_string()},
+                              {"z", o.q.z.to_string()}};
+  result["axis"] = exact_row(o.rotation.axis);
+  result["angle"] = o.rotation.angle_degrees;
+  result["singular"] = o.singular;
+  result["combinations"] = std::move(combinations);
+  return result;
+}
+
+}  // namespace
+
+std::string table_to_json(const orientation_table& table) {
+  json convention = json::object();
+  convention["name"] = table.convention_name;
+  convention["sequence"] = table.sequence;
+  convention["frame"] = table.frame;
+  convention["angles"] = json::array({table.angle_names[0], table.angle_names[1], table.angle_names[2]});
+
+  json orientations = json::array();
+  for (const orientation& o : table.orientations) orientations.push_back(orientation_json(o, table.angle_names));
+
+  json document = json::object();
+  document["convention"] = std::move(convention);
+  document["step"] = table.step;
+  document["combinations"] = table.combinations;
+  document["distinct"] = table.orientations.size();
+  document["orientations"] = std::move(orientations);
+  return document.dump(2) + "\n";
+}
+
+}  // namespace rotproof

@@ -1,0 +1,15 @@
+/// @file
+/// The orientation table as JSON: exact values as canonical strings, for other programs.
+#pragma once
+
+#include "rotproof/orientation_table.hpp"
+
+#include <string>
+
+namespace rotproof {
+
+/// The table as a JSON document (two-space indent, trailing newline); keys keep a fixed order
+/// so that the output is byte-identical across runs and compilers.
+std::string table_to_json(const orientation_table& table);
+
+}  // namespace rotproof

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# CLI tests: exit codes, help and version text, bad arguments, output files.
+# cli_test.sh ROTPROOF CASE; each CASE is one CTest test and fails with a message saying why.
+set -uo pipefail
+bin=$1
+case_name=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() { echo "FAIL [$case_name]: $*"; exit 1; }
+
+# run EXPECTED_STATUS ARGS...: runs rotproof, keeps stdout/stderr in $tmp/out and $tmp/err.
+run() {
+  local expected=$1; shift
+  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
+  local status=$?
+  [ "$status" -eq "$expected" ] || fail "rotproof $* exited $status, expected $expected; stderr: $(cat "$tmp/err")"
+}
+out_has() { grep -qF -- "$1" "$tmp/out" || fail "stdout lacks '$1'"; }
+err_has() { grep -qF -- "$1" "$tmp/err" || fail "stderr lacks '$1': $(cat "$tmp/err")"; }
+
+case "$case_name" in
+  help)
+    run 0 --help
+    out_has "prove"; out_has "table"; out_has "Exit status: 0 success"
+    run 0 prove --help
+    out_has "closed-form"; out_has "encodings"; out_has "--format"; out_has "Exit status"
+    run 0 table --help
+    out_has "{md,json,csv,tex}"; out_has "-o,--output FILE"
+    ;;
+  version)
+    run 0 --version
+    grep -qE '^rotproof [0-9]+\.[0-9]+\.[0-9]+$' "$tmp/out" || fail "version line: $(cat "$tmp/out")"
+    ;;
+  usage-errors)
+    run 2; err_has "a subcommand is required"
+    run 2 frobnicate; err_has "frobnicate"
+    run 2 table --bogus; err_has "--bogus"
+    run 2 table --format xml; err_has "xml"
+    run 2 prove no-such-theorem; err_has "no-such-theorem"
+    run 2 prove --format; err_has "format"
+    [ ! -s "$tmp/out" ] || fail "a usage error wrote to stdout"
+    ;;
+  prove-all)
+    run 0 prove
+    [ "$(grep -c '^theorem: ' "$tmp/out")" -eq 8 ] || fail "expected 8 certificates"
+    [ "$(tail -n 1 "$tmp/out")" = "8 theorems: 8 proven, 0 refuted, 0 undecided" ] || fail "summary: $(tail -n 1 "$tmp/out")"
+    ! grep -q 'verdict: refuted' "$tmp/out" || fail "a theorem was refuted"
+    ;;
+  prove-one)
+    run 0 prove gimbal-lock
+    out_has "theorem: gimbal-lock"
+    ! grep -q 'theorem: grid' "$tmp/out" || fail "prove NAME ran other theorems"
+    [ "$(tail -n 1 "$tmp/out")" = "1 theorem: 1 proven, 0 refuted, 0 undecided" ] || fail "summary: $(tail -n 1 "$tmp/out")"
+    ;;
+  prove-json)
+    run 0 prove --format json
+    python3 - "$tmp/out" <<'PY' || fail "prove JSON is not what it should be"
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert [t["verdict"] for t in doc["theorems"]] == ["proven"] * 8, doc["summary"]
+assert doc["summary"] == {"theorems": 8, "proven": 8, "refuted": 0, "undecided": 0}, doc["summary"]
+PY
+    ;;
+  table-json)
+    run 0 table --format json
+    python3 - "$tmp/out" <<'PY' || fail "table JSON is not what it should be"
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert list(doc) == ["convention", "step", "combinations", "distinct", "orientations"], list(doc)
+assert doc["distinct"] == 24 and doc["combinations"] == 64 and len(doc["orientations"]) == 24
+o = doc["orientations"][0]
+assert list(o) == ["index", "angles", "matrix", "quaternion", "axis", "angle", "singular", "combinations"], list(o)
+assert o["combinations"] == [[0, 0, 0], [180, 180, 180]]
+assert sum(len(x["combinations"]) for x in doc["orientations"]) == 64
+assert sum(x["singular"] for x in doc["orientations"]) == 8
+PY
+    ;;
+  output-file)
+    run 0 table --format csv -o "$tmp/t.csv"
+    [ ! -s "$tmp/out" ] || fail "-o also wrote to stdout"
+    [ "$(wc -l <"$tmp/t.csv")" -eq 25 ] || fail "CSV should have a header and 24 rows"
+    echo "old content" >"$tmp/keep.md"
+    run 0 table -o "$tmp/keep.md"
+    grep -q '^| 24 |' "$tmp/keep.md" || fail "-o did not replace the file"
+    run 3 table -o "$tmp/missing-dir/t.md"; err_has "$tmp/missing-dir/t.md"
+    [ -z "$(ls "$tmp" | grep -v -e '^out$' -e '^err$' -e '^t.csv$' -e '^keep.md$')" ] || fail "stray files: $(ls "$tmp")"
+    ;;
+  *)
+    fail "unknown test case"
+    ;;
+esac
+echo "PASS [$case_name]"

@@ -1,0 +1,58 @@
+// Tests of exact quaternions and axis-angle pairs.
+#include <catch2/catch.hpp>
+
+#include "rotproof/encodings.hpp"
+#include "rotproof/grid.hpp"
+#include "rotproof/symbolic.hpp"
+
+using namespace rotproof;
+
+TEST_CASE("encodings: canonical quaternion sign", "[encodings]") {
+  const quaternion q{0, -1, 0, 0};
+  CHECK(canonical_sign(q) == quaternion{0, 1, 0, 0});
+  const quaternion p{rational(1, 2), -1, 0, 0};
+  CHECK(canonical_sign(p) == p);
+}
+
+TEST_CASE("encodings: half-angle quaternion matches Baker's expansion on the grid", "[encodings]") {
+  // w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3, y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3
+  for (const auto& t : grid_triples(90)) {
+    const exact c1 = cos_degrees(t[0] / 2), s1 = sin_degrees(t[0] / 2);
+    const exact c2 = cos_degrees(t[1] / 2), s2 = sin_degrees(t[1] / 2);
+    const exact c3 = cos_degrees(t[2] / 2), s3 = sin_degrees(t[2] / 2);
+    const quaternion baker{c1 * c2 * c3 - s1 * s2 * s3, s1 * s2 * c3 + c1 * c2 * s3, s1 * c2 * c3 + c1 * s2 * s3,
+                           c1 * s2 * c3 - s1 * c2 * s3};
+    INFO(t[0] << " " << t[1] << " " << t[2]);
+    CHECK(from_euler(heading_attitude_bank(), t) == baker);
+  }
+}
+
+TEST_CASE("encodings: quaternion, axis-angle and matrix agree on every grid point", "[encodings]") {
+  const convention& conv = heading_attitude_bank();
+  const angle_symbols sym = make_angle_symbols(conv);
+  for (const grid_point& p : evaluate_grid(rotation_matrix(conv, sym), sym, 90)) {
+    INFO(to_string(p.matrix));
+    CHECK(to_matrix(from_euler(conv, p.degrees)) == p.matrix);
+    const axis_angle aa = to_axis_angle(p.matrix);
+    CHECK(to_matrix(aa) == p.matrix);
+    CHECK(aa.angle_degrees >= 0);
+    CHECK(aa.angle_degrees <= 180);
+  }
+}
+
+TEST_CASE("encodings: axis-angle special cases", "[encodings]") {
+  const axis_angle identity = to_axis_angle(identity_matrix());
+  CHECK(identity.angle_degrees == 0);
+  CHECK(to_string(identity.axis) == "(1, 0, 0)");
+  // Half turn about (1, -1, 0)/sqrt(2): the first non-zero axis component is positive.
+  const exact_matrix half{{{0, -1, 0}, {-1, 0, 0}, {0, 0, -1}}};
+  const axis_angle aa = to_axis_angle(half);
+  CHECK(aa.angle_degrees == 180);
+  CHECK(to_string(aa.axis) == "(sqrt(2)/2, -sqrt(2)/2, 0)");
+  // Third turn about (1, 1, 1)/sqrt(3): x -> y -> z.
+  const exact_matrix third{{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}};
+  CHECK(to_axis_angle(third).angle_degrees == 120);
+  CHECK(to_string(to_axis_angle(third).axis) == "(sqrt(3)/3, sqrt(3)/3, sqrt(3)/3)");
+  const exact_matrix skew{{{1, 0, 0}, {0, rational(3, 5), rational(-4, 5)}, {0, rational(4, 5), rational(3, 5)}}};
+  CHECK_THROWS_AS(to_axis_angle(skew), std::invalid_argument);  // 53.13 degrees: off the lattice
+}

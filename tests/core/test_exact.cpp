@@ -1,0 +1,58 @@
+// Tests of exact multi-quadratic numbers: arithmetic, the complete zero test, sign, printing.
+#include <catch2/catch.hpp>
+
+#include "rotproof/exact.hpp"
+
+#include <cmath>
+
+using rotproof::exact;
+using rotproof::rational;
+
+TEST_CASE("exact: the zero test GiNaC misses is decided", "[exact]") {
+  const exact r2 = exact::sqrt_of(2), r3 = exact::sqrt_of(3), r6 = exact::sqrt_of(6);
+  CHECK((r2 * r3 - r6).is_zero());
+  CHECK_FALSE((r2 * r3 - r2).is_zero());
+  CHECK(r2 * r2 == exact(2));
+  CHECK(exact::sqrt_of(8) == exact(2) * r2);
+  CHECK(exact::sqrt_of(cln::cl_RA(1) / 2) == r2 * rational(1, 2));
+}
+
+TEST_CASE("exact: canonical strings", "[exact]") {
+  CHECK(exact().to_string() == "0");
+  CHECK(exact(-1).to_string() == "-1");
+  CHECK(rational(1, 2).to_string() == "1/2");
+  CHECK((exact::sqrt_of(2) * rational(1, 2)).to_string() == "sqrt(2)/2");
+  CHECK((-exact::sqrt_of(3) * rational(1, 3)).to_string() == "-sqrt(3)/3");
+  CHECK((exact::sqrt_of(6) * rational(3, 4)).to_string() == "3*sqrt(6)/4");
+  CHECK(rotproof::cos_degrees(15).to_string() == "(sqrt(2) + sqrt(6))/4");
+  CHECK(rotproof::cos_degrees(105).to_string() == "(sqrt(2) - sqrt(6))/4");
+  CHECK((exact(1) - exact::sqrt_of(2)).to_string() == "1 - sqrt(2)");
+}
+
+TEST_CASE("exact: inverse in the field, including several radicals", "[exact]") {
+  const exact x = exact(1) + exact::sqrt_of(2) + exact::sqrt_of(3);
+  CHECK(x * x.inverse() == exact(1));
+  CHECK((exact::sqrt_of(3) * rational(2, 5)).inverse() == exact::sqrt_of(3) * rational(5, 6));
+  CHECK_THROWS_AS(exact().inverse(), std::domain_error);
+  CHECK_THROWS_AS(exact::sqrt_of(-1), std::domain_error);
+}
+
+TEST_CASE("exact: sign of sums of radicals", "[exact]") {
+  CHECK((exact::sqrt_of(2) + exact::sqrt_of(3) - exact::sqrt_of(10)).sign() == -1);  // 3.146 < 3.162
+  CHECK((exact::sqrt_of(2) + exact::sqrt_of(3) - exact(3)).sign() == 1);
+  CHECK((exact(3) - exact::sqrt_of(2) - exact::sqrt_of(3)).sign() == -1);
+  CHECK(exact().sign() == 0);
+  CHECK(rational(-1, 7).sign() == -1);
+}
+
+TEST_CASE("exact: cos and sin of multiples of 15 degrees", "[exact]") {
+  for (int d = -720; d <= 720; d += 15) {
+    const exact c = rotproof::cos_degrees(d), s = rotproof::sin_degrees(d);
+    INFO("angle " << d);
+    CHECK(c * c + s * s == exact(1));
+    CHECK(c.to_double() == Approx(std::cos(d * M_PI / 180)).margin(1e-15));
+    CHECK(s.to_double() == Approx(std::sin(d * M_PI / 180)).margin(1e-15));
+  }
+  CHECK_THROWS_AS(rotproof::cos_degrees(10), std::domain_error);
+  CHECK_THROWS_AS(rotproof::sin_degrees(10), std::domain_error);
+}

@@ -1,0 +1,4 @@
+# Every theorem proves the genuine input and refutes corrupted ones.
+rotproof_catch_test(proofs_tests
+  SOURCES test_theorems_prove.cpp test_theorems_refute.cpp
+  LIBS rotproof::proofs)

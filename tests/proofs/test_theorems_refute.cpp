@@ -1,0 +1,109 @@
+// Each theorem, fed a wrong input, says "refuted" and gives an exact counterexample.
+#include <catch2/catch.hpp>
+
+#include "corruptions.hpp"
+
+using namespace rotproof;
+using namespace rotproof::test;
+
+namespace {
+
+const proof_input& genuine() {
+  static const proof_input in = make_proof_input(heading_attitude_bank());
+  return in;
+}
+
+void require_refuted(const certificate& c, const std::string& witness_part) {
+  INFO(c.name << " counterexample: " << c.counterexample);
+  CHECK(c.outcome == verdict::refuted);
+  CHECK_THAT(c.counterexample, Catch::Contains(witness_part));
+}
+
+}  // namespace
+
+TEST_CASE("refute closed-form: a sign flipped, two entries swapped", "[refute]") {
+  proof_input in = genuine();
+  in.closed_form = flip_sign(genuine().closed_form, 1, 0);  // -sa instead of sa
+  require_refuted(prove_closed_form(in), "entry (1, 0)");
+  in.closed_form = swap_entries(genuine().closed_form, 0, 1, 1, 0);
+  require_refuted(prove_closed_form(in), "attitude = 90");
+}
+
+TEST_CASE("refute orthogonality: a sign flipped, two entries swapped", "[refute]") {
+  require_refuted(prove_orthogonality(with_rotation(genuine(), flip_sign(genuine().rotation, 0, 1))), "R^T R - I");
+  require_refuted(prove_orthogonality(with_rotation(genuine(), swap_entries(genuine().rotation, 0, 0, 0, 1))),
+                  "heading = 0");
+}
+
+TEST_CASE("refute unit-determinant: a sign flipped, a reflection", "[refute]") {
+  require_refuted(prove_unit_determinant(with_rotation(genuine(), flip_sign(genuine().rotation, 1, 1))),
+                  "det R - 1 is -2");
+  GiNaC::matrix reflected = genuine().rotation;
+  for (unsigned i = 0; i < 3; ++i) reflected(i, 2) = -reflected(i, 2);
+  require_refuted(prove_unit_determinant(with_rotation(genuine(), reflected)), "is -2, not 0");
+}
+
+TEST_CASE("refute grid: a sign flipped shows at an exact grid point", "[refute]") {
+  const certificate c = prove_grid(with_rotation(genuine(), flip_sign(genuine().rotation, 2, 2)));
+  require_refuted(c, "heading = 0, attitude = 0, bank = 0");
+  CHECK_THAT(c.counterexample, Catch::Contains("det R = -1, not 1"));
+  const certificate swapped = prove_grid(with_rotation(genuine(), swap_entries(genuine().rotation, 0, 0, 1, 0)));
+  require_refuted(swapped, "not I");
+}
+
+TEST_CASE("refute twenty-four: a non-rotation, a lost angle", "[refute]") {
+  require_refuted(prove_twenty_four(with_rotation(genuine(), flip_sign(genuine().rotation, 0, 0))),
+                  "is not a signed permutation matrix of determinant +1");
+  // Forgetting bank (as a buggy decoder might) reaches only some of the 24.
+  const GiNaC::exmap no_bank{{genuine().sym.cos[2], 1}, {genuine().sym.sin[2], 0}};
+  const GiNaC::matrix flat = GiNaC::ex_to<GiNaC::matrix>(genuine().rotation.subs(no_bank));
+  require_refuted(prove_twenty_four(with_rotation(genuine(), flat)), "is reached by no grid combination");
+}
+
+// J^T J sums products of the partial derivatives of each entry, so it does not change when
+// entries are permuted or negated: those corruptions keep the same singular set, and the
+// theorem rightly stays proven for them. Wrong inputs that move the singular set:
+TEST_CASE("refute singularities: a wrong sign inside one entry", "[refute]") {
+  const angle_symbols& s = genuine().sym;
+  GiNaC::matrix wrong = genuine().rotation;
+  wrong(0, 1) = -s.cos[0] * s.sin[1] * s.cos[2] - s.sin[0] * s.sin[2];
+  require_refuted(prove_singularities(with_rotation(genuine(), wrong)), "det(J^T J) - 8 cos^2(attitude)");
+}
+
+TEST_CASE("refute singularities: a proper Euler sequence (Y-Z-Y) locks at attitude 0, not 90", "[refute]") {
+  convention yzy = heading_attitude_bank();
+  yzy.sequence = {axis::y, axis::z, axis::y};
+  const GiNaC::matrix wrong = rotation_matrix(yzy, genuine().sym);
+  require_refuted(prove_singularities(with_rotation(genuine(), wrong)), "attitude = 0");
+}
+
+TEST_CASE("refute gimbal-lock: a wrong sign inside one entry", "[refute]") {
+  const angle_symbols& s = genuine().sym;
+  GiNaC::matrix wrong = genuine().rotation;
+  // -ch*sa*cb + sh*sb written as -ch*sa*cb - sh*sb: at the pole it depends on heading - bank.
+  wrong(0, 1) = -s.cos[0] * s.sin[1] * s.cos[2] - s.sin[0] * s.sin[2];
+  require_refuted(prove_gimbal_lock(with_rotation(genuine(), wrong)), "the difference at attitude = 90");
+}
+
+TEST_CASE("refute encodings: a wrong quaternion, axis, angles or matrix", "[refute]") {
+  proof_input in = genuine();
+  in.table.orientations[5].q.x = -in.table.orientations[5].q.x;
+  require_refuted(prove_encodings(in), "orientation 6: quaternion");
+
+  in = genuine();
+  in.table.orientations[1].q = quaternion{-in.table.orientations[1].q.w, -in.table.orientations[1].q.x,
+                                          -in.table.orientations[1].q.y, -in.table.orientations[1].q.z};
+  require_refuted(prove_encodings(in), "canonical sign");
+
+  in = genuine();
+  in.table.orientations[6].rotation.angle_degrees = 90;
+  require_refuted(prove_encodings(in), "orientation 7: axis-angle");
+
+  in = genuine();
+  in.table.orientations[4].angles = {0, 90, 90};  // singular, but bank is not 0
+  require_refuted(prove_encodings(in), "not canonical");
+
+  in = genuine();
+  in.table.orientations[13].matrix = transpose(in.table.orientations[13].matrix);
+  require_refuted(prove_encodings(in), "orientation 14");
+}

@@ -1,0 +1,103 @@
+/// @file
+/// table_to_json: shape, key order and exact strings, on the real and a hand-made table.
+#include "report/table_json.hpp"
+#include "sample_tables.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+using rotproof::table_to_json;
+using rotproof::test::real_table;
+using rotproof::test::tricky_table;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+std::vector<std::string> keys(const ojson& object) {
+  std::vector<std::string> out;
+  for (const auto& item : object.items()) out.push_back(item.key());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("table_to_json: document header and key order", "[report][json]") {
+  const std::string text = table_to_json(real_table());
+  REQUIRE(text.back() == '\n');
+  const std::string prefix = "{\n  \"convention\": {\n    \"name\": \"heading-attitude-bank\",\n    \"sequence\"";
+  REQUIRE(text.compare(0, prefix.size(), prefix) == 0);
+  const ojson doc = ojson::parse(text);
+  CHECK(keys(doc) == std::vector<std::string>{"convention", "step", "combinations", "distinct", "orientations"});
+  CHECK(keys(doc["convention"]) == std::vector<std::string>{"name", "sequence", "frame", "angles"});
+  CHECK(doc["convention"]["name"] == "heading-attitude-bank");
+  CHECK(doc["convention"]["sequence"] == "YZX");
+  CHECK(doc["convention"]["frame"] == "intrinsic");
+  CHECK(doc["convention"]["angles"] == ojson::array({"heading", "attitude", "bank"}));
+  CHECK(doc["step"] == 90);
+  CHECK(doc["combinations"] == 64);
+  CHECK(doc["distinct"] == 24);
+  REQUIRE(doc["orientations"].size() == 24);
+  CHECK(doc.dump(2) + "\n" == text);  // dump(2) exactly, nothing hand-formatted
+}
+
+TEST_CASE("table_to_json: orientations carry exact values and all 64 combinations", "[report][json]") {
+  const ojson doc = ojson::parse(table_to_json(real_table()));
+  const ojson& first = doc["orientations"][0];
+  CHECK(keys(first) == std::vector<std::string>{"index", "angles", "matrix", "quaternion", "axis", "angle",
+                                                "singular", "combinations"});
+  CHECK(keys(first["angles"]) == std::vector<std::string>{"heading", "attitude", "bank"});
+  CHECK(keys(first["quaternion"]) == std::vector<std::string>{"w", "x", "y", "z"});
+  CHECK(first["index"] == 1);
+  CHECK(first["angles"] == ojson::parse(R"({"heading": 0, "attitude": 0, "bank": 0})"));
+  CHECK(first["matrix"] == ojson::parse(R"([["1","0","0"],["0","1","0"],["0","0","1"]])"));
+  CHECK(first["quaternion"] == ojson::parse(R"({"w": "1", "x": "0", "y": "0", "z": "0"})"));
+  CHECK(first["axis"] == ojson::parse(R"(["1","0","0"])"));
+  CHECK(first["angle"] == 0);
+  CHECK(first["singular"] == false);
+  CHECK(first["combinations"] == ojson::parse("[[0,0,0],[180,180,180]]"));
+
+  const ojson& sixth = doc["orientations"][5];
+  CHECK(sixth["index"] == 6);
+  CHECK(sixth["angles"] == ojson::parse(R"({"heading": 90, "attitude": 90, "bank": 0})"));
+  CHECK(sixth["matrix"] == ojson::parse(R"([["0","0","1"],["1","0","0"],["0","1","0"]])"));
+  CHECK(sixth["quaternion"] == ojson::parse(R"({"w": "1/2", "x": "1/2", "y": "1/2", "z": "1/2"})"));
+  CHECK(sixth["axis"] == ojson::parse(R"(["sqrt(3)/3","sqrt(3)/3","sqrt(3)/3"])"));
+  CHECK(sixth["angle"] == 120);
+  CHECK(sixth["singular"] == true);
+  CHECK(sixth["combinations"] == ojson::parse("[[0,90,90],[90,90,0],[180,90,270],[270,90,180]]"));
+
+  CHECK(doc["orientations"][1]["quaternion"]["w"] == "sqrt(2)/2");
+
+  std::size_t combinations = 0;
+  int singular = 0;
+  for (std::size_t i = 0; i < doc["orientations"].size(); ++i) {
+    const ojson& o = doc["orientations"][i];
+    CHECK(o["index"] == i + 1);
+    combinations += o["combinations"].size();
+    if (o["singular"].get<bool>()) ++singular;
+  }
+  CHECK(combinations == 64);
+  CHECK(singular == 8);
+}
+
+TEST_CASE("table_to_json: angle names become keys, sums of radicals print canonically", "[report][json]") {
+  const ojson doc = ojson::parse(table_to_json(tricky_table({"roll", "pitch", "yaw, \"really\""})));
+  CHECK(doc["convention"]["angles"] == ojson::array({"roll", "pitch", "yaw, \"really\""}));
+  CHECK(doc["step"] == 15);
+  CHECK(doc["combinations"] == 13824);
+  CHECK(doc["distinct"] == 1);
+  const ojson& o = doc["orientations"][0];
+  CHECK(keys(o["angles"]) == std::vector<std::string>{"roll", "pitch", "yaw, \"really\""});
+  CHECK(o["angles"]["yaw, \"really\""] == 15);
+  CHECK(o["matrix"][1] == ojson::array({"0", "(sqrt(2) + sqrt(6))/4", "(sqrt(2) - sqrt(6))/4"}));
+  CHECK(o["matrix"][2] == ojson::array({"0", "(-sqrt(2) + sqrt(6))/4", "(sqrt(2) + sqrt(6))/4"}));
+  CHECK(o["quaternion"] == ojson::parse(R"({"w": "1/2", "x": "-sqrt(3)/3", "y": "0", "z": "-1"})"));
+  CHECK(o["angle"] == 15);
+}
+
+TEST_CASE("table_to_json: output is the same on every call", "[report][json]") {
+  CHECK(table_to_json(real_table()) == table_to_json(rotproof::build_orientation_table(rotproof::heading_attitude_bank())));
+}
