@@ -13,14 +13,49 @@ GiNaC::matrix heading_attitude_bank_closed_form(const angle_symbols& sym) {
                        {-sh * ca, sh * sa * cb + ch * sb, -sh * sa * sb + ch * cb}};
 }
 
+namespace {
+
+bool conv_is_baker(const convention& conv) { return conv.kind == frame::intrinsic && conv.sequence_string() == "YZX"; }
+
+// Rodrigues' formula about a coordinate axis: I + s K + (1 - c) K^2, K = [e]_x.
+GiNaC::matrix rodrigues(axis about, const GiNaC::ex& c, const GiNaC::ex& s) {
+  GiNaC::matrix k(3, 3);
+  const unsigned i = static_cast<unsigned>(about);
+  const unsigned j = (i + 1) % 3;
+  const unsigned l = (i + 2) % 3;
+  k(l, j) = 1;   // e_i x e_j = e_l
+  k(j, l) = -1;
+  const GiNaC::matrix k2 = k.mul(k);
+  GiNaC::matrix r = GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(3));
+  return r.add(k.mul_scalar(s)).add(k2.mul_scalar(1 - c));
+}
+
+}  // namespace
+
+GiNaC::matrix stated_closed_form(const convention& conv, const angle_symbols& sym) {
+  GiNaC::matrix m;
+  if (conv_is_baker(conv)) {
+    m = heading_attitude_bank_closed_form(sym);
+  } else {
+    std::array<GiNaC::matrix, 3> f;
+    for (int i = 0; i < 3; ++i) f[i] = rodrigues(conv.sequence[i], sym.cos[i], sym.sin[i]);
+    m = conv.kind == frame::intrinsic ? f[0].mul(f[1]).mul(f[2]) : f[2].mul(f[1]).mul(f[0]);
+    for (unsigned i = 0; i < 3; ++i)
+      for (unsigned j = 0; j < 3; ++j) m(i, j) = m(i, j).expand();
+  }
+  return conv.passive ? m.transpose() : m;
+}
+
 certificate prove_closed_form(const proof_input& in) {
   certificate c;
   c.name = "closed-form";
   c.statement = in.conv.product_string() + " = " + canonical_string(in.closed_form, in.sym) +
                 " for all real angles (c = cos, s = sin of " + in.conv.angle_names[0] + ", " +
                 in.conv.angle_names[1] + ", " + in.conv.angle_names[2] + ")";
-  c.method = "multiply the elementary rotations symbolically, expand, subtract the stated form, "
-             "and reduce modulo c^2 + s^2 = 1; the identity holds exactly when the normal form is 0";
+  const bool stated = conv_is_baker(in.conv);
+  c.method = std::string("multiply the elementary rotations symbolically, expand, subtract ") +
+             (stated ? "the stated form" : "the product of Rodrigues' formula for each axis") +
+             ", and reduce modulo c^2 + s^2 = 1; the identity holds exactly when the normal form is 0";
   c.steps.push_back({"product of the elementary rotations, expanded", canonical_string(in.product, in.sym)});
   const GiNaC::matrix residual = in.product.sub(in.closed_form);
   c.steps.push_back({"product minus stated closed form, normal form",

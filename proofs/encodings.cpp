@@ -3,6 +3,8 @@
 /// pair and the canonical angles all rebuild exactly the tabulated matrix.
 #include "proof_support.hpp"
 
+#include "rotproof/euler.hpp"
+
 namespace rotproof {
 namespace {
 
@@ -22,17 +24,15 @@ std::string quaternion_string(const quaternion& q) {
   return "(" + q.w.to_string() + ", " + q.x.to_string() + ", " + q.y.to_string() + ", " + q.z.to_string() + ")";
 }
 
-bool in_canonical_ranges(const std::array<int, 3>& a) {
-  return a[0] > -180 && a[0] <= 180 && a[1] >= -90 && a[1] <= 90 && a[2] > -180 && a[2] <= 180 &&
-         (a[1] != 90 && a[1] != -90 ? true : a[2] == 0);
-}
-
 // The first failed check for one orientation, or "".
 std::string check_orientation(const orientation& o, const proof_input& in) {
   const exact_matrix& m = o.matrix;
-  if (!in_canonical_ranges(o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
-  const quaternion formula = canonical_sign(half_angle_quaternion(o.angles));
+  if (!in_canonical_ranges(in.conv, o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
   if (!(canonical_sign(o.q) == o.q)) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
+  // Baker's written-out formula applies to active heading-attitude-bank; for the others the
+  // quaternion is judged by the matrix it rebuilds (below).
+  const bool baker = in.conv.kind == frame::intrinsic && in.conv.sequence_string() == "YZX" && !in.conv.passive;
+  const quaternion formula = baker ? canonical_sign(half_angle_quaternion(o.angles)) : o.q;
   if (!(o.q == formula)) {
     return "quaternion " + quaternion_string(o.q) + " differs from the half-angle formula " + quaternion_string(formula);
   }
@@ -62,10 +62,12 @@ std::string check_orientation(const orientation& o, const proof_input& in) {
 certificate prove_encodings(const proof_input& in) {
   certificate c;
   c.name = "encodings";
-  c.statement = "for each of the " + std::to_string(in.table.orientations.size()) +
-                " orientations the half-angle quaternion (w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3, "
-                "y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3) and the axis-angle pair rebuild exactly its "
-                "matrix, and so do its canonical angles";
+  const bool baker = in.conv.kind == frame::intrinsic && in.conv.sequence_string() == "YZX" && !in.conv.passive;
+  c.statement = "for each of the " + std::to_string(in.table.orientations.size()) + " orientations the half-angle quaternion" +
+                (baker ? std::string(" (w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3, y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3)")
+                       : std::string(" (the product of the elementary half-angle quaternions)")) +
+                " and the axis-angle pair rebuild exactly its matrix, and so do its canonical angles, which lie "
+                "in the canonical ranges";
   c.method = "exact arithmetic: quaternion -> matrix, Rodrigues' formula for axis-angle, and "
              "substitution of the canonical angles into the symbolic matrix";
   c.outcome = verdict::proven;

@@ -9,8 +9,8 @@ namespace rotproof {
 namespace {
 
 // Why the matrix at this point fails, or "" when it passes.
-std::string grid_failure(const exact_matrix& m) {
-  for (int i = 0; i < 3; ++i) {
+std::string grid_failure(const exact_matrix& m, bool integer) {
+  for (int i = 0; i < 3 && integer; ++i) {
     for (int j = 0; j < 3; ++j) {
       const exact& e = m[i][j];
       if (!e.is_rational() || cln::denominator(e.rational_value()) != 1) {
@@ -29,17 +29,19 @@ std::string grid_failure(const exact_matrix& m) {
 }  // namespace
 
 certificate prove_grid(const proof_input& in) {
-  const int step = 90;
+  const int step = in.step;
+  const int n = 360 / step;
+  const bool integer = step == 90;  // only quarter turns give integer entries
   certificate c;
   c.name = "grid";
-  c.statement = "each of the 64 combinations of " + in.conv.angle_names[0] + ", " + in.conv.angle_names[1] +
-                ", " + in.conv.angle_names[2] +
-                " in {0, 90, 180, 270} degrees gives an exact integer matrix R with R^T R = I and det R = 1";
+  c.statement = "each of the " + std::to_string(n * n * n) + " combinations of " + in.conv.angle_names[0] + ", " +
+                in.conv.angle_names[1] + ", " + in.conv.angle_names[2] + " in multiples of " + std::to_string(step) +
+                " degrees gives an exact " + (integer ? "integer " : "") + "matrix R with R^T R = I and det R = 1";
   c.method = "substitute the exact cosines and sines into the symbolic matrix and check each "
              "matrix in exact arithmetic";
   c.outcome = verdict::proven;
   for (const grid_point& p : evaluate_grid(in.rotation, in.sym, step)) {
-    const std::string failure = grid_failure(p.matrix);
+    const std::string failure = grid_failure(p.matrix, integer);
     c.steps.push_back({describe_angles(in.conv, p.degrees),
                        to_string(p.matrix) + (failure.empty() ? ": orthogonal, det 1" : ": " + failure)});
     if (!failure.empty() && c.outcome == verdict::proven) {

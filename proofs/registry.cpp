@@ -6,10 +6,10 @@
 
 namespace rotproof {
 
-proof_input make_proof_input(const convention& conv) {
-  proof_input in{conv, make_angle_symbols(conv), {}, {}, {}, build_orientation_table(conv)};
+proof_input make_proof_input(const convention& conv, int step) {
+  proof_input in{conv, step, make_angle_symbols(conv), {}, {}, {}, build_orientation_table(conv, step)};
   in.product = rotation_matrix(conv, in.sym);
-  in.closed_form = heading_attitude_bank_closed_form(in.sym);
+  in.closed_form = stated_closed_form(conv, in.sym);
   in.rotation = in.product;
   return in;
 }

@@ -1,70 +1,63 @@
 /// @file
-/// Theorem singularities: the angle map loses rank exactly where cos(attitude) = 0; on the
-/// 64-point grid that is 32 combinations reaching 8 orientations.
+/// Theorem singularities: the angle map loses rank exactly where cos(middle) = 0 (Tait-Bryan)
+/// or sin(middle) = 0 (proper Euler); on the grid of n = 360/step values per angle that is
+/// 2 n^2 combinations reaching 2 n orientations.
 #include "proof_support.hpp"
 
 #include "rotproof/grid.hpp"
-
-#include <set>
+#include "rotproof/jacobian.hpp"
 
 namespace rotproof {
 
 certificate prove_singularities(const proof_input& in) {
   const convention& conv = in.conv;
-  const GiNaC::ex& c_mid = in.sym.cos[1];
+  const std::string& middle = conv.angle_names[1];
+  const bool proper = conv.is_proper_euler();
+  const std::string trig = proper ? "sin" : "cos";
+  const std::string poles = proper ? "0 or 180" : "+-90";
+  const int n = 360 / in.step;
+  const std::size_t expected_points = static_cast<std::size_t>(2 * n * n);
+  const std::size_t expected_classes = static_cast<std::size_t>(2 * n);
+
   certificate c;
   c.name = "singularities";
-  c.statement = "the Jacobian J of (" + conv.angle_names[0] + ", " + conv.angle_names[1] + ", " +
-                conv.angle_names[2] + ") -> R (R as a vector of 9 entries) has det(J^T J) = 8 cos^2(" +
-                conv.angle_names[1] + "), so the map loses rank exactly where cos(" + conv.angle_names[1] +
-                ") = 0, i.e. " + conv.angle_names[1] +
-                " = +-90; of the 64 grid combinations 32 are singular and they reach 8 distinct orientations";
+  c.statement = "the Jacobian J of (" + conv.angle_names[0] + ", " + middle + ", " + conv.angle_names[2] +
+                ") -> R (R as a vector of 9 entries) has det(J^T J) = 8 " + trig + "^2(" + middle +
+                "), so the map loses rank exactly where " + trig + "(" + middle + ") = 0, i.e. " + middle + " = " +
+                poles + "; of the " + std::to_string(n * n * n) + " grid combinations (step " +
+                std::to_string(in.step) + ") " + std::to_string(expected_points) + " are singular and they reach " +
+                std::to_string(expected_classes) + " distinct orientations";
   c.method = "differentiate R symbolically (dc/dt = -s, ds/dt = c), form the 3x3 Gram matrix J^T J "
              "(rank J < 3 exactly when det(J^T J) = 0), reduce its determinant modulo c^2 + s^2 = 1, "
-             "then count on the exact grid";
+             "then evaluate it exactly at every grid point and count";
 
-  // Gram matrix of the three partial derivatives, each taken as a 9-vector.
-  std::array<GiNaC::matrix, 3> partial;
-  for (int k = 0; k < 3; ++k) {
-    partial[k] = GiNaC::matrix(3, 3);
-    for (unsigned i = 0; i < 3; ++i)
-      for (unsigned j = 0; j < 3; ++j) partial[k](i, j) = diff_angle(in.rotation(i, j), in.sym, k);
-  }
-  GiNaC::matrix gram(3, 3);
-  for (unsigned p = 0; p < 3; ++p) {
-    for (unsigned q = 0; q < 3; ++q) {
-      GiNaC::ex sum = 0;
-      for (unsigned i = 0; i < 3; ++i)
-        for (unsigned j = 0; j < 3; ++j) sum += partial[p](i, j) * partial[q](i, j);
-      gram(p, q) = reduce_trig(sum, in.sym);
-    }
-  }
-  c.steps.push_back({"J^T J, normal form", canonical_string(gram, in.sym)});
-  const GiNaC::ex gram_det = reduce_trig(gram.determinant(), in.sym);
+  c.steps.push_back({"J^T J, normal form", canonical_string(jacobian_gram(in.rotation, in.sym), in.sym)});
+  const GiNaC::ex gram_det = jacobian_gram_determinant(in.rotation, in.sym);
   c.steps.push_back({"det(J^T J), normal form", canonical_string(gram_det, in.sym)});
-  const GiNaC::ex expected = reduce_trig(8 * GiNaC::pow(c_mid, 2), in.sym);
-  const GiNaC::matrix residual{{gram_det - expected}};
+  const GiNaC::ex& t = proper ? in.sym.sin[1] : in.sym.cos[1];
+  const GiNaC::matrix residual{{gram_det - reduce_trig(8 * GiNaC::pow(t, 2), in.sym)}};
   if (!vanishes_identically(residual, in.sym)) {
-    refute_identity(c, residual, in, "det(J^T J) - 8 cos^2(" + conv.angle_names[1] + ")");
+    refute_identity(c, residual, in, "det(J^T J) - 8 " + trig + "^2(" + middle + ")");
     return c;
   }
 
-  // On the grid: singular where cos(attitude) = 0; count combinations and orientations.
+  // On the grid, singular exactly where the determinant is 0 at the exact angles.
   std::vector<grid_point> singular_points;
-  for (const grid_point& p : evaluate_grid(in.rotation, in.sym, 90))
-    if (cos_degrees(p.degrees[1]).is_zero()) singular_points.push_back(p);
+  for (const grid_point& p : evaluate_grid(in.rotation, in.sym, in.step))
+    if (to_exact(gram_det.subs(angle_values(in.sym, p.degrees))).is_zero()) singular_points.push_back(p);
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
+  c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;
-  for (const auto& cls : classes) where += (where.empty() ? "" : "; ") + to_string(cls.matrix);
-  c.steps.push_back({"grid combinations with cos(" + conv.angle_names[1] + ") = 0",
-                     std::to_string(singular_points.size())});
-  c.steps.push_back({"distinct orientations they reach", std::to_string(classes.size()) + ": " + where});
-  if (singular_points.size() == 32 && classes.size() == 8) {
+  if (classes.size() <= 8)
+    for (const auto& cls : classes) where += (where.empty() ? ": " : "; ") + to_string(cls.matrix);
+  c.steps.push_back({"distinct orientations they reach", std::to_string(classes.size()) + where});
+  if (singular_points.size() == expected_points && classes.size() == expected_classes) {
     c.outcome = verdict::proven;
   } else {
     c.outcome = verdict::refuted;
     c.counterexample = std::to_string(singular_points.size()) + " singular combinations reaching " +
-                       std::to_string(classes.size()) + " orientations, not 32 reaching 8";
+                       std::to_string(classes.size()) + " orientations, not " + std::to_string(expected_points) +
+                       " reaching " + std::to_string(expected_classes);
   }
   return c;
 }

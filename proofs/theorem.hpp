@@ -15,6 +15,7 @@ namespace rotproof {
 
 struct proof_input {
   convention conv;
+  int step = 90;              ///< the grid the grid theorem and singular counts use
   angle_symbols sym;
   GiNaC::matrix product;      ///< the product of elementary rotations
   GiNaC::matrix closed_form;  ///< the stated entry-by-entry closed form
@@ -22,8 +23,8 @@ struct proof_input {
   orientation_table table;    ///< the table whose encodings are checked
 };
 
-/// The genuine input for a convention: product, its stated closed form, and its table.
-proof_input make_proof_input(const convention& conv);
+/// The genuine input for a convention and grid step: product, stated closed form, table.
+proof_input make_proof_input(const convention& conv, int step = 90);
 
 struct theorem {
   std::string name;  ///< command-line name, e.g. "orthogonality"
@@ -50,5 +51,11 @@ certificate prove_encodings(const proof_input& in);
 /// [[ch*ca, -ch*sa*cb + sh*sb, ch*sa*sb + sh*cb], [sa, ca*cb, -ca*sb],
 ///  [-sh*ca, sh*sa*cb + ch*sb, -sh*sa*sb + ch*cb]].
 GiNaC::matrix heading_attitude_bank_closed_form(const angle_symbols& sym);
+
+/// The closed form the closed-form theorem checks the product against: the stated one for
+/// heading-attitude-bank; for other conventions, the product of Rodrigues' formula
+/// I + s K + (1 - c) K^2 for each axis, built independently of elementary_rotation().
+/// Transposed for passive conventions.
+GiNaC::matrix stated_closed_form(const convention& conv, const angle_symbols& sym);
 
 }  // namespace rotproof

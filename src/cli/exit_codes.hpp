@@ -2,7 +2,14 @@
 /// The exit codes of every rotproof subcommand (the CLI is the only place that maps errors).
 #pragma once
 
+#include <stdexcept>
+
 namespace rotproof::cli {
+
+/// Thrown by a subcommand for a bad combination of options found after parsing; exit 2.
+struct usage_error : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 
 enum exit_code : int {
   exit_ok = 0,          ///< success; for prove: every theorem proven

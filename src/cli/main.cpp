@@ -1,5 +1,6 @@
 /// @file
 /// rotproof's entry point: parses the command line and dispatches to one subcommand.
+#include "conventions_command.hpp"
 #include "exit_codes.hpp"
 #include "prove_command.hpp"
 #include "table_command.hpp"
@@ -9,20 +10,29 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <functional>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 int main(int argc, char** argv) {
   using namespace rotproof::cli;
-  CLI::App app{"rotproof: the exact verifier for 3D rotations (heading-attitude-bank, "
+  CLI::App app{"rotproof: the exact verifier for 3D rotations (default convention heading-attitude-bank, "
                "R = Ry(heading) Rz(attitude) Rx(bank))",
                "rotproof"};
   app.set_version_flag("--version", std::string("rotproof ") + rotproof::version_string);
   app.require_subcommand(0, 1);  // zero is reported below, more clearly than CLI11 would
   app.footer(exit_code_help);
+
+  // One entry per subcommand: its parsed options live here, its run function is bound to them.
   prove_options prove;
   table_options table;
-  setup_prove(app, prove);
-  setup_table(app, table);
+  conventions_options conventions;
+  const std::vector<std::pair<CLI::App*, std::function<int()>>> commands{
+      {setup_prove(app, prove), [&] { return run_prove(prove); }},
+      {setup_table(app, table), [&] { return run_table(table); }},
+      {setup_conventions(app, conventions), [&] { return run_conventions(conventions); }},
+  };
 
   try {
     app.parse(argc, argv);
@@ -37,13 +47,12 @@ int main(int argc, char** argv) {
     return exit_usage;
   }
 
-  if (app.get_subcommands().empty()) {
-    std::cerr << "rotproof: a subcommand is required: prove or table\nRun with --help for more information.\n";
-    return exit_usage;
-  }
   try {
-    if (app.got_subcommand("prove")) return run_prove(prove);
-    return run_table(table);
+    for (const auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+  } catch (const usage_error& e) {
+    std::cerr << "rotproof: " << e.what() << "\nRun with --help for more information.\n";
+    return exit_usage;
   } catch (const std::runtime_error& e) {
     std::cerr << "rotproof: " << e.what() << "\n";
     return exit_io;
@@ -51,4 +60,6 @@ int main(int argc, char** argv) {
     std::cerr << "rotproof: internal error: " << e.what() << "\n";
     return exit_internal;
   }
+  std::cerr << "rotproof: a subcommand is required (see rotproof --help)\nRun with --help for more information.\n";
+  return exit_usage;
 }

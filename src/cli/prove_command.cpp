@@ -6,11 +6,13 @@
 #include "output.hpp"
 #include "report/certificate_json.hpp"
 #include "report/certificate_text.hpp"
+#include "report/maxima_script.hpp"
+#include "maxima_input.hpp"
 #include "theorem.hpp"
 
 namespace rotproof::cli {
 
-void setup_prove(CLI::App& app, prove_options& options) {
+CLI::App* setup_prove(CLI::App& app, prove_options& options) {
   std::vector<std::string> names;
   std::string listing;
   for (const theorem& t : all_theorems()) {
@@ -22,21 +24,38 @@ void setup_prove(CLI::App& app, prove_options& options) {
   sub->add_option("name", options.theorem, "Run only this theorem: " + listing)
       ->type_name("NAME")
       ->check(CLI::IsMember(names));
-  sub->add_option("--format", options.format, "Output format: text or json (default text)")
-      ->check(CLI::IsMember({"text", "json"}));
+  CLI::Option* format = sub->add_option("--format", options.format, "Output format: text or json (default text)")
+                            ->check(CLI::IsMember({"text", "json"}));
+  sub->add_option("--emit", options.emit,
+                  "Instead of certificates, write a Maxima batch script that re-derives every claim\n"
+                  "on its own and prints PASS or FAIL per claim; run it with\n"
+                  "maxima -q -r 'batchload(\"FILE\")$' </dev/null. Not with --format")
+      ->check(CLI::IsMember({"maxima"}))
+      ->excludes(format);
+  add_convention_options(sub, options.convention);
   sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
       ->type_name("FILE");
   sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
               "2 bad command line, 3 the output file could not be written.\n");
+  return sub;
 }
 
 int run_prove(const prove_options& options) {
-  const proof_input input = make_proof_input(heading_attitude_bank());
+  const proof_input input = make_proof_input(options.convention.resolve());
   std::vector<certificate> certificates;
-  for (const theorem& t : all_theorems())
-    if (options.theorem.empty() || options.theorem == t.name) certificates.push_back(t.prove(input));
-  emit(options.output, options.format == "json" ? certificates_to_json(certificates)
-                                                : certificates_to_text(certificates));
+  std::vector<std::string> ran;
+  for (const theorem& t : all_theorems()) {
+    if (!options.theorem.empty() && options.theorem != t.name) continue;
+    certificates.push_back(t.prove(input));
+    ran.push_back(t.name);
+  }
+  if (options.emit == "maxima") {
+    // The script restates the claims of the theorems just run, from the same input.
+    emit(options.output, maxima_script(make_maxima_input(input, ran)));
+  } else {
+    emit(options.output, options.format == "json" ? certificates_to_json(certificates)
+                                                  : certificates_to_text(certificates));
+  }
   for (const certificate& c : certificates)
     if (c.outcome != verdict::proven) return exit_refuted;
   return exit_ok;

@@ -1,6 +1,9 @@
 /// @file
-/// `rotproof prove [NAME] [--format text|json] [-o FILE]`: run the theorems, print certificates.
+/// `rotproof prove [NAME] [--format text|json | --emit maxima] [-o FILE]`: run the theorems, print
+/// their certificates, or a Maxima script that re-checks their claims.
 #pragma once
+
+#include "convention_option.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -9,12 +12,15 @@
 namespace rotproof::cli {
 
 struct prove_options {
+  convention_choice convention;
   std::string theorem;          ///< empty: all
   std::string format = "text";  ///< text or json
+  std::string emit;             ///< "maxima": the re-check script instead of certificates
   std::string output;           ///< empty: stdout
 };
 
-void setup_prove(CLI::App& app, prove_options& options);
+/// Registers the subcommand; returns it so main can tell whether it was chosen.
+CLI::App* setup_prove(CLI::App& app, prove_options& options);
 int run_prove(const prove_options& options);
 
 }  // namespace rotproof::cli

@@ -12,19 +12,21 @@
 
 namespace rotproof::cli {
 
-void setup_table(CLI::App& app, table_options& options) {
+CLI::App* setup_table(CLI::App& app, table_options& options) {
   CLI::App* sub = app.add_subcommand(
       "table", "Write the 24 distinct orientations of the 90-degree grid with exact matrices, "
                "quaternions, axis-angle pairs, canonical angles and the combinations reaching each");
   sub->add_option("--format", options.format, "Output format: md, json, csv or tex (default md)")
       ->check(CLI::IsMember({"md", "json", "csv", "tex"}));
+  add_convention_options(sub, options.convention);
   sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
       ->type_name("FILE");
   sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
+  return sub;
 }
 
 int run_table(const table_options& options) {
-  const orientation_table table = build_orientation_table(heading_attitude_bank());
+  const orientation_table table = build_orientation_table(options.convention.resolve());
   std::string text;
   if (options.format == "json") text = table_to_json(table);
   else if (options.format == "csv") text = table_to_csv(table);

@@ -2,6 +2,8 @@
 /// `rotproof table [--format md|json|csv|tex] [-o FILE]`: the 24 orientations.
 #pragma once
 
+#include "convention_option.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -9,11 +11,13 @@
 namespace rotproof::cli {
 
 struct table_options {
+  convention_choice convention;
   std::string format = "md";  ///< md, json, csv or tex
   std::string output;         ///< empty: stdout
 };
 
-void setup_table(CLI::App& app, table_options& options);
+/// Registers the subcommand; returns it so main can tell whether it was chosen.
+CLI::App* setup_table(CLI::App& app, table_options& options);
 int run_table(const table_options& options);
 
 }  // namespace rotproof::cli

@@ -8,6 +8,7 @@ add_library(rotproof_core
   exact.cpp
   exact_matrix.cpp
   grid.cpp
+  jacobian.cpp
   symbolic.cpp
   table_builder.cpp)
 add_library(rotproof::core ALIAS rotproof_core)

@@ -1,9 +1,11 @@
 /// @file
-/// An Euler-angle convention: which axes, in which order, about which frame, and the angle names.
+/// Euler-angle conventions: which axes, in which order, about which frame, active or passive,
+/// the angle names, and the spellings other libraries use for each.
 #pragma once
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace rotproof {
 
@@ -14,17 +16,25 @@ enum class axis { x = 0, y = 1, z = 2 };
 enum class frame { intrinsic, extrinsic };
 
 struct convention {
-  std::string name;                      ///< e.g. "heading-attitude-bank"
-  std::array<axis, 3> sequence;          ///< axes in the order the rotations are applied
-  frame kind;                            ///< intrinsic or extrinsic
+  std::string name;                          ///< display name, e.g. "heading-attitude-bank"
+  std::string id;                            ///< canonical spelling, e.g. "intrinsic-YZX"
+  std::array<axis, 3> sequence;              ///< axes in the order the rotations are applied
+  frame kind = frame::intrinsic;
+  bool passive = false;                      ///< frame rotation: the transposed matrix
   std::array<std::string, 3> angle_names;    ///< in application order
-  std::array<std::string, 3> angle_letters;  ///< one letter per angle, for symbols (ch, sa, ...)
+  std::array<std::string, 3> angle_letters;  ///< one short tag per angle, for symbols (ch, sa, ...)
+  std::vector<std::string> aliases;          ///< other spellings, each checked against its library
 
   /// The axis sequence as letters, e.g. "YZX".
   std::string sequence_string() const;
-  /// The matrix as a product, e.g. "Ry(heading) Rz(attitude) Rx(bank)".
+  /// The matrix as a product, e.g. "Ry(heading) Rz(attitude) Rx(bank)" (passive: "(...)^T").
   std::string product_string() const;
   std::string frame_string() const { return kind == frame::intrinsic ? "intrinsic" : "extrinsic"; }
+  /// id, with ", passive" appended for frame rotations.
+  std::string full_id() const { return passive ? id + ", passive" : id; }
+  /// First and last axis equal (ZXZ, ...): the middle angle lies in [0, 180] and the
+  /// singular set is sin(middle) = 0. Otherwise Tait-Bryan: middle in [-90, 90], cos(middle) = 0.
+  bool is_proper_euler() const { return sequence[0] == sequence[2]; }
 };
 
 /// Baker's heading-attitude-bank: x through the nose, y up, z along the right wing; heading
@@ -32,5 +42,18 @@ struct convention {
 /// so R = Ry(heading) * Rz(attitude) * Rx(bank). Canonical ranges: heading and bank in
 /// (-180, 180], attitude in [-90, 90]; singular where cos(attitude) = 0, with bank = 0 there.
 const convention& heading_attitude_bank();
+
+/// The 24 active conventions: the 12 axis sequences (XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX,
+/// YXY, YZY, ZXZ, ZYZ), each intrinsic then extrinsic. Angle names: heading/attitude/bank for
+/// intrinsic YZX, yaw/pitch/roll for intrinsic ZYX (aerospace 3-2-1), roll/pitch/yaw for
+/// extrinsic XYZ (robotics), alpha/beta/gamma otherwise.
+const std::vector<convention>& all_conventions();
+
+/// The convention a spelling names, passive when asked. Accepted, besides each convention's
+/// aliases: "intrinsic-YZX" / "extrinsic-xyz" (any letter case); scipy's three letters
+/// (uppercase intrinsic, lowercase extrinsic); transforms3d's "ryzx" (rotating = intrinsic) and
+/// "syzx" (static = extrinsic); aerospace "3-2-1" digits (1 = x, 2 = y, 3 = z; intrinsic).
+/// Throws std::invalid_argument naming the spelling when it names no convention.
+convention find_convention(const std::string& spelling, bool passive = false);
 
 }  // namespace rotproof

@@ -43,7 +43,9 @@ quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees)
   const quaternion q2 = elementary_quaternion(conv.sequence[1], degrees[1]);
   const quaternion q3 = elementary_quaternion(conv.sequence[2], degrees[2]);
   // Same composition order as the matrices (see rotation_matrix).
-  return conv.kind == frame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  const quaternion active = conv.kind == frame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  // Passive: the inverse rotation, i.e. the conjugate.
+  return conv.passive ? quaternion{active.w, -active.x, -active.y, -active.z} : active;
 }
 
 exact_matrix to_matrix(const quaternion& q) {

@@ -1,5 +1,5 @@
 /// @file
-/// The exact heading-attitude-bank decoder and singular test.
+/// The exact Euler decoder for every convention.
 #include "rotproof/euler.hpp"
 
 #include "rotproof/angles.hpp"
@@ -10,40 +10,69 @@
 namespace rotproof {
 namespace {
 
-void require_heading_attitude_bank(const convention& conv, const char* function) {
-  if (conv.sequence != heading_attitude_bank().sequence || conv.kind != frame::intrinsic) {
-    throw std::invalid_argument(std::string(function) + ": convention " + conv.name +
-                                " is not supported yet");
-  }
-}
-
 int require_angle(const std::optional<int>& angle, const char* what, const exact_matrix& m) {
   if (!angle) {
-    throw std::invalid_argument(std::string("to_canonical_angles(): ") + what + " of " + to_string(m) +
+    throw std::invalid_argument(std::string("to_canonical_angles(): ") + what + " angle of " + to_string(m) +
                                 " is not a multiple of 15 degrees");
   }
   return *angle;
 }
 
-}  // namespace
+// +1 when (i, j, k) is a cyclic order of (x, y, z), -1 otherwise.
+int parity(int i, int j) { return (j - i + 3) % 3 == 1 ? 1 : -1; }
 
-bool is_singular(const convention& conv, const std::array<int, 3>& degrees) {
-  require_heading_attitude_bank(conv, "is_singular()");
-  return cos_degrees(degrees[1]).is_zero();
+struct decoded {
+  std::array<int, 3> angles;
+  bool singular;
+};
+
+// R = R_i(a) R_j(b) R_k(c) (k = i for proper Euler); c = 0 when singular.
+decoded decode_intrinsic(const exact_matrix& m, const std::array<axis, 3>& seq) {
+  const int i = static_cast<int>(seq[0]);
+  const int j = static_cast<int>(seq[1]);
+  const int k = 3 - i - j;  // the axis that is neither i nor j
+  const exact e = parity(i, j);
+  const bool proper = seq[0] == seq[2];
+  if (proper) {
+    const int b = require_angle(acos_degrees(m[i][i]), "middle", m);
+    if (b == 0 || b == 180) return {{require_angle(atan2_degrees(e * m[k][j], m[j][j]), "first", m), b, 0}, true};
+    return {{require_angle(atan2_degrees(m[j][i], -e * m[k][i]), "first", m), b,
+             require_angle(atan2_degrees(m[i][j], e * m[i][k]), "third", m)},
+            false};
+  }
+  const int b = require_angle(asin_degrees(e * m[i][k]), "middle", m);
+  if (b == 90 || b == -90) return {{require_angle(atan2_degrees(e * m[k][j], m[j][j]), "first", m), b, 0}, true};
+  return {{require_angle(atan2_degrees(-e * m[j][k], m[k][k]), "first", m), b,
+           require_angle(atan2_degrees(-e * m[i][j], m[i][i]), "third", m)},
+          false};
 }
 
-std::array<int, 3> to_canonical_angles(const exact_matrix& m, const convention& conv) {
-  require_heading_attitude_bank(conv, "to_canonical_angles()");
-  // R = Ry(h) Rz(a) Rx(b): m10 = sin a, (m00, -m20) = cos a (cos h, sin h),
-  // (m11, -m12) = cos a (cos b, sin b).
-  const int attitude = require_angle(asin_degrees(m[1][0]), "attitude", m);
-  if (m[1][0] == exact(1) || m[1][0] == exact(-1)) {
-    // Gimbal lock: only heading +- bank is determined; bank = 0 leaves
-    // (m22, m02) = (cos h, sin h) at both poles.
-    return {require_angle(atan2_degrees(m[0][2], m[2][2]), "heading", m), attitude, 0};
+}  // namespace
+
+bool in_canonical_ranges(const convention& conv, const std::array<int, 3>& d) {
+  const auto outer = [](int a) { return a > -180 && a <= 180; };
+  if (!outer(d[0]) || !outer(d[2])) return false;
+  if (conv.is_proper_euler()) {
+    if (d[1] < 0 || d[1] > 180) return false;
+    return (d[1] != 0 && d[1] != 180) || d[2] == 0;
   }
-  return {require_angle(atan2_degrees(-m[2][0], m[0][0]), "heading", m), attitude,
-          require_angle(atan2_degrees(-m[1][2], m[1][1]), "bank", m)};
+  if (d[1] < -90 || d[1] > 90) return false;
+  return (d[1] != 90 && d[1] != -90) || d[2] == 0;
+}
+
+std::array<int, 3> to_canonical_angles(const exact_matrix& active_or_passive, const convention& conv) {
+  const exact_matrix m = conv.passive ? transpose(active_or_passive) : active_or_passive;
+  if (conv.kind == frame::intrinsic) return decode_intrinsic(m, conv.sequence).angles;
+  // Extrinsic (i, j, k) with angles (t1, t2, t3) is intrinsic (k, j, i) with (t3, t2, t1).
+  const decoded reversed = decode_intrinsic(m, {conv.sequence[2], conv.sequence[1], conv.sequence[0]});
+  if (!reversed.singular) return {reversed.angles[2], reversed.angles[1], reversed.angles[0]};
+  // Singular: make t3 (the extrinsic third angle) the zero one. R^T = R_i(-t1) R_j(-t2) R_k(-t3)
+  // is intrinsic (i, j, k), whose decoder zeroes its last angle -t3.
+  const decoded transposed = decode_intrinsic(transpose(m), conv.sequence);
+  const int y = transposed.angles[1];
+  // t2 = -y, except that a half turn is its own inverse: -180 is written 180.
+  const int middle = y == 180 ? 180 : -y;
+  return {wrap_degrees(-transposed.angles[0]), middle, 0};
 }
 
 }  // namespace rotproof

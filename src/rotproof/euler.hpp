@@ -1,6 +1,6 @@
 /// @file
-/// Euler angles read back from exact matrices (the decoder), the canonical ranges, and the
-/// singular set of a convention.
+/// Euler angles read back from exact matrices (the decoder) for all 24 conventions, active or
+/// passive, and their canonical ranges.
 #pragma once
 
 #include "rotproof/convention.hpp"
@@ -10,16 +10,19 @@
 
 namespace rotproof {
 
-/// True where the convention's angles lose a degree of freedom: for heading-attitude-bank,
-/// cos(attitude) = 0 (the singularities theorem derives this from the Jacobian).
-/// Precondition: angles are multiples of 15 degrees.
-bool is_singular(const convention& conv, const std::array<int, 3>& degrees);
+/// True when the angles lie in the convention's canonical ranges: first and third in
+/// (-180, 180]; middle in [-90, 90] (Tait-Bryan) or [0, 180] (proper Euler); and, at a
+/// singular middle angle (+-90, resp. 0 or 180), the third angle 0.
+bool in_canonical_ranges(const convention& conv, const std::array<int, 3>& degrees);
 
-/// Canonical angles of an exact rotation matrix, decoded with Baker's formulas for
-/// heading-attitude-bank: attitude = asin(m10) in [-90, 90]; heading = atan2(-m20, m00) and
-/// bank = atan2(-m12, m11) in (-180, 180]; at m10 = +-1, bank = 0 and heading = atan2(m02, m22).
-/// Throws std::invalid_argument when an angle is not a multiple of 15 degrees, or for a
-/// convention it does not decode yet.
+/// Canonical angles of an exact rotation matrix. For intrinsic Tait-Bryan (i, j, k) with
+/// parity e (+1 for cyclic XYZ order): sin(b) = e m[i][k], a = atan2(-e m[j][k], m[k][k]),
+/// c = atan2(-e m[i][j], m[i][i]); for proper Euler (i, j, i) with k the remaining axis:
+/// cos(b) = m[i][i], a = atan2(m[j][i], -e m[k][i]), c = atan2(m[i][j], e m[i][k]). At a
+/// singularity c = 0 and a = atan2(e m[k][j], m[j][j]). Extrinsic conventions decode as the
+/// reversed intrinsic sequence (and, when singular, via the transpose so that their own third
+/// angle is the zero one); passive ones decode the transpose.
+/// Throws std::invalid_argument when an angle is not a multiple of 15 degrees.
 std::array<int, 3> to_canonical_angles(const exact_matrix& m, const convention& conv);
 
 }  // namespace rotproof

@@ -23,9 +23,11 @@ struct orientation {
 };
 
 struct orientation_table {
-  std::string convention_name;
+  std::string convention_name;                      ///< e.g. "heading-attitude-bank"
+  std::string convention_id;                        ///< e.g. "intrinsic-YZX" (", passive" appended)
   std::string sequence;                             ///< e.g. "YZX"
   std::string frame;                                ///< "intrinsic" or "extrinsic"
+  bool passive = false;                             ///< frame rotations (transposed matrices)
   std::array<std::string, 3> angle_names;
   int step = 90;                                    ///< grid step, degrees
   int combinations = 0;                             ///< (360 / step)^3

@@ -37,8 +37,10 @@ GiNaC::matrix rotation_matrix(const convention& conv, const angle_symbols& sym) 
   for (int i = 0; i < 3; ++i) factors[i] = elementary_rotation(conv.sequence[i], sym.cos[i], sym.sin[i]);
   // Intrinsic rotations compose on the right (each about the already-rotated axes),
   // extrinsic ones on the left (each about the fixed axes).
-  if (conv.kind == frame::intrinsic) return factors[0].mul(factors[1]).mul(factors[2]);
-  return factors[2].mul(factors[1]).mul(factors[0]);
+  const GiNaC::matrix active = conv.kind == frame::intrinsic ? factors[0].mul(factors[1]).mul(factors[2])
+                                                             : factors[2].mul(factors[1]).mul(factors[0]);
+  // A passive (frame) rotation is the inverse of the active one.
+  return conv.passive ? active.transpose() : active;
 }
 
 GiNaC::ex reduce_trig(const GiNaC::ex& e, const angle_symbols& sym) {

@@ -26,7 +26,7 @@ angle_symbols make_angle_symbols(const convention& conv);
 /// right-handed: Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]).
 GiNaC::matrix elementary_rotation(axis about, const GiNaC::ex& c, const GiNaC::ex& s);
 
-/// The convention's matrix as the product of its elementary rotations.
+/// The convention's matrix as the product of its elementary rotations (transposed if passive).
 GiNaC::matrix rotation_matrix(const convention& conv, const angle_symbols& sym);
 
 /// Normal form modulo s^2 = 1 - c^2 for each angle: every sin symbol appears at degree 0 or 1.

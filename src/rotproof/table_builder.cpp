@@ -4,9 +4,11 @@
 
 #include "rotproof/euler.hpp"
 #include "rotproof/grid.hpp"
+#include "rotproof/jacobian.hpp"
 #include "rotproof/symbolic.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace rotproof {
@@ -17,6 +19,34 @@ std::array<int, 3> table_key(const std::array<int, 3>& angles) {
   return {turn(angles[2]), turn(angles[1]), turn(angles[0])};
 }
 
+// Singular where det(J^T J) vanishes at the exact angles. The determinant depends only on
+// the middle angle for every convention (the singularities theorem checks that), so the
+// verdict is cached per middle angle when that holds and computed afresh otherwise.
+class singular_test {
+ public:
+  singular_test(const GiNaC::matrix& r, const angle_symbols& sym)
+      : sym_(sym), det_(jacobian_gram_determinant(r, sym)) {
+    only_middle_ = true;
+    for (const int k : {0, 2})
+      if (det_.has(sym.cos[k]) || det_.has(sym.sin[k])) only_middle_ = false;
+  }
+  bool operator()(const std::array<int, 3>& t) {
+    if (only_middle_) {
+      auto it = by_middle_.find(t[1]);
+      if (it != by_middle_.end()) return it->second;
+      return by_middle_[t[1]] = evaluate_at(t);
+    }
+    return evaluate_at(t);
+  }
+
+ private:
+  bool evaluate_at(const std::array<int, 3>& t) const { return to_exact(det_.subs(angle_values(sym_, t))).is_zero(); }
+  const angle_symbols& sym_;
+  GiNaC::ex det_;
+  bool only_middle_ = false;
+  std::map<int, bool> by_middle_;
+};
+
 }  // namespace
 
 orientation_table build_orientation_table(const convention& conv, int step) {
@@ -25,12 +55,16 @@ orientation_table build_orientation_table(const convention& conv, int step) {
                                 " is not supported yet (only 90)");
   }
   const angle_symbols sym = make_angle_symbols(conv);
-  const std::vector<grid_point> points = evaluate_grid(rotation_matrix(conv, sym), sym, step);
+  const GiNaC::matrix r = rotation_matrix(conv, sym);
+  const std::vector<grid_point> points = evaluate_grid(r, sym, step);
+  singular_test singular(r, sym);
 
   orientation_table table;
   table.convention_name = conv.name;
+  table.convention_id = conv.full_id();
   table.sequence = conv.sequence_string();
   table.frame = conv.frame_string();
+  table.passive = conv.passive;
   table.angle_names = conv.angle_names;
   table.step = step;
   table.combinations = static_cast<int>(points.size());
@@ -40,7 +74,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
     o.matrix = cls.matrix;
     o.q = canonical_sign(from_euler(conv, o.angles));
     o.rotation = to_axis_angle(cls.matrix);
-    o.singular = is_singular(conv, cls.triples.front());
+    o.singular = singular(cls.triples.front());
     o.combinations = std::move(cls.triples);
     table.orientations.push_back(std::move(o));
   }

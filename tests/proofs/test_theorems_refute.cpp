@@ -82,7 +82,7 @@ TEST_CASE("refute gimbal-lock: a wrong sign inside one entry", "[refute]") {
   GiNaC::matrix wrong = genuine().rotation;
   // -ch*sa*cb + sh*sb written as -ch*sa*cb - sh*sb: at the pole it depends on heading - bank.
   wrong(0, 1) = -s.cos[0] * s.sin[1] * s.cos[2] - s.sin[0] * s.sin[2];
-  require_refuted(prove_gimbal_lock(with_rotation(genuine(), wrong)), "the difference at attitude = 90");
+  require_refuted(prove_gimbal_lock(with_rotation(genuine(), wrong)), "R at attitude = 90 - R(heading + bank, 90, 0)");
 }
 
 TEST_CASE("refute encodings: a wrong quaternion, axis, angles or matrix", "[refute]") {
