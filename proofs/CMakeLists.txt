@@ -4,6 +4,7 @@ add_library(rotproof_proofs
   encodings.cpp
   gimbal_lock.cpp
   grid.cpp
+  group.cpp
   orthogonality.cpp
   proof_support.cpp
   registry.cpp

@@ -21,6 +21,7 @@ struct proof_input {
   GiNaC::matrix closed_form;  ///< the stated entry-by-entry closed form
   GiNaC::matrix rotation;     ///< the matrix the other theorems examine (normally = product)
   orientation_table table;    ///< the table whose encodings are checked
+  orientation_table quarter_turns;  ///< the step-90 table, whose group structure is checked
 };
 
 /// The genuine input for a convention and grid step: product, stated closed form, table.
@@ -46,6 +47,7 @@ certificate prove_twenty_four(const proof_input& in);
 certificate prove_singularities(const proof_input& in);
 certificate prove_gimbal_lock(const proof_input& in);
 certificate prove_encodings(const proof_input& in);
+certificate prove_group(const proof_input& in);
 
 /// The heading-attitude-bank closed form as stated (c = cos, s = sin; h, a, b):
 /// [[ch*ca, -ch*sa*cb + sh*sb, ch*sa*sb + sh*cb], [sa, ca*cb, -ca*sb],

@@ -43,7 +43,7 @@ std::string table_to_csv(const orientation_table& table) {
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) header.push_back("m" + std::to_string(r) + std::to_string(c));
   }
-  for (const char* name : {"qw", "qx", "qy", "qz", "axis_x", "axis_y", "axis_z", "angle", "singular", "combinations"}) {
+  for (const char* name : {"qw", "qx", "qy", "qz", "axis_x", "axis_y", "axis_z", "angle", "singular", "combinations", "class", "axis_kind"}) {
     header.emplace_back(name);
   }
 
@@ -59,6 +59,8 @@ std::string table_to_csv(const orientation_table& table) {
     fields.push_back(std::to_string(o.rotation.angle_degrees));
     fields.emplace_back(o.singular ? "true" : "false");
     fields.push_back(combinations_field(o.combinations));
+    fields.push_back(o.class_name);  // empty off the quarter-turn grid, where there is no group
+    fields.push_back(o.axis_kind);
     out += line(fields);
   }
   return out;

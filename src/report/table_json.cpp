@@ -60,6 +60,14 @@ std::string table_to_json(const orientation_table& table) {
   document["combinations"] = table.combinations;
   document["distinct"] = table.orientations.size();
   document["orientations"] = std::move(orientations);
+  // The group structure exists only on the quarter-turn grid (finer grids are not closed).
+  if (!table.classes.empty()) {
+    json classes = json::array();
+    for (const group_class& c : table.classes)
+      classes.push_back(json{{"name", c.name}, {"axis_kind", c.axis_kind}, {"size", c.members.size()}, {"members", c.members}});
+    document["classes"] = std::move(classes);
+  }
+  if (!table.composition.empty()) document["composition"] = table.composition;
   return document.dump(2) + "\n";
 }
 

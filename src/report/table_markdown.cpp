@@ -62,6 +62,13 @@ std::string counted(Count n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
+std::string axis_description(const std::string& kind) {
+  if (kind == "face") return "axis through the centres of opposite faces";
+  if (kind == "edge") return "axis through the midpoints of opposite edges";
+  if (kind == "vertex") return "axis through opposite vertices";
+  return "no axis";
+}
+
 }  // namespace
 
 std::string table_to_markdown(const orientation_table& table) {
@@ -80,14 +87,45 @@ std::string table_to_markdown(const orientation_table& table) {
          "angle is in degrees. *Combinations* lists every grid triple (" +
          names[0] + ", " + names[1] + ", " + names[2] + ") in [0, 360) that gives the orientation.\n\n";
 
-  out += row({"#", cell(names[0]), cell(names[1]), cell(names[2]), "matrix", "quaternion (w, x, y, z)", "axis",
-              "angle", "singular", "combinations"});
-  out += "|---:|---:|---:|---:|---|---|---|---:|---|---|\n";
+  const bool group = !table.classes.empty();
+  std::vector<std::string> header{"#", cell(names[0]), cell(names[1]), cell(names[2]), "matrix", "quaternion (w, x, y, z)",
+                                  "axis", "angle", "singular", "combinations"};
+  if (group) header.emplace_back("class");
+  out += row(header);
+  out += std::string("|---:|---:|---:|---:|---|---|---|---:|---|---|") + (group ? "---|" : "") + "\n";
   for (const orientation& o : table.orientations) {
-    out += row({std::to_string(o.index), std::to_string(o.angles[0]), std::to_string(o.angles[1]),
-                std::to_string(o.angles[2]), cell(code(matrix_text(o.matrix))), cell(code(quaternion_text(o.q))),
-                cell(code("(" + join(o.rotation.axis, ", ") + ")")), std::to_string(o.rotation.angle_degrees),
-                o.singular ? "yes" : "no", cell(combinations_text(o.combinations))});
+    std::vector<std::string> cells{std::to_string(o.index), std::to_string(o.angles[0]), std::to_string(o.angles[1]),
+                                   std::to_string(o.angles[2]), cell(code(matrix_text(o.matrix))), cell(code(quaternion_text(o.q))),
+                                   cell(code("(" + join(o.rotation.axis, ", ") + ")")), std::to_string(o.rotation.angle_degrees),
+                                   o.singular ? "yes" : "no", cell(combinations_text(o.combinations))};
+    if (group) cells.push_back(cell(o.class_name));
+    out += row(cells);
+  }
+  if (group) {
+    out += "\n## The group of " + std::to_string(table.orientations.size()) + "\n\n";
+    out += "These orientations are the rotations of a cube: closed under composition and inverse. "
+           "Conjugacy classes:\n\n";
+    for (const group_class& c : table.classes) {
+      std::string members;
+      for (const int m : c.members) members += (members.empty() ? "#" : ", #") + std::to_string(m);
+      out += "- " + c.name + " (" + axis_description(c.axis_kind) + "): " + counted(c.members.size(), "element") + ": " + members + "\n";
+    }
+    out += "\nComposition: row i, column j holds the index of matrix(i) * matrix(j) (apply j first, then i).\n\n";
+    std::vector<std::string> head{"*"};
+    std::string rule = "|---:|";
+    for (std::size_t j = 0; j < table.composition.size(); ++j) {
+      head.push_back(std::to_string(j + 1));
+      rule += "---:|";
+    }
+    out += row(head) + rule + "\n";
+    for (std::size_t i = 0; i < table.composition.size(); ++i) {
+      std::vector<std::string> cells{std::to_string(i + 1)};
+      for (const int k : table.composition[i]) cells.push_back(std::to_string(k));
+      out += row(cells);
+    }
+  } else if (table.step != 90) {
+    out += "\nOff the quarter-turn grid these orientations do not form a group: products of grid "
+           "rotations leave the grid.\n";
   }
   return out;
 }

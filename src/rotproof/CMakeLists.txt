@@ -8,11 +8,14 @@ add_library(rotproof_core
   exact.cpp
   exact_matrix.cpp
   grid.cpp
+  group.cpp
   jacobian.cpp
   symbolic.cpp
   table_builder.cpp)
 add_library(rotproof::core ALIAS rotproof_core)
 target_include_directories(rotproof_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
-target_link_libraries(rotproof_core PUBLIC PkgConfig::GINAC PRIVATE rotproof_warnings)
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
+# BUILD_INTERFACE: a static library exports even its PRIVATE links; the warnings stay ours.
+target_link_libraries(rotproof_core PUBLIC PkgConfig::GINAC PRIVATE $<BUILD_INTERFACE:rotproof_warnings>)

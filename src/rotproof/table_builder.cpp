@@ -4,6 +4,7 @@
 
 #include "rotproof/euler.hpp"
 #include "rotproof/grid.hpp"
+#include "rotproof/group.hpp"
 #include "rotproof/jacobian.hpp"
 #include "rotproof/symbolic.hpp"
 
@@ -47,6 +48,25 @@ class singular_test {
   std::map<int, bool> by_middle_;
 };
 
+// The 24 quarter-turn orientations are the rotation group of the cube: label each with its
+// class and tabulate composition and conjugacy (the group theorem checks all of it).
+void add_group_structure(orientation_table& table) {
+  std::vector<exact_matrix> matrices;
+  for (const orientation& o : table.orientations) matrices.push_back(o.matrix);
+  table.composition = composition_table(matrices);
+  for (orientation& o : table.orientations) {
+    const rotation_kind kind = classify(o.rotation);
+    o.class_name = kind.class_name;
+    o.axis_kind = kind.axis_kind;
+  }
+  for (const std::vector<int>& members : conjugacy_classes(matrices)) {
+    const orientation& first = table.orientations[static_cast<std::size_t>(members.front())];
+    group_class cls{first.class_name, first.axis_kind, {}};
+    for (const int m : members) cls.members.push_back(m + 1);
+    table.classes.push_back(std::move(cls));
+  }
+}
+
 }  // namespace
 
 orientation_table build_orientation_table(const convention& conv, int step) {
@@ -60,7 +80,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   singular_test singular(r, sym);
 
   orientation_table table;
-  table.convention_name = conv.name;
+  table.convention_name = conv.passive ? conv.name + ", passive" : conv.name;
   table.convention_id = conv.full_id();
   table.sequence = conv.sequence_string();
   table.frame = conv.frame_string();
@@ -81,6 +101,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   std::sort(table.orientations.begin(), table.orientations.end(),
             [](const orientation& a, const orientation& b) { return table_key(a.angles) < table_key(b.angles); });
   for (std::size_t i = 0; i < table.orientations.size(); ++i) table.orientations[i].index = static_cast<int>(i + 1);
+  if (step == 90) add_group_structure(table);
   return table;
 }
 

@@ -43,8 +43,8 @@ case "$case_name" in
     ;;
   prove-all)
     run 0 prove
-    [ "$(grep -c '^theorem: ' "$tmp/out")" -eq 8 ] || fail "expected 8 certificates"
-    [ "$(tail -n 1 "$tmp/out")" = "8 theorems: 8 proven, 0 refuted, 0 undecided" ] || fail "summary: $(tail -n 1 "$tmp/out")"
+    [ "$(grep -c "^theorem: " "$tmp/out")" -eq 9 ] || fail "expected 9 certificates"
+    [ "$(tail -n 1 "$tmp/out")" = "9 theorems: 9 proven, 0 refuted, 0 undecided" ] || fail "summary: $(tail -n 1 "$tmp/out")"
     ! grep -q 'verdict: refuted' "$tmp/out" || fail "a theorem was refuted"
     ;;
   prove-one)
@@ -58,8 +58,8 @@ case "$case_name" in
     python3 - "$tmp/out" <<'PY' || fail "prove JSON is not what it should be"
 import json, sys
 doc = json.load(open(sys.argv[1]))
-assert [t["verdict"] for t in doc["theorems"]] == ["proven"] * 8, doc["summary"]
-assert doc["summary"] == {"theorems": 8, "proven": 8, "refuted": 0, "undecided": 0}, doc["summary"]
+assert [t["verdict"] for t in doc["theorems"]] == ["proven"] * 9, doc["summary"]
+assert doc["summary"] == {"theorems": 9, "proven": 9, "refuted": 0, "undecided": 0}, doc["summary"]
 PY
     ;;
   table-json)
@@ -67,7 +67,8 @@ PY
     python3 - "$tmp/out" <<'PY' || fail "table JSON is not what it should be"
 import json, sys
 doc = json.load(open(sys.argv[1]))
-assert list(doc) == ["convention", "step", "combinations", "distinct", "orientations"], list(doc)
+assert list(doc) == ["convention", "step", "combinations", "distinct", "orientations", "classes", "composition"], list(doc)
+assert [c["size"] for c in doc["classes"]] == [1, 6, 3, 8, 6]
 assert doc["distinct"] == 24 and doc["combinations"] == 64 and len(doc["orientations"]) == 24
 o = doc["orientations"][0]
 assert list(o) == ["index", "angles", "matrix", "quaternion", "axis", "angle", "singular", "combinations"], list(o)

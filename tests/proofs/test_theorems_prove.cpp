@@ -5,9 +5,9 @@
 
 using namespace rotproof;
 
-TEST_CASE("theorems: all eight are proven for heading-attitude-bank", "[proofs]") {
+TEST_CASE("theorems: all nine are proven for heading-attitude-bank", "[proofs]") {
   const proof_input in = make_proof_input(heading_attitude_bank());
-  REQUIRE(all_theorems().size() == 8);
+  REQUIRE(all_theorems().size() == 9);
   for (const theorem& t : all_theorems()) {
     const certificate c = t.prove(in);
     INFO(t.name << ": " << c.counterexample);
@@ -41,4 +41,29 @@ TEST_CASE("theorems: key intermediate results", "[proofs]") {
   CHECK(prove_encodings(in).steps.size() == 24);
   CHECK(find_theorem("gimbal-lock") != nullptr);
   CHECK(find_theorem("no-such-theorem") == nullptr);
+}
+
+TEST_CASE("theorems: every theorem holds for all 24 conventions, active and passive", "[proofs][conventions]") {
+  for (const convention& base : all_conventions()) {
+    for (const bool passive : {false, true}) {
+      const proof_input in = make_proof_input(find_convention(base.id, passive));
+      for (const theorem& t : all_theorems()) {
+        const certificate c = t.prove(in);
+        INFO(in.conv.full_id() << " " << t.name << ": " << c.counterexample);
+        CHECK(c.outcome == verdict::proven);
+      }
+    }
+  }
+}
+
+TEST_CASE("theorems: the surviving combination at the poles is derived per convention", "[proofs][conventions]") {
+  const certificate baker = prove_gimbal_lock(make_proof_input(heading_attitude_bank()));
+  CHECK(baker.steps[1].result.find("only heading + bank survives") != std::string::npos);
+  CHECK(baker.steps[3].result.find("only heading - bank survives") != std::string::npos);
+  const certificate zxz = prove_gimbal_lock(make_proof_input(find_convention("ZXZ")));
+  CHECK(zxz.steps[0].description == "R at beta = 0");
+  CHECK(zxz.steps[1].result.find("only alpha + gamma survives") != std::string::npos);
+  CHECK(zxz.steps[3].result.find("only alpha - gamma survives") != std::string::npos);
+  const certificate s = prove_singularities(make_proof_input(find_convention("zyz")));
+  CHECK(s.steps[1].result == "-8*c2^2 + 8");  // 8 sin^2(beta), reduced
 }

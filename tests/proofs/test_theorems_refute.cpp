@@ -70,6 +70,20 @@ TEST_CASE("refute singularities: a wrong sign inside one entry", "[refute]") {
   require_refuted(prove_singularities(with_rotation(genuine(), wrong)), "det(J^T J) - 8 cos^2(attitude)");
 }
 
+TEST_CASE("refute per convention: a sign flipped in one entry is refuted for all 24", "[refute][conventions]") {
+  for (const convention& conv : all_conventions()) {
+    const proof_input good = make_proof_input(conv);
+    const proof_input bad = with_rotation(good, flip_sign(good.rotation, 2, 1));
+    INFO(conv.id);
+    CHECK(prove_orthogonality(bad).outcome == verdict::refuted);
+    CHECK(prove_grid(bad).outcome == verdict::refuted);
+    CHECK(prove_twenty_four(bad).outcome == verdict::refuted);
+    proof_input wrong_form = good;
+    wrong_form.closed_form = flip_sign(good.closed_form, 0, 0);
+    CHECK(prove_closed_form(wrong_form).outcome == verdict::refuted);
+  }
+}
+
 TEST_CASE("refute singularities: a proper Euler sequence (Y-Z-Y) locks at attitude 0, not 90", "[refute]") {
   convention yzy = heading_attitude_bank();
   yzy.sequence = {axis::y, axis::z, axis::y};
@@ -106,4 +120,21 @@ TEST_CASE("refute encodings: a wrong quaternion, axis, angles or matrix", "[refu
   in = genuine();
   in.table.orientations[13].matrix = transpose(in.table.orientations[13].matrix);
   require_refuted(prove_encodings(in), "orientation 14");
+}
+
+TEST_CASE("refute group: a member replaced, a wrong label, a wrong composition entry", "[refute]") {
+  proof_input in = genuine();
+  // Orientation 7 replaced by a rotation that is not a quarter-turn orientation (30 degrees about z).
+  in.quarter_turns.orientations[6].matrix = exact_matrix{{{cos_degrees(30), -sin_degrees(30), 0},
+                                                          {sin_degrees(30), cos_degrees(30), 0},
+                                                          {0, 0, 1}}};
+  require_refuted(prove_group(in), "is not among them");
+
+  in = genuine();
+  in.quarter_turns.orientations[5].class_name = "face half-turn";
+  require_refuted(prove_group(in), "#6 is labelled face half-turn but is a vertex third-turn");
+
+  in = genuine();
+  std::swap(in.quarter_turns.composition[1][2], in.quarter_turns.composition[1][3]);
+  require_refuted(prove_group(in), "composition table disagrees");
 }

@@ -30,7 +30,16 @@ TEST_CASE("table_to_json: document header and key order", "[report][json]") {
   const std::string prefix = "{\n  \"convention\": {\n    \"name\": \"heading-attitude-bank\",\n    \"sequence\"";
   REQUIRE(text.compare(0, prefix.size(), prefix) == 0);
   const ojson doc = ojson::parse(text);
-  CHECK(keys(doc) == std::vector<std::string>{"convention", "step", "combinations", "distinct", "orientations"});
+  CHECK(keys(doc) ==
+        std::vector<std::string>{"convention", "step", "combinations", "distinct", "orientations", "classes", "composition"});
+  REQUIRE(doc["composition"].size() == 24);
+  CHECK(doc["composition"][0] == ojson::array({1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24}));
+  CHECK(doc["composition"][1][1] == 3);  // two quarter turns about y make the half turn #3
+  REQUIRE(doc["classes"].size() == 5);
+  CHECK(doc["classes"][4]["name"] == "edge half-turn");
+  CHECK(doc["classes"][4]["members"] == ojson::array({7, 11, 15, 18, 20, 23}));
+  CHECK(keys(ojson::parse(table_to_json(tricky_table({"a", "b", "c"})))) ==
+        std::vector<std::string>{"convention", "step", "combinations", "distinct", "orientations"});
   CHECK(keys(doc["convention"]) == std::vector<std::string>{"name", "sequence", "frame", "angles"});
   CHECK(doc["convention"]["name"] == "heading-attitude-bank");
   CHECK(doc["convention"]["sequence"] == "YZX");

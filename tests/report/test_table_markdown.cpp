@@ -47,20 +47,24 @@ TEST_CASE("table_to_markdown: real table intro and rows", "[report][markdown]") 
   CHECK(text.find("64 combinations, 24 distinct orientations, 8 singular.") != std::string::npos);
 
   const std::vector<std::string> rows = table_rows(text);
-  REQUIRE(rows.size() == 26);  // header, separator, 24 orientations
+  REQUIRE(rows.size() == 26 + 26);  // header, separator, 24 orientations; then the composition table
   CHECK(rows[0] ==
-        "| # | heading | attitude | bank | matrix | quaternion (w, x, y, z) | axis | angle | singular | combinations |");
-  CHECK(rows[1] == "|---:|---:|---:|---:|---|---|---|---:|---|---|");
-  for (const std::string& row : rows) {
-    INFO(row);
-    CHECK(unescaped_pipes(row) == 11);
+        "| # | heading | attitude | bank | matrix | quaternion (w, x, y, z) | axis | angle | singular | combinations | class |");
+  CHECK(rows[1] == "|---:|---:|---:|---:|---|---|---|---:|---|---|---|");
+  for (std::size_t i = 0; i < 26; ++i) {
+    INFO(rows[i]);
+    CHECK(unescaped_pipes(rows[i]) == 12);
   }
+  for (std::size_t i = 26; i < rows.size(); ++i) CHECK(unescaped_pipes(rows[i]) == 26);
+  CHECK(text.find("- vertex third-turn (axis through opposite vertices): 8 elements: #6, #8, #10, #12, #14, #16, #22, #24\n") !=
+        std::string::npos);
   CHECK(rows[2] ==
         "| 1 | 0 | 0 | 0 | `[1, 0, 0; 0, 1, 0; 0, 0, 1]` | `(1, 0, 0, 0)` | `(1, 0, 0)` | 0 | no | "
-        "(0, 0, 0), (180, 180, 180) |");
+        "(0, 0, 0), (180, 180, 180) | identity |");
   CHECK(rows[7] ==
         "| 6 | 90 | 90 | 0 | `[0, 0, 1; 1, 0, 0; 0, 1, 0]` | `(1/2, 1/2, 1/2, 1/2)` | "
-        "`(sqrt(3)/3, sqrt(3)/3, sqrt(3)/3)` | 120 | yes | (0, 90, 90), (90, 90, 0), (180, 90, 270), (270, 90, 180) |");
+        "`(sqrt(3)/3, sqrt(3)/3, sqrt(3)/3)` | 120 | yes | (0, 90, 90), (90, 90, 0), (180, 90, 270), (270, 90, 180) | "
+        "vertex third-turn |");
   CHECK(rows[25].rfind("| 24 | -90 | 0 | -90 | ", 0) == 0);
 }
 
