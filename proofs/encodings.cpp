@@ -11,17 +11,23 @@ namespace {
 // Baker's half-angle formula for heading-attitude-bank, written out as stated (1 = heading,
 // 2 = attitude, 3 = bank), independently of the quaternion products in the core.
 quaternion half_angle_quaternion(const std::array<int, 3>& angles) {
-  for (const int a : angles)
-    if (a % 30 != 0) throw std::invalid_argument("half_angle_quaternion(): angle not a multiple of 30");
-  const exact c1 = cos_degrees(angles[0] / 2), s1 = sin_degrees(angles[0] / 2);
-  const exact c2 = cos_degrees(angles[1] / 2), s2 = sin_degrees(angles[1] / 2);
-  const exact c3 = cos_degrees(angles[2] / 2), s3 = sin_degrees(angles[2] / 2);
+  const exact c1 = cos_half_degrees(angles[0]), s1 = sin_half_degrees(angles[0]);
+  const exact c2 = cos_half_degrees(angles[1]), s2 = sin_half_degrees(angles[1]);
+  const exact c3 = cos_half_degrees(angles[2]), s3 = sin_half_degrees(angles[2]);
   return quaternion{c1 * c2 * c3 - s1 * s2 * s3, s1 * s2 * c3 + c1 * c2 * s3, s1 * c2 * c3 + c1 * s2 * s3,
                     c1 * s2 * c3 - s1 * c2 * s3};
 }
 
 std::string quaternion_string(const quaternion& q) {
   return "(" + q.w.to_string() + ", " + q.x.to_string() + ", " + q.y.to_string() + ", " + q.z.to_string() + ")";
+}
+
+std::string axis_string(const axis_angle& aa) {
+  return "(" + axis_component(aa, 0) + ", " + axis_component(aa, 1) + ", " + axis_component(aa, 2) + ")";
+}
+
+std::string angle_string(const axis_angle& aa) {
+  return aa.angle_known ? std::to_string(aa.angle_degrees) : "acos(" + aa.cos_angle.to_string() + ")";
 }
 
 // The first failed check for one orientation, or "".
@@ -41,14 +47,15 @@ std::string check_orientation(const orientation& o, const proof_input& in) {
   if (to_matrix(o.q) != m) {
     return "quaternion " + quaternion_string(o.q) + " gives " + to_string(to_matrix(o.q)) + ", not " + to_string(m);
   }
-  const exact_vector& n = o.rotation.axis;
-  const exact length = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-  if (length != exact(1)) return "axis " + to_string(n) + " has length^2 " + length.to_string();
-  if (o.rotation.angle_degrees < 0 || o.rotation.angle_degrees > 180)
-    return "axis-angle angle " + std::to_string(o.rotation.angle_degrees) + " is outside [0, 180]";
-  if (to_matrix(o.rotation) != m) {
-    return "axis-angle " + to_string(n) + ", " + std::to_string(o.rotation.angle_degrees) + " gives " +
-           to_string(to_matrix(o.rotation)) + ", not " + to_string(m);
+  const axis_angle& aa = o.rotation;
+  const exact_vector& n = aa.axis;
+  const exact length = aa.root * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (length != exact(1)) return "axis " + axis_string(aa) + " has length^2 " + length.to_string();
+  if (aa.angle_known && (aa.angle_degrees < 0 || aa.angle_degrees > 180 || cos_degrees(aa.angle_degrees) != aa.cos_angle))
+    return "axis-angle angle " + std::to_string(aa.angle_degrees) + " is outside [0, 180] or disagrees with its cosine";
+  if (to_matrix(aa) != m) {
+    return "axis-angle " + axis_string(aa) + ", " + angle_string(aa) + " gives " + to_string(to_matrix(aa)) + ", not " +
+           to_string(m);
   }
   const exact_matrix rebuilt = evaluate(in.rotation, in.sym, o.angles);
   if (rebuilt != m) {
@@ -74,8 +81,8 @@ certificate prove_encodings(const proof_input& in) {
   for (const orientation& o : in.table.orientations) {
     const std::string failure = check_orientation(o, in);
     c.steps.push_back({"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles),
-                       "q = " + quaternion_string(o.q) + ", axis " + to_string(o.rotation.axis) + " angle " +
-                           std::to_string(o.rotation.angle_degrees) + ": " + (failure.empty() ? "all rebuild " + to_string(o.matrix) : failure)});
+                       "q = " + quaternion_string(o.q) + ", axis " + axis_string(o.rotation) + " angle " +
+                           angle_string(o.rotation) + ": " + (failure.empty() ? "all rebuild " + to_string(o.matrix) : failure)});
     if (!failure.empty() && c.outcome == verdict::proven) {
       c.outcome = verdict::refuted;
       c.counterexample = "orientation " + std::to_string(o.index) + ": " + failure;

@@ -25,3 +25,30 @@ void add_convention_options(CLI::App* sub, convention_choice& choice) {
 }
 
 }  // namespace rotproof::cli
+
+namespace rotproof::cli {
+
+void add_step_option(CLI::App* sub, int& step) {
+  const CLI::Validator lattice(
+      [](std::string& text) -> std::string {
+        int value = 0;
+        try {
+          std::size_t used = 0;
+          value = std::stoi(text, &used);
+          if (used != text.size()) return "step must be a whole number of degrees, not '" + text + "'";
+        } catch (const std::exception&) {
+          return "step must be a whole number of degrees, not '" + text + "'";
+        }
+        // Exact values exist for multiples of 15 degrees (and their halves, for quaternions).
+        if (value <= 0 || value % 15 != 0 || 360 % value != 0) {
+          return "step " + text + " is not supported: use a multiple of 15 that divides 360 (15, 30, 45, 60, 90, 120, 180, 360)";
+        }
+        return "";
+      },
+      "DEGREES");
+  sub->add_option("--step", step, "Grid step in degrees: 15, 30, 45, 60, 90 (default), 120, 180 or 360")
+      ->type_name("S")
+      ->check(lattice);
+}
+
+}  // namespace rotproof::cli

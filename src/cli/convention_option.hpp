@@ -1,5 +1,5 @@
 /// @file
-/// The --convention and --passive options shared by every subcommand that builds matrices.
+/// The --convention, --passive and --step options shared by every subcommand that builds matrices.
 #pragma once
 
 #include "rotproof/convention.hpp"
@@ -20,5 +20,8 @@ struct convention_choice {
 
 /// Adds --convention NAME (any spelling `rotproof conventions` lists) and --passive.
 void add_convention_options(CLI::App* sub, convention_choice& choice);
+
+/// Adds --step S: the grid spacing in degrees, a multiple of 15 that divides 360 (default 90).
+void add_step_option(CLI::App* sub, int& step);
 
 }  // namespace rotproof::cli

@@ -33,6 +33,7 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
       ->check(CLI::IsMember({"maxima"}))
       ->excludes(format);
   add_convention_options(sub, options.convention);
+  add_step_option(sub, options.step);
   sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
       ->type_name("FILE");
   sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
@@ -41,7 +42,7 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
 }
 
 int run_prove(const prove_options& options) {
-  const proof_input input = make_proof_input(options.convention.resolve());
+  const proof_input input = make_proof_input(options.convention.resolve(), options.step);
   std::vector<certificate> certificates;
   std::vector<std::string> ran;
   for (const theorem& t : all_theorems()) {

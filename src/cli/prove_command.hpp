@@ -13,6 +13,7 @@ namespace rotproof::cli {
 
 struct prove_options {
   convention_choice convention;
+  int step = 90;
   std::string theorem;          ///< empty: all
   std::string format = "text";  ///< text or json
   std::string emit;             ///< "maxima": the re-check script instead of certificates

@@ -19,6 +19,7 @@ CLI::App* setup_table(CLI::App& app, table_options& options) {
   sub->add_option("--format", options.format, "Output format: md, json, csv or tex (default md)")
       ->check(CLI::IsMember({"md", "json", "csv", "tex"}));
   add_convention_options(sub, options.convention);
+  add_step_option(sub, options.step);
   sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
       ->type_name("FILE");
   sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
@@ -26,7 +27,7 @@ CLI::App* setup_table(CLI::App& app, table_options& options) {
 }
 
 int run_table(const table_options& options) {
-  const orientation_table table = build_orientation_table(options.convention.resolve());
+  const orientation_table table = build_orientation_table(options.convention.resolve(), options.step);
   std::string text;
   if (options.format == "json") text = table_to_json(table);
   else if (options.format == "csv") text = table_to_csv(table);

@@ -12,6 +12,7 @@ namespace rotproof::cli {
 
 struct table_options {
   convention_choice convention;
+  int step = 90;
   std::string format = "md";  ///< md, json, csv or tex
   std::string output;         ///< empty: stdout
 };

@@ -85,11 +85,14 @@ std::string to_latex(const exact& value) {
       numerator += negative ? " - " : " + ";
     }
     first = false;
-    if (radicand == 1UL) {
+    std::string factors;
+    if (radicand.radicand != 1UL) factors = "\\sqrt{" + std::to_string(radicand.radicand) + "}";
+    if (radicand.nested) factors += "\\sqrt{2 + \\sqrt{2}}";
+    if (factors.empty()) {
       numerator += integer_string(magnitude);
     } else {
       if (magnitude != 1) numerator += integer_string(magnitude);
-      numerator += "\\sqrt{" + std::to_string(radicand) + "}";
+      numerator += factors;
     }
   }
   if (denominator == 1) return sign + numerator;

@@ -4,6 +4,7 @@
 
 #include "rotproof/angles.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 namespace rotproof {
@@ -27,9 +28,8 @@ quaternion operator*(const quaternion& a, const quaternion& b) {
 
 namespace {
 quaternion elementary_quaternion(axis about, int degrees) {
-  if (degrees % 2 != 0) throw std::invalid_argument("from_euler(): odd angle " + std::to_string(degrees));
-  const exact c = cos_degrees(degrees / 2);
-  const exact s = sin_degrees(degrees / 2);
+  const exact c = cos_half_degrees(degrees);
+  const exact s = sin_half_degrees(degrees);
   quaternion q{c, 0, 0, 0};
   if (about == axis::x) q.x = s;
   if (about == axis::y) q.y = s;
@@ -63,55 +63,99 @@ exact_matrix to_matrix(const quaternion& q) {
   return m;
 }
 
+std::string axis_component(const axis_angle& aa, int i) {
+  const exact& c = aa.axis[static_cast<std::size_t>(i)];
+  if (aa.root == exact(1) || c.is_zero()) return c.to_string();
+  return "(" + c.to_string() + ")*sqrt(" + aa.root.to_string() + ")";
+}
+
 exact_matrix to_matrix(const axis_angle& aa) {
+  // Rodrigues with the axis n = a sqrt(r): R = I + sin(t) sqrt(r) K(a) + (1 - cos(t)) r K(a)^2.
+  // With r = 1, sin(t) = sqrt(1 - cos^2 t) is rational there; otherwise sqrt(r) = sin(t)
+  // (or t = 180 and sin(t) = 0), so every coefficient stays in the field.
   const exact& x = aa.axis[0];
   const exact& y = aa.axis[1];
   const exact& z = aa.axis[2];
   const exact_matrix k{{{0, -z, y}, {z, 0, -x}, {-y, x, 0}}};
-  const exact s = sin_degrees(aa.angle_degrees);
-  const exact one_minus_c = exact(1) - cos_degrees(aa.angle_degrees);
+  const exact one_minus_c = exact(1) - aa.cos_angle;
+  exact s_root;
+  if (aa.cos_angle == exact(-1)) {
+    s_root = 0;
+  } else if (aa.root == exact(1)) {
+    const exact s2 = exact(1) - aa.cos_angle * aa.cos_angle;
+    if (!s2.is_rational()) throw std::invalid_argument("to_matrix(axis_angle): sin^2 is irrational but root is 1");
+    s_root = exact::sqrt_of(s2.rational_value());
+  } else {
+    s_root = aa.root;
+  }
   const exact_matrix k2 = k * k;
   exact_matrix r = identity_matrix();
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] += s * k[i][j] + one_minus_c * k2[i][j];
+    for (int j = 0; j < 3; ++j) r[i][j] += s_root * k[i][j] + one_minus_c * aa.root * k2[i][j];
   return r;
 }
 
+namespace {
+
+// sqrt(d) as an exact number when d is rational (then the root folds into the axis).
+bool fold_root(const exact& d, exact& root_value) {
+  if (!d.is_rational()) return false;
+  root_value = exact::sqrt_of(d.rational_value());
+  return true;
+}
+
+void make_first_nonzero_positive(exact_vector& v) {
+  for (const exact& c : v) {
+    if (c.is_zero()) continue;
+    if (c.sign() < 0)
+      for (exact& d : v) d = -d;
+    return;
+  }
+}
+
+}  // namespace
+
 axis_angle to_axis_angle(const exact_matrix& m) {
   const exact trace = m[0][0] + m[1][1] + m[2][2];
-  // trace = 1 + 2 cos(angle)
-  const std::optional<int> angle = acos_degrees((trace - exact(1)) * rational(1, 2));
-  if (!angle) {
-    throw std::invalid_argument("to_axis_angle(): angle of " + to_string(m) +
-                                " is not a multiple of 15 degrees");
-  }
   axis_angle aa;
-  aa.angle_degrees = *angle;
-  if (*angle == 0) {
+  aa.cos_angle = (trace - exact(1)) * rational(1, 2);  // trace = 1 + 2 cos(angle)
+  const std::optional<int> angle = acos_degrees(aa.cos_angle);
+  aa.angle_known = angle.has_value();
+  aa.angle_degrees = angle.value_or(0);
+  if (aa.cos_angle == exact(1)) {
     aa.axis = {1, 0, 0};  // any axis; (1, 0, 0) by convention
     return aa;
   }
-  if (*angle == 180) {
+  if (aa.cos_angle == exact(-1)) {
     // R = 2 n n^T - I: n_i^2 = (R_ii + 1) / 2 and n_i n_j = R_ij / 2; start from the largest
     // diagonal entry so that n_i is not zero.
     int i = 0;
     for (int k = 1; k < 3; ++k)
       if ((m[k][k] - m[i][i]).sign() > 0) i = k;
-    const exact diagonal = (m[i][i] + exact(1)) * rational(1, 2);
-    if (!diagonal.is_rational()) throw std::invalid_argument("to_axis_angle(): irrational half-turn axis");
-    const exact ni = exact::sqrt_of(diagonal.rational_value());
-    for (int j = 0; j < 3; ++j) aa.axis[j] = j == i ? ni : m[i][j] * (exact(2) * ni).inverse();
-    for (const exact& c : aa.axis) {
-      if (c.is_zero()) continue;
-      if (c.sign() < 0)
-        for (exact& d : aa.axis) d = -d;
-      break;
+    const exact d = (m[i][i] + exact(1)) * rational(1, 2);
+    exact ni;
+    if (fold_root(d, ni)) {
+      for (int j = 0; j < 3; ++j) aa.axis[j] = j == i ? ni : m[i][j] * (exact(2) * ni).inverse();
+    } else {
+      // n = a sqrt(d) with a_i = 1 and a_j = R_ij / (2 d).
+      aa.root = d;
+      for (int j = 0; j < 3; ++j) aa.axis[j] = j == i ? exact(1) : m[i][j] * (exact(2) * d).inverse();
     }
+    make_first_nonzero_positive(aa.axis);
     return aa;
   }
-  // The antisymmetric part of R is sin(angle) K.
-  const exact scale = (exact(2) * sin_degrees(*angle)).inverse();
-  aa.axis = {(m[2][1] - m[1][2]) * scale, (m[0][2] - m[2][0]) * scale, (m[1][0] - m[0][1]) * scale};
+  // The antisymmetric part of R is sin(angle) K: v = 2 sin(angle) n.
+  const exact_vector v{m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]};
+  const exact s2 = exact(1) - aa.cos_angle * aa.cos_angle;
+  exact s;
+  exact scale;
+  if (fold_root(s2, s)) {
+    scale = (exact(2) * s).inverse();
+  } else {
+    aa.root = s2;  // n = v / (2 sqrt(s2)) = (v / (2 s2)) sqrt(s2)
+    scale = (exact(2) * s2).inverse();
+  }
+  aa.axis = {v[0] * scale, v[1] * scale, v[2] * scale};
   return aa;
 }
 

@@ -7,6 +7,7 @@
 #include "rotproof/exact_matrix.hpp"
 
 #include <array>
+#include <string>
 
 namespace rotproof {
 
@@ -17,11 +18,20 @@ struct quaternion {
   }
 };
 
-/// Rotation by angle_degrees in [0, 180] about a unit axis.
+/// Rotation by an angle in [0, 180] about a unit axis. On the quarter-turn grid everything is
+/// exact in the field (root = 1, angle_known). Off it the unit axis may need one more square
+/// root: the axis is then axis * sqrt(root), and the angle is known by its exact cosine only
+/// when it is not a multiple of 15 degrees.
 struct axis_angle {
-  exact_vector axis;
-  int angle_degrees = 0;
+  exact_vector axis;       ///< the unit axis when root = 1; else its coefficients of sqrt(root)
+  int angle_degrees = 0;   ///< valid when angle_known
+  exact root = 1;          ///< sin^2(angle) (or the half-turn's largest axis component squared)
+  exact cos_angle = 1;     ///< cos(angle), always exact
+  bool angle_known = true; ///< the angle is a multiple of 15 degrees
 };
+
+/// The i-th axis component as a canonical string: "sqrt(2)/2", or "(c)*sqrt(root)".
+std::string axis_component(const axis_angle& aa, int i);
 
 /// q or -q, whichever has its first non-zero component of (w, x, y, z) positive.
 quaternion canonical_sign(const quaternion& q);
@@ -32,7 +42,7 @@ quaternion operator*(const quaternion& a, const quaternion& b);
 /// The half-angle quaternion of an Euler triple: the product of the elementary quaternions
 /// (cos(t/2), sin(t/2) * axis) in the order the convention composes matrices. For
 /// heading-attitude-bank this expands to w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3,
-/// y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3. Precondition: angles are multiples of 30 degrees.
+/// y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3. Precondition: angles are multiples of 15 degrees.
 quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees);
 
 /// The active rotation matrix of a unit quaternion.
@@ -42,8 +52,7 @@ exact_matrix to_matrix(const quaternion& q);
 exact_matrix to_matrix(const axis_angle& aa);
 
 /// The axis-angle pair of a rotation matrix, canonical: angle in [0, 180]; axis (1, 0, 0) at 0;
-/// at 180 the first non-zero axis component positive. Precondition: the angle is a multiple of
-/// 15 degrees (true for every 90-degree grid orientation); throws std::invalid_argument if not.
+/// at 180 the first non-zero axis component positive. Precondition: m is a rotation.
 axis_angle to_axis_angle(const exact_matrix& m);
 
 }  // namespace rotproof

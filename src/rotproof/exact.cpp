@@ -8,6 +8,7 @@
 #include <cln/rational.h>
 #include <cln/real.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -58,11 +59,17 @@ unsigned long largest_prime_factor(unsigned long n) {
 }  // namespace
 
 exact::exact(long value) {
-  if (value != 0) terms_.emplace(1UL, cln::cl_RA(value));
+  if (value != 0) terms_.emplace(radical{}, cln::cl_RA(value));
 }
 
 exact::exact(const cln::cl_RA& value) {
-  if (!cln::zerop(value)) terms_.emplace(1UL, value);
+  if (!cln::zerop(value)) terms_.emplace(radical{}, value);
+}
+
+exact exact::nested_root() {
+  exact t;
+  t.terms_.emplace(radical{1, true}, cln::cl_RA(1));
+  return t;
 }
 
 exact rational(long p, long q) { return exact(cln::cl_RA(p) / cln::cl_RA(q)); }
@@ -77,12 +84,12 @@ exact exact::sqrt_of(const cln::cl_RA& r) {
   cln::cl_I f;
   cln::cl_I m;
   split_square(p * q, f, m);
-  result.terms_.emplace(to_radicand(m), cln::cl_RA(f) / cln::cl_RA(q));
+  result.terms_.emplace(radical{to_radicand(m), false}, cln::cl_RA(f) / cln::cl_RA(q));
   return result;
 }
 
 bool exact::is_rational() const {
-  return terms_.empty() || (terms_.size() == 1 && terms_.begin()->first == 1UL);
+  return terms_.empty() || (terms_.size() == 1 && terms_.begin()->first == radical{});
 }
 
 cln::cl_RA exact::rational_value() const {
@@ -90,9 +97,9 @@ cln::cl_RA exact::rational_value() const {
   return terms_.empty() ? cln::cl_RA(0) : terms_.begin()->second;
 }
 
-void exact::add_term(unsigned long radicand, const cln::cl_RA& coefficient) {
+void exact::add_term(const radical& r, const cln::cl_RA& coefficient) {
   if (cln::zerop(coefficient)) return;
-  auto [it, inserted] = terms_.emplace(radicand, coefficient);
+  auto [it, inserted] = terms_.emplace(r, coefficient);
   if (inserted) return;
   it->second = it->second + coefficient;
   if (cln::zerop(it->second)) terms_.erase(it);
@@ -114,19 +121,33 @@ exact& exact::operator-=(const exact& other) {
   return *this;
 }
 
+namespace {
+unsigned long gcd(unsigned long a, unsigned long b) {
+  while (b != 0) {
+    const unsigned long t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+}  // namespace
+
 exact& exact::operator*=(const exact& other) {
   exact product;
   for (const auto& [a, ca] : terms_) {
     for (const auto& [b, cb] : other.terms_) {
       // For square-free a, b with g = gcd(a, b): sqrt(a) * sqrt(b) = g * sqrt((a/g) * (b/g)).
-      unsigned long g = a;
-      unsigned long r = b;
-      while (r != 0) {
-        const unsigned long t = g % r;
-        g = r;
-        r = t;
+      const unsigned long g = gcd(a.radicand, b.radicand);
+      const unsigned long n = (a.radicand / g) * (b.radicand / g);
+      const cln::cl_RA c = ca * cb * cln::cl_RA(static_cast<long>(g));
+      if (a.nested && b.nested) {
+        // t^2 = 2 + sqrt(2): sqrt(n) t^2 = 2 sqrt(n) + sqrt(2 n).
+        product.add_term(radical{n, false}, 2 * c);
+        const unsigned long h = gcd(n, 2);
+        product.add_term(radical{(n / h) * (2 / h), false}, c * cln::cl_RA(static_cast<long>(h)));
+      } else {
+        product.add_term(radical{n, a.nested || b.nested}, c);
       }
-      product.add_term((a / g) * (b / g), ca * cb * cln::cl_RA(static_cast<long>(g)));
     }
   }
   terms_ = std::move(product.terms_);
@@ -135,33 +156,34 @@ exact& exact::operator*=(const exact& other) {
 
 exact exact::inverse() const {
   if (is_zero()) throw std::domain_error("exact::inverse(): division by zero");
-  if (terms_.size() == 1) {
+  if (terms_.size() == 1 && !terms_.begin()->first.nested) {
     // 1 / (c * sqrt(n)) = sqrt(n) / (c * n)
-    const auto& [n, c] = *terms_.begin();
+    const auto& [r, c] = *terms_.begin();
     exact result;
-    result.terms_.emplace(n, cln::cl_RA(1) / (c * cln::cl_RA(static_cast<long>(n))));
+    result.terms_.emplace(r, cln::cl_RA(1) / (c * cln::cl_RA(static_cast<long>(r.radicand))));
     return result;
   }
-  // Write x = a + b*sqrt(p) for the largest prime p in any radicand, with a and b free of
-  // sqrt(p). Then x * (a - b*sqrt(p)) = a^2 - p*b^2 has one radical fewer; recurse on it.
+  // Split x = a + b*g for the top generator g (t if any term has it, else sqrt(p) for the
+  // largest prime p in any radicand), a and b free of g. Then x * (a - b*g) = a^2 - g^2 b^2
+  // has one generator fewer; recurse on it.
+  const bool nested = std::any_of(terms_.begin(), terms_.end(), [](const auto& t) { return t.first.nested; });
   unsigned long p = 1;
-  for (const auto& term : terms_) {
-    const unsigned long q = largest_prime_factor(term.first);
-    if (q > p) p = q;
+  if (!nested) {
+    for (const auto& term : terms_) p = std::max(p, largest_prime_factor(term.first.radicand));
   }
   exact a;
   exact b;
-  for (const auto& [n, c] : terms_) {
-    if (n % p == 0) {
-      b.terms_.emplace(n / p, c);
+  for (const auto& [r, c] : terms_) {
+    if (nested ? r.nested : r.radicand % p == 0) {
+      b.terms_.emplace(radical{nested ? r.radicand : r.radicand / p, false}, c);
     } else {
-      a.terms_.emplace(n, c);
+      a.terms_.emplace(r, c);
     }
   }
-  exact sqrt_p;
-  sqrt_p.terms_.emplace(p, cln::cl_RA(1));
-  const exact conjugate = a - b * sqrt_p;
-  const exact norm = a * a - exact(static_cast<long>(p)) * b * b;
+  exact g;
+  g.terms_.emplace(nested ? radical{1, true} : radical{p, false}, cln::cl_RA(1));
+  const exact conjugate = a - b * g;
+  const exact norm = a * a - g * g * b * b;
   return conjugate * norm.inverse();
 }
 
@@ -176,8 +198,10 @@ int exact::sign() const {
     const cln::float_format_t format = cln::float_format(digits);
     cln::cl_F sum = cln::cl_float(cln::cl_I(0), format);
     cln::cl_F magnitude = sum;
-    for (const auto& [n, c] : terms_) {
-      const cln::cl_F root = cln::sqrt(cln::cl_float(cln::cl_I(static_cast<long>(n)), format));
+    const cln::cl_F t = cln::sqrt(cln::cl_float(cln::cl_I(2), format) + cln::sqrt(cln::cl_float(cln::cl_I(2), format)));
+    for (const auto& [r, c] : terms_) {
+      cln::cl_F root = cln::sqrt(cln::cl_float(cln::cl_I(static_cast<long>(r.radicand)), format));
+      if (r.nested) root = root * t;
       const cln::cl_F term = cln::cl_float(c, format) * root;
       sum = sum + term;
       magnitude = magnitude + cln::abs(term);
@@ -188,8 +212,10 @@ int exact::sign() const {
 }
 
 double exact::to_double() const {
+  const double t = std::sqrt(2.0 + std::sqrt(2.0));
   double value = 0.0;
-  for (const auto& [n, c] : terms_) value += cln::double_approx(c) * std::sqrt(static_cast<double>(n));
+  for (const auto& [r, c] : terms_)
+    value += cln::double_approx(c) * std::sqrt(static_cast<double>(r.radicand)) * (r.nested ? t : 1.0);
   return value;
 }
 
@@ -199,7 +225,7 @@ std::string exact::to_string() const {
   for (const auto& term : terms_) denominator = cln::lcm(denominator, cln::denominator(term.second));
   std::string body;
   bool first = true;
-  for (const auto& [n, c] : terms_) {
+  for (const auto& [r, c] : terms_) {
     const cln::cl_I numerator = cln::numerator(c * cln::cl_RA(denominator));
     const bool negative = cln::minusp(numerator);
     const cln::cl_I magnitude = cln::abs(numerator);
@@ -209,11 +235,14 @@ std::string exact::to_string() const {
       body += negative ? " - " : " + ";
     }
     first = false;
-    if (n == 1UL) {
+    std::string factors;
+    if (r.radicand != 1UL) factors = "sqrt(" + std::to_string(r.radicand) + ")";
+    if (r.nested) factors += (factors.empty() ? "" : "*") + std::string("sqrt(2 + sqrt(2))");
+    if (factors.empty()) {
       body += integer_string(magnitude);
     } else {
       if (magnitude != 1) body += integer_string(magnitude) + "*";
-      body += "sqrt(" + std::to_string(n) + ")";
+      body += factors;
     }
   }
   if (denominator == 1) return body;
@@ -256,6 +285,31 @@ exact sin_degrees(int degrees) {
                             " is not a multiple of 15 degrees");
   }
   return cos_degrees(90 - degrees);  // sin t = cos(90 - t)
+}
+
+}  // namespace rotproof
+
+namespace rotproof {
+
+exact cos_half_degrees(int half_of) {
+  if (half_of % 15 != 0) {
+    throw std::domain_error("cos_half_degrees(): " + std::to_string(half_of) + " is not a multiple of 15 degrees");
+  }
+  if (half_of % 30 == 0) return cos_degrees(half_of / 2);
+  // half_of / 2 = a + 22.5 with a a multiple of 15: cos(a + 22.5) = cos a cos 22.5 - sin a sin 22.5,
+  // where cos 22.5 = t/2 and sin 22.5 = t (sqrt(2) - 1)/2 for t = sqrt(2 + sqrt(2)).
+  const int a = (half_of - 45) / 2;
+  const exact t = exact::nested_root();
+  const exact c = t * rational(1, 2);
+  const exact s = t * (exact::sqrt_of(2) - exact(1)) * rational(1, 2);
+  return cos_degrees(a) * c - sin_degrees(a) * s;
+}
+
+exact sin_half_degrees(int half_of) {
+  if (half_of % 15 != 0) {
+    throw std::domain_error("sin_half_degrees(): " + std::to_string(half_of) + " is not a multiple of 15 degrees");
+  }
+  return cos_half_degrees(180 - half_of);  // sin(x/2) = cos(90 - x/2) = cos((180 - x)/2)
 }
 
 }  // namespace rotproof

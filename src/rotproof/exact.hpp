@@ -1,6 +1,7 @@
 /// @file
-/// Exact real numbers of the form q0 + q1*sqrt(n1) + ... (rational q, square-free n): a field
-/// with a complete zero test and one canonical printed form, used for every reported value.
+/// Exact real numbers: rational combinations of sqrt(n) (square-free n) and of
+/// sqrt(n)*sqrt(2 + sqrt(2)); a field with a complete zero test and one canonical printed form,
+/// used for every reported value.
 #pragma once
 
 #include <cln/rational.h>
@@ -10,10 +11,22 @@
 
 namespace rotproof {
 
-/// An element of the multi-quadratic field Q(sqrt(2), sqrt(3), sqrt(5), ...).
-/// Square roots of distinct square-free integers are linearly independent over Q, so the
-/// representation (radicand -> non-zero rational coefficient) is unique: two values are equal
-/// exactly when their term maps are equal. That is the complete zero test GiNaC lacks.
+/// One basis element: sqrt(radicand), times t = sqrt(2 + sqrt(2)) when nested.
+struct radical {
+  unsigned long radicand = 1;  ///< square-free; 1 for the rational part
+  bool nested = false;         ///< times t = sqrt(2 + sqrt(2)) = 2 cos(22.5 degrees)
+  friend bool operator<(const radical& a, const radical& b) {
+    return a.nested != b.nested ? b.nested : a.radicand < b.radicand;
+  }
+  friend bool operator==(const radical& a, const radical& b) { return a.radicand == b.radicand && a.nested == b.nested; }
+};
+
+/// An element of M(t), M the multi-quadratic field Q(sqrt(2), sqrt(3), sqrt(5), ...) and
+/// t = sqrt(2 + sqrt(2)), so that cos and sin of every multiple of 7.5 degrees are exact.
+/// Square roots of distinct square-free integers are linearly independent over Q, and t is not
+/// in M (Q(t) is cyclic of degree 4) while t^2 is, so {sqrt(n), sqrt(n) t} is a basis: the
+/// representation (basis element -> non-zero rational coefficient) is unique and two values
+/// are equal exactly when their term maps are equal. That is the complete zero test GiNaC lacks.
 class exact {
  public:
   exact() = default;
@@ -32,13 +45,16 @@ class exact {
   int sign() const;
   double to_double() const;
 
-  /// The canonical form: terms by increasing radicand over one common denominator, e.g.
-  /// "0", "-1", "1/2", "sqrt(2)/2", "-sqrt(3)/3", "(sqrt(2) + sqrt(6))/4". SymPy and Maxima
-  /// both parse it.
+  /// The canonical form: terms by increasing radicand, plain before nested, over one common
+  /// denominator, e.g. "0", "-1", "1/2", "sqrt(2)/2", "-sqrt(3)/3", "(sqrt(2) + sqrt(6))/4",
+  /// "sqrt(2 + sqrt(2))/2". SymPy and Maxima both parse it.
   std::string to_string() const;
 
-  /// Radicand -> coefficient; radicand 1 holds the rational part.
-  const std::map<unsigned long, cln::cl_RA>& terms() const { return terms_; }
+  /// Basis element -> coefficient; {1, false} holds the rational part.
+  const std::map<radical, cln::cl_RA>& terms() const { return terms_; }
+
+  /// t = sqrt(2 + sqrt(2)).
+  static exact nested_root();
 
   exact operator-() const;
   exact& operator+=(const exact& other);
@@ -52,8 +68,8 @@ class exact {
   friend bool operator!=(const exact& a, const exact& b) { return !(a == b); }
 
  private:
-  void add_term(unsigned long radicand, const cln::cl_RA& coefficient);
-  std::map<unsigned long, cln::cl_RA> terms_;
+  void add_term(const radical& r, const cln::cl_RA& coefficient);
+  std::map<radical, cln::cl_RA> terms_;
 };
 
 inline exact operator+(exact a, const exact& b) { return a += b; }
@@ -68,5 +84,10 @@ exact rational(long p, long q);
 /// then lie in Q(sqrt(2), sqrt(3))). Throws std::domain_error otherwise.
 exact cos_degrees(int degrees);
 exact sin_degrees(int degrees);
+
+/// cos and sin of half an angle given in degrees (half_of = 15 gives cos 7.5 degrees); the
+/// angle must be a multiple of 15 degrees. Throws std::domain_error otherwise.
+exact cos_half_degrees(int half_of);
+exact sin_half_degrees(int half_of);
 
 }  // namespace rotproof

@@ -19,6 +19,7 @@ std::map<std::string, int> index_by_key(const std::vector<exact_matrix>& m) {
 rotation_kind classify(const axis_angle& rotation) {
   int non_zero = 0;
   for (const exact& c : rotation.axis) non_zero += c.is_zero() ? 0 : 1;
+  if (!rotation.angle_known || !(rotation.root == exact(1))) return {"other", "other"};
   const int angle = rotation.angle_degrees;
   if (angle == 0) return {"identity", "none"};
   if (non_zero == 1 && angle == 180) return {"face half-turn", "face"};

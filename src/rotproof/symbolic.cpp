@@ -71,10 +71,14 @@ GiNaC::ex diff_angle(const GiNaC::ex& e, const angle_symbols& sym, int i) {
 }
 
 GiNaC::ex to_ex(const exact& value) {
+  // ex, not numeric: GiNaC::sqrt(numeric) rounds to a float.
+  const GiNaC::ex t = GiNaC::sqrt(2 + GiNaC::sqrt(GiNaC::ex(2)));
   GiNaC::ex sum = 0;
-  for (const auto& [n, c] : value.terms()) {
-    const GiNaC::ex coefficient = GiNaC::numeric(cln::cl_N(c));
-    sum += n == 1UL ? coefficient : coefficient * GiNaC::sqrt(GiNaC::ex(GiNaC::numeric(static_cast<long>(n))));  // ex: GiNaC::sqrt(numeric) rounds to a float
+  for (const auto& [r, c] : value.terms()) {
+    GiNaC::ex term = GiNaC::numeric(cln::cl_N(c));
+    if (r.radicand != 1UL) term *= GiNaC::sqrt(GiNaC::ex(GiNaC::numeric(static_cast<long>(r.radicand))));
+    if (r.nested) term *= t;
+    sum += term;
   }
   return sum;
 }
@@ -137,6 +141,7 @@ exact to_exact_in(const GiNaC::ex& e, const GiNaC::ex& whole) {
     const cln::cl_I den = cln::denominator(exponent);
     const long k = cln::cl_I_to_long(num);
     if (den == 1) return power_of(to_exact_in(e.op(0), whole), k);
+    if (den == 2 && e.op(0).is_equal(2 + GiNaC::sqrt(GiNaC::ex(2)))) return power_of(exact::nested_root(), k);
     if (den == 2 && GiNaC::is_a<GiNaC::numeric>(e.op(0))) {
       // r^(k/2) = sqrt(r^|k|), inverted for negative k.
       const cln::cl_RA base = rational_of(GiNaC::ex_to<GiNaC::numeric>(e.op(0)), whole);

@@ -70,10 +70,6 @@ void add_group_structure(orientation_table& table) {
 }  // namespace
 
 orientation_table build_orientation_table(const convention& conv, int step) {
-  if (step != 90) {
-    throw std::invalid_argument("build_orientation_table(): step " + std::to_string(step) +
-                                " is not supported yet (only 90)");
-  }
   const angle_symbols sym = make_angle_symbols(conv);
   const GiNaC::matrix r = rotation_matrix(conv, sym);
   const std::vector<grid_point> points = evaluate_grid(r, sym, step);

@@ -12,7 +12,8 @@ namespace rotproof {
 /// Table order: by canonical angles taken in [0, 360), the last angle most significant
 /// (for heading-attitude-bank: heading 0, 90, 180, -90 for each (attitude, bank) of
 /// (0, 0), (90, 0), (-90, 0), (0, 90), (0, 180), (0, -90)).
-/// Precondition: step = 90 (finer grids need half angles off the 15-degree lattice).
+/// Precondition: step is a multiple of 15 that divides 360 (else std::invalid_argument). Only
+/// step 90 gives a group; its table also carries the composition table and conjugacy classes.
 orientation_table build_orientation_table(const convention& conv, int step = 90);
 
 }  // namespace rotproof

@@ -56,3 +56,22 @@ TEST_CASE("exact: cos and sin of multiples of 15 degrees", "[exact]") {
   CHECK_THROWS_AS(rotproof::cos_degrees(10), std::domain_error);
   CHECK_THROWS_AS(rotproof::sin_degrees(10), std::domain_error);
 }
+
+TEST_CASE("exact: the nested root t = sqrt(2 + sqrt(2)) and multiples of 7.5 degrees", "[exact]") {
+  const exact t = exact::nested_root();
+  CHECK(t * t == exact(2) + exact::sqrt_of(2));
+  CHECK(t.to_string() == "sqrt(2 + sqrt(2))");
+  CHECK((exact::sqrt_of(3) * t * rational(1, 2)).to_string() == "sqrt(3)*sqrt(2 + sqrt(2))/2");
+  CHECK((t + exact::sqrt_of(2)).inverse() * (t + exact::sqrt_of(2)) == exact(1));
+  CHECK((exact(1) - t * exact::sqrt_of(6)).inverse() * (exact(1) - t * exact::sqrt_of(6)) == exact(1));
+  CHECK(rotproof::cos_half_degrees(45).to_string() == "sqrt(2 + sqrt(2))/2");  // cos 22.5
+  for (int half_of = -720; half_of <= 720; half_of += 15) {
+    const exact c = rotproof::cos_half_degrees(half_of), s = rotproof::sin_half_degrees(half_of);
+    INFO("half of " << half_of);
+    CHECK(c * c + s * s == exact(1));
+    CHECK(c.to_double() == Approx(std::cos(half_of * M_PI / 360)).margin(1e-15));
+    CHECK(s.to_double() == Approx(std::sin(half_of * M_PI / 360)).margin(1e-15));
+    CHECK(c.sign() == (std::cos(half_of * M_PI / 360) > 1e-12 ? 1 : std::cos(half_of * M_PI / 360) < -1e-12 ? -1 : 0));
+  }
+  CHECK_THROWS_AS(rotproof::cos_half_degrees(10), std::domain_error);
+}
