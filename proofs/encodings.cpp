@@ -4,6 +4,7 @@
 #include "proof_support.hpp"
 
 #include "rotproof/euler.hpp"
+#include "rotproof/polynomial_matrix.hpp"
 
 namespace rotproof {
 namespace {
@@ -31,7 +32,7 @@ std::string angle_string(const axis_angle& aa) {
 }
 
 // The first failed check for one orientation, or "".
-std::string check_orientation(const orientation& o, const proof_input& in) {
+std::string check_orientation(const orientation& o, const proof_input& in, const polynomial_matrix& rotation) {
   const exact_matrix& m = o.matrix;
   if (!in_canonical_ranges(in.conv, o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
   if (!(canonical_sign(o.q) == o.q)) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
@@ -57,7 +58,7 @@ std::string check_orientation(const orientation& o, const proof_input& in) {
     return "axis-angle " + axis_string(aa) + ", " + angle_string(aa) + " gives " + to_string(to_matrix(aa)) + ", not " +
            to_string(m);
   }
-  const exact_matrix rebuilt = evaluate(in.rotation, in.sym, o.angles);
+  const exact_matrix rebuilt = rotation.at(o.angles);
   if (rebuilt != m) {
     return "angles " + describe_angles(in.conv, o.angles) + " give " + to_string(rebuilt) + ", not " + to_string(m);
   }
@@ -78,8 +79,9 @@ certificate prove_encodings(const proof_input& in) {
   c.method = "exact arithmetic: quaternion -> matrix, Rodrigues' formula for axis-angle, and "
              "substitution of the canonical angles into the symbolic matrix";
   c.outcome = verdict::proven;
+  const polynomial_matrix rotation(in.rotation, in.sym);
   for (const orientation& o : in.table.orientations) {
-    const std::string failure = check_orientation(o, in);
+    const std::string failure = check_orientation(o, in, rotation);
     c.steps.push_back({"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles),
                        "q = " + quaternion_string(o.q) + ", axis " + axis_string(o.rotation) + " angle " +
                            angle_string(o.rotation) + ": " + (failure.empty() ? "all rebuild " + to_string(o.matrix) : failure)});

@@ -6,6 +6,7 @@
 
 #include "rotproof/grid.hpp"
 #include "rotproof/jacobian.hpp"
+#include "rotproof/polynomial_matrix.hpp"
 
 namespace rotproof {
 
@@ -42,9 +43,10 @@ certificate prove_singularities(const proof_input& in) {
   }
 
   // On the grid, singular exactly where the determinant is 0 at the exact angles.
+  const exact_polynomial det_at(gram_det, in.sym);
   std::vector<grid_point> singular_points;
   for (const grid_point& p : evaluate_grid(in.rotation, in.sym, in.step))
-    if (to_exact(gram_det.subs(angle_values(in.sym, p.degrees))).is_zero()) singular_points.push_back(p);
+    if (det_at.at(p.degrees).is_zero()) singular_points.push_back(p);
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;

@@ -55,8 +55,10 @@ std::string table_to_csv(const orientation_table& table) {
       for (const exact& v : matrix_row) fields.push_back(v.to_string());
     }
     for (const exact* v : {&o.q.w, &o.q.x, &o.q.y, &o.q.z}) fields.push_back(v->to_string());
-    for (const exact& v : o.rotation.axis) fields.push_back(v.to_string());
-    fields.push_back(std::to_string(o.rotation.angle_degrees));
+    for (int i = 0; i < 3; ++i) fields.push_back(axis_component(o.rotation, i));
+    // Degrees when on the 15-degree lattice, else the exact arccosine.
+    fields.push_back(o.rotation.angle_known ? std::to_string(o.rotation.angle_degrees)
+                                            : "acos(" + o.rotation.cos_angle.to_string() + ")");
     fields.emplace_back(o.singular ? "true" : "false");
     fields.push_back(combinations_field(o.combinations));
     fields.push_back(o.class_name);  // empty off the quarter-turn grid, where there is no group

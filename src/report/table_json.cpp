@@ -17,7 +17,7 @@ json exact_row(const std::array<exact, 3>& values) {
   return row;
 }
 
-json orientation_json(const orientation& o, const std::array<std::string, 3>& names) {
+json orientation_json(const orientation& o, const std::array<std::string, 3>& names, int step) {
   json angles = json::object();
   for (std::size_t i = 0; i < 3; ++i) angles[names[i]] = o.angles[i];
 
@@ -35,8 +35,13 @@ json orientation_json(const orientation& o, const std::array<std::string, 3>& na
                               {"x", o.q.x.to_string()},
                               {"y", o.q.y.to_string()},
                               {"z", o.q.z.to_string()}};
-  result["axis"] = exact_row(o.rotation.axis);
-  result["angle"] = o.rotation.angle_degrees;
+  json axis = json::array();
+  for (int i = 0; i < 3; ++i) axis.push_back(axis_component(o.rotation, i));
+  result["axis"] = std::move(axis);
+  // An angle off the 15-degree lattice has no exact number of degrees: null, and its exact
+  // cosine beside it (on finer grids only, so the quarter-turn table keeps its documented keys).
+  result["angle"] = o.rotation.angle_known ? json(o.rotation.angle_degrees) : json(nullptr);
+  if (step != 90) result["angle_cos"] = o.rotation.cos_angle.to_string();
   result["singular"] = o.singular;
   result["combinations"] = std::move(combinations);
   return result;
@@ -52,7 +57,7 @@ std::string table_to_json(const orientation_table& table) {
   convention["angles"] = json::array({table.angle_names[0], table.angle_names[1], table.angle_names[2]});
 
   json orientations = json::array();
-  for (const orientation& o : table.orientations) orientations.push_back(orientation_json(o, table.angle_names));
+  for (const orientation& o : table.orientations) orientations.push_back(orientation_json(o, table.angle_names, table.step));
 
   json document = json::object();
   document["convention"] = std::move(convention);

@@ -148,12 +148,17 @@ std::string table_to_latex(const orientation_table& table) {
   out += "\\hline\n" + head + "\\hline\n\\endhead\n";
   out += "\\hline\n\\endfoot\n";
   for (const orientation& o : table.orientations) {
-    const auto& axis = o.rotation.axis;
+    const axis_angle& aa = o.rotation;
+    const auto& axis = aa.axis;
+    // Off the quarter-turn grid the unit axis may carry one more root: (a, b, c) sqrt(r).
+    std::string axis_text = tuple({&axis[0], &axis[1], &axis[2]});
+    if (!(aa.root == exact(1))) axis_text += "\\sqrt{" + to_latex(aa.root) + "}";
+    const std::string angle_text =
+        aa.angle_known ? std::to_string(aa.angle_degrees) + "^\\circ" : "\\arccos\\left(" + to_latex(aa.cos_angle) + "\\right)";
     out += std::to_string(o.index) + " & " + integer_math(o.angles[0]) + " & " + integer_math(o.angles[1]) + " & " +
            integer_math(o.angles[2]) + " & " + math(matrix_latex(o.matrix)) + " & " +
-           math(tuple({&o.q.w, &o.q.x, &o.q.y, &o.q.z})) + " & " + math(tuple({&axis[0], &axis[1], &axis[2]})) +
-           " & " + math(std::to_string(o.rotation.angle_degrees) + "^\\circ") + " & " + (o.singular ? "yes" : "no") +
-           " & " + combinations_latex(o.combinations) + " \\\\[3pt]\n";
+           math(tuple({&o.q.w, &o.q.x, &o.q.y, &o.q.z})) + " & " + math(axis_text) + " & " + math(angle_text) + " & " +
+           (o.singular ? "yes" : "no") + " & " + combinations_latex(o.combinations) + " \\\\[3pt]\n";
   }
   out += "\\end{longtable}\n";
   out += "\\end{document}\n";

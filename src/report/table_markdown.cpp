@@ -96,7 +96,10 @@ std::string table_to_markdown(const orientation_table& table) {
   for (const orientation& o : table.orientations) {
     std::vector<std::string> cells{std::to_string(o.index), std::to_string(o.angles[0]), std::to_string(o.angles[1]),
                                    std::to_string(o.angles[2]), cell(code(matrix_text(o.matrix))), cell(code(quaternion_text(o.q))),
-                                   cell(code("(" + join(o.rotation.axis, ", ") + ")")), std::to_string(o.rotation.angle_degrees),
+                                   cell(code("(" + axis_component(o.rotation, 0) + ", " + axis_component(o.rotation, 1) + ", " +
+                                             axis_component(o.rotation, 2) + ")")),
+                                   o.rotation.angle_known ? std::to_string(o.rotation.angle_degrees)
+                                                          : cell(code("acos(" + o.rotation.cos_angle.to_string() + ")")),
                                    o.singular ? "yes" : "no", cell(combinations_text(o.combinations))};
     if (group) cells.push_back(cell(o.class_name));
     out += row(cells);
@@ -125,7 +128,9 @@ std::string table_to_markdown(const orientation_table& table) {
     }
   } else if (table.step != 90) {
     out += "\nOff the quarter-turn grid these orientations do not form a group: products of grid "
-           "rotations leave the grid.\n";
+           "rotations leave the grid. An axis-angle angle that is not a multiple of 15 degrees is "
+           "given by its exact cosine, acos(c); an axis written (a, b, c)*sqrt(r) is a unit vector "
+           "only with that factor.\n";
   }
   return out;
 }

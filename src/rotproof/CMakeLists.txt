@@ -6,10 +6,12 @@ add_library(rotproof_core
   encodings.cpp
   euler.cpp
   exact.cpp
+  exact_trig.cpp
   exact_matrix.cpp
   grid.cpp
   group.cpp
   jacobian.cpp
+  polynomial_matrix.cpp
   symbolic.cpp
   table_builder.cpp)
 add_library(rotproof::core ALIAS rotproof_core)

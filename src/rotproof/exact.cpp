@@ -1,5 +1,6 @@
 /// @file
-/// Arithmetic, canonical printing and exact sign of multi-quadratic numbers.
+/// Arithmetic, canonical printing and exact sign of exact numbers: a fast fixed-basis form for
+/// Q(sqrt 2, sqrt 3, t) with small integers, and a general term map for everything else.
 #include "rotproof/exact.hpp"
 
 #include <cln/float.h>
@@ -10,12 +11,59 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 namespace rotproof {
 namespace {
+
+using term_map = std::map<radical, cln::cl_RA>;
+__extension__ typedef __int128 wide;  // products of two 56-bit numbers, summed
+
+// The fast form's basis: index r + 4 n stands for sqrt(radicands[r]) * t^n.
+constexpr std::array<unsigned long, 4> radicands{1, 2, 3, 6};
+constexpr std::int64_t fast_limit = std::int64_t{1} << 56;  // keeps every product sum inside 128 bits
+
+int radicand_index(unsigned long n) {
+  for (int i = 0; i < 4; ++i)
+    if (radicands[static_cast<std::size_t>(i)] == n) return i;
+  return -1;
+}
+
+unsigned long gcd_ul(unsigned long a, unsigned long b) {
+  while (b != 0) {
+    const unsigned long t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+wide gcd_wide(wide a, wide b) {
+  if (a < 0) a = -a;
+  if (b < 0) b = -b;
+  while (b != 0) {
+    const wide t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+// sqrt(radicands[i]) * sqrt(radicands[j]) = coefficient * sqrt(radicands[index]).
+struct radical_product {
+  std::int64_t coefficient;
+  int index;
+};
+radical_product multiply_radicals(int i, int j) {
+  const unsigned long a = radicands[static_cast<std::size_t>(i)];
+  const unsigned long b = radicands[static_cast<std::size_t>(j)];
+  const unsigned long g = gcd_ul(a, b);
+  return {static_cast<std::int64_t>(g), radicand_index((a / g) * (b / g))};
+}
 
 std::string integer_string(const cln::cl_I& value) {
   std::ostringstream out;
@@ -56,19 +104,149 @@ unsigned long largest_prime_factor(unsigned long n) {
   return n > 1 ? n : largest;
 }
 
+void add_into(term_map& terms, const radical& r, const cln::cl_RA& coefficient) {
+  if (cln::zerop(coefficient)) return;
+  auto [it, inserted] = terms.emplace(r, coefficient);
+  if (inserted) return;
+  it->second = it->second + coefficient;
+  if (cln::zerop(it->second)) terms.erase(it);
+}
+
+term_map multiply_maps(const term_map& x, const term_map& y) {
+  term_map product;
+  for (const auto& [a, ca] : x) {
+    for (const auto& [b, cb] : y) {
+      // For square-free a, b with g = gcd(a, b): sqrt(a) * sqrt(b) = g * sqrt((a/g) * (b/g)).
+      const unsigned long g = gcd_ul(a.radicand, b.radicand);
+      const unsigned long n = (a.radicand / g) * (b.radicand / g);
+      const cln::cl_RA c = ca * cb * cln::cl_RA(static_cast<long>(g));
+      if (a.nested && b.nested) {
+        // t^2 = 2 + sqrt(2): sqrt(n) t^2 = 2 sqrt(n) + sqrt(2 n).
+        add_into(product, radical{n, false}, 2 * c);
+        const unsigned long h = gcd_ul(n, 2);
+        add_into(product, radical{(n / h) * (2 / h), false}, c * cln::cl_RA(static_cast<long>(h)));
+      } else {
+        add_into(product, radical{n, a.nested || b.nested}, c);
+      }
+    }
+  }
+  return product;
+}
+
+double basis_value(const radical& r) {
+  static const double t = std::sqrt(2.0 + std::sqrt(2.0));
+  return std::sqrt(static_cast<double>(r.radicand)) * (r.nested ? t : 1.0);
+}
+
 }  // namespace
 
+// ---- representation -------------------------------------------------------------------
+
+bool exact::to_fast(const term_map& terms, fast_form& out) {
+  out = fast_form{};
+  cln::cl_I denominator = 1;
+  for (const auto& [r, c] : terms) {
+    if (radicand_index(r.radicand) < 0) return false;
+    denominator = cln::lcm(denominator, cln::denominator(c));
+  }
+  if (cln::integer_length(denominator) > 55) return false;
+  out.den = cln::cl_I_to_long(denominator);
+  for (const auto& [r, c] : terms) {
+    const cln::cl_I n = cln::numerator(c * cln::cl_RA(denominator));
+    if (cln::integer_length(n) > 55) return false;
+    out.num[static_cast<std::size_t>(radicand_index(r.radicand) + (r.nested ? 4 : 0))] = cln::cl_I_to_long(n);
+  }
+  return true;
+}
+
+void exact::set_terms(term_map terms) {
+  fast_form f;
+  if (to_fast(terms, f)) {
+    fast_ = true;
+    fast_value_ = f;
+    terms_.clear();
+  } else {
+    fast_ = false;
+    terms_ = std::move(terms);
+  }
+}
+
+term_map exact::terms() const {
+  if (!fast_) return terms_;
+  term_map out;
+  for (std::size_t k = 0; k < 8; ++k) {
+    if (fast_value_.num[k] == 0) continue;
+    out.emplace(radical{radicands[k % 4], k >= 4},
+                cln::cl_RA(static_cast<long>(fast_value_.num[k])) / cln::cl_RA(static_cast<long>(fast_value_.den)));
+  }
+  return out;
+}
+
+namespace {
+
+std::uint64_t gcd_u64(std::uint64_t a, std::uint64_t b) {
+  while (b != 0) {
+    const std::uint64_t t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+// Reduces (num / den) to lowest terms with den > 0; false when it does not fit the fast form.
+bool reduce_fast(std::array<wide, 8>& num, wide& den, std::array<std::int64_t, 8>& out_num, std::int64_t& out_den) {
+  // Most values are small: take the gcd in 64 bits when everything fits (128-bit division is slow).
+  constexpr wide limit64 = static_cast<wide>(INT64_MAX);
+  bool narrow = den <= limit64 && den >= -limit64;
+  for (const wide n : num) narrow = narrow && n <= limit64 && n >= -limit64;
+  wide g;
+  if (narrow) {
+    std::uint64_t h = static_cast<std::uint64_t>(den < 0 ? -den : den);
+    for (const wide n : num)
+      if (n != 0 && h != 1) h = gcd_u64(h, static_cast<std::uint64_t>(n < 0 ? -n : n));
+    g = static_cast<wide>(h);
+  } else {
+    g = den;
+    for (const wide n : num) g = gcd_wide(g, n);
+  }
+  if (g == 0) g = 1;
+  if (den < 0) g = -g;
+  if (g != 1) {
+    den /= g;
+    for (wide& n : num) n /= g;
+  }
+  if (den >= fast_limit) return false;
+  bool all_zero = true;
+  for (std::size_t k = 0; k < 8; ++k) {
+    if (num[k] >= fast_limit || num[k] <= -fast_limit) return false;
+    out_num[k] = static_cast<std::int64_t>(num[k]);
+    all_zero = all_zero && out_num[k] == 0;
+  }
+  out_den = all_zero ? 1 : static_cast<std::int64_t>(den);
+  return true;
+}
+
+}  // namespace
+
+// ---- construction ---------------------------------------------------------------------
+
 exact::exact(long value) {
-  if (value != 0) terms_.emplace(radical{}, cln::cl_RA(value));
+  if (std::labs(value) < fast_limit) {
+    fast_value_.num[0] = value;
+  } else {
+    set_terms(term_map{{radical{}, cln::cl_RA(value)}});
+  }
 }
 
 exact::exact(const cln::cl_RA& value) {
-  if (!cln::zerop(value)) terms_.emplace(radical{}, value);
+  term_map terms;
+  if (!cln::zerop(value)) terms.emplace(radical{}, value);
+  set_terms(std::move(terms));
 }
 
 exact exact::nested_root() {
   exact t;
-  t.terms_.emplace(radical{1, true}, cln::cl_RA(1));
+  t.fast_value_.num[4] = 1;
   return t;
 }
 
@@ -84,232 +262,270 @@ exact exact::sqrt_of(const cln::cl_RA& r) {
   cln::cl_I f;
   cln::cl_I m;
   split_square(p * q, f, m);
-  result.terms_.emplace(radical{to_radicand(m), false}, cln::cl_RA(f) / cln::cl_RA(q));
+  result.set_terms(term_map{{radical{to_radicand(m), false}, cln::cl_RA(f) / cln::cl_RA(q)}});
   return result;
 }
 
+// ---- queries --------------------------------------------------------------------------
+
+bool exact::is_zero() const {
+  if (!fast_) return terms_.empty();
+  return std::all_of(fast_value_.num.begin(), fast_value_.num.end(), [](std::int64_t n) { return n == 0; });
+}
+
+bool operator==(const exact& a, const exact& b) {
+  if (a.fast_ != b.fast_) return false;  // each value has one representation
+  if (!a.fast_) return a.terms_ == b.terms_;
+  return a.fast_value_.den == b.fast_value_.den && a.fast_value_.num == b.fast_value_.num;
+}
+
+bool representation_less(const exact& a, const exact& b) {
+  if (a.fast_ != b.fast_) return a.fast_;
+  if (!a.fast_) {
+    return std::lexicographical_compare(a.terms_.begin(), a.terms_.end(), b.terms_.begin(), b.terms_.end(),
+                                        [](const auto& x, const auto& y) {
+                                          if (x.first < y.first) return true;
+                                          if (y.first < x.first) return false;
+                                          return cln::compare(x.second, y.second) < 0;
+                                        });
+  }
+  if (a.fast_value_.den != b.fast_value_.den) return a.fast_value_.den < b.fast_value_.den;
+  return a.fast_value_.num < b.fast_value_.num;
+}
+
 bool exact::is_rational() const {
+  if (fast_) return std::all_of(fast_value_.num.begin() + 1, fast_value_.num.end(), [](std::int64_t n) { return n == 0; });
   return terms_.empty() || (terms_.size() == 1 && terms_.begin()->first == radical{});
 }
 
 cln::cl_RA exact::rational_value() const {
   if (!is_rational()) throw std::domain_error("exact::rational_value(): value has a radical");
+  if (fast_) return cln::cl_RA(static_cast<long>(fast_value_.num[0])) / cln::cl_RA(static_cast<long>(fast_value_.den));
   return terms_.empty() ? cln::cl_RA(0) : terms_.begin()->second;
 }
 
-void exact::add_term(const radical& r, const cln::cl_RA& coefficient) {
-  if (cln::zerop(coefficient)) return;
-  auto [it, inserted] = terms_.emplace(r, coefficient);
-  if (inserted) return;
-  it->second = it->second + coefficient;
-  if (cln::zerop(it->second)) terms_.erase(it);
+double exact::to_double() const {
+  double value = 0.0;
+  if (fast_) {
+    for (std::size_t k = 0; k < 8; ++k)
+      if (fast_value_.num[k] != 0)
+        value += static_cast<double>(fast_value_.num[k]) * basis_value(radical{radicands[k % 4], k >= 4});
+    return value / static_cast<double>(fast_value_.den);
+  }
+  for (const auto& [r, c] : terms_) value += cln::double_approx(c) * basis_value(r);
+  return value;
 }
 
+int exact::sign() const {
+  if (is_zero()) return 0;
+  if (fast_) {
+    int non_zero = 0;
+    double sum = 0.0;
+    double magnitude = 0.0;
+    for (std::size_t k = 0; k < 8; ++k) {
+      if (fast_value_.num[k] == 0) continue;
+      ++non_zero;
+      const double term = static_cast<double>(fast_value_.num[k]) * basis_value(radical{radicands[k % 4], k >= 4});
+      sum += term;
+      magnitude += std::fabs(term);
+    }
+    if (non_zero == 1) return sum < 0 ? -1 : 1;
+    if (std::fabs(sum) > 1e-12 * magnitude) return sum < 0 ? -1 : 1;  // see below
+  }
+  const term_map terms = this->terms();
+  if (terms.size() == 1) return cln::minusp(terms.begin()->second) ? -1 : 1;
+  // Doubles first: each term is off by a few units in the last place, so a sum larger than
+  // 1e-12 of the terms' total size has its true sign. Only a near-cancellation needs more.
+  double sum = 0.0;
+  double magnitude = 0.0;
+  for (const auto& [r, c] : terms) {
+    const double term = cln::double_approx(c) * basis_value(r);
+    sum += term;
+    magnitude += std::fabs(term);
+  }
+  if (std::fabs(sum) > 1e-12 * magnitude) return sum < 0 ? -1 : 1;
+  // The value is non-zero, so evaluating at growing precision must eventually separate it
+  // from zero by more than the evaluation error.
+  for (unsigned long digits = 40;; digits *= 2) {
+    const cln::float_format_t format = cln::float_format(digits);
+    cln::cl_F total = cln::cl_float(cln::cl_I(0), format);
+    cln::cl_F size = total;
+    const cln::cl_F t = cln::sqrt(cln::cl_float(cln::cl_I(2), format) + cln::sqrt(cln::cl_float(cln::cl_I(2), format)));
+    for (const auto& [r, c] : terms) {
+      cln::cl_F root = cln::sqrt(cln::cl_float(cln::cl_I(static_cast<long>(r.radicand)), format));
+      if (r.nested) root = root * t;
+      const cln::cl_F term = cln::cl_float(c, format) * root;
+      total = total + term;
+      size = size + cln::abs(term);
+    }
+    const cln::cl_F bound = size * cln::cl_float(cln::expt(cln::cl_RA(10), -static_cast<long>(digits) + 5), format);
+    if (cln::abs(total) > bound) return cln::minusp(total) ? -1 : 1;
+  }
+}
+
+namespace {
+
+// The canonical string from signed numerators over one denominator, terms in basis order.
+template <typename Term>
+std::string canonical_string(const std::vector<Term>& terms, const std::string& denominator, bool unit_denominator) {
+  if (terms.empty()) return "0";
+  std::string body;
+  bool first = true;
+  for (const Term& term : terms) {
+    if (first) {
+      if (term.negative) body += "-";
+    } else {
+      body += term.negative ? " - " : " + ";
+    }
+    first = false;
+    std::string factors;
+    if (term.basis.radicand != 1UL) factors = "sqrt(" + std::to_string(term.basis.radicand) + ")";
+    if (term.basis.nested) factors += (factors.empty() ? "" : "*") + std::string("sqrt(2 + sqrt(2))");
+    if (factors.empty()) {
+      body += term.magnitude;
+    } else {
+      if (term.magnitude != "1") body += term.magnitude + "*";
+      body += factors;
+    }
+  }
+  if (unit_denominator) return body;
+  return terms.size() == 1 ? body + "/" + denominator : "(" + body + ")/" + denominator;
+}
+
+struct printed_term {
+  radical basis;
+  bool negative;
+  std::string magnitude;
+};
+
+}  // namespace
+
+std::string exact::to_string() const {
+  if (fast_) {
+    // Reduced: gcd(all numerators, den) = 1, so den is the common denominator of the terms.
+    std::vector<printed_term> terms;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const std::int64_t n = fast_value_.num[k];
+      if (n != 0) terms.push_back({radical{radicands[k % 4], k >= 4}, n < 0, std::to_string(n < 0 ? -n : n)});
+    }
+    return canonical_string(terms, std::to_string(fast_value_.den), fast_value_.den == 1);
+  }
+  const term_map terms = this->terms();
+  cln::cl_I denominator = 1;
+  for (const auto& term : terms) denominator = cln::lcm(denominator, cln::denominator(term.second));
+  std::vector<printed_term> printed;
+  for (const auto& [r, c] : terms) {
+    const cln::cl_I numerator = cln::numerator(c * cln::cl_RA(denominator));
+    printed.push_back({r, cln::minusp(numerator), integer_string(cln::abs(numerator))});
+  }
+  return canonical_string(printed, integer_string(denominator), denominator == 1);
+}
+
+// ---- arithmetic -----------------------------------------------------------------------
+
 exact exact::operator-() const {
-  exact result;
-  for (const auto& [n, c] : terms_) result.terms_.emplace(n, -c);
+  exact result = *this;
+  if (fast_) {
+    for (std::int64_t& n : result.fast_value_.num) n = -n;
+  } else {
+    for (auto& term : result.terms_) term.second = -term.second;
+  }
   return result;
 }
 
 exact& exact::operator+=(const exact& other) {
-  for (const auto& [n, c] : other.terms_) add_term(n, c);
-  return *this;
-}
-
-exact& exact::operator-=(const exact& other) {
-  for (const auto& [n, c] : other.terms_) add_term(n, -c);
-  return *this;
-}
-
-namespace {
-unsigned long gcd(unsigned long a, unsigned long b) {
-  while (b != 0) {
-    const unsigned long t = a % b;
-    a = b;
-    b = t;
-  }
-  return a;
-}
-}  // namespace
-
-exact& exact::operator*=(const exact& other) {
-  exact product;
-  for (const auto& [a, ca] : terms_) {
-    for (const auto& [b, cb] : other.terms_) {
-      // For square-free a, b with g = gcd(a, b): sqrt(a) * sqrt(b) = g * sqrt((a/g) * (b/g)).
-      const unsigned long g = gcd(a.radicand, b.radicand);
-      const unsigned long n = (a.radicand / g) * (b.radicand / g);
-      const cln::cl_RA c = ca * cb * cln::cl_RA(static_cast<long>(g));
-      if (a.nested && b.nested) {
-        // t^2 = 2 + sqrt(2): sqrt(n) t^2 = 2 sqrt(n) + sqrt(2 n).
-        product.add_term(radical{n, false}, 2 * c);
-        const unsigned long h = gcd(n, 2);
-        product.add_term(radical{(n / h) * (2 / h), false}, c * cln::cl_RA(static_cast<long>(h)));
-      } else {
-        product.add_term(radical{n, a.nested || b.nested}, c);
-      }
+  if (fast_ && other.fast_) {
+    // a/d1 + b/d2 = (a (d2/g) + b (d1/g)) / (d1 d2 / g)
+    const wide g = gcd_wide(fast_value_.den, other.fast_value_.den);
+    const wide f1 = other.fast_value_.den / g;
+    const wide f2 = fast_value_.den / g;
+    std::array<wide, 8> num{};
+    for (std::size_t k = 0; k < 8; ++k) num[k] = fast_value_.num[k] * f1 + other.fast_value_.num[k] * f2;
+    wide den = static_cast<wide>(fast_value_.den) * f1;
+    fast_form result;
+    if (reduce_fast(num, den, result.num, result.den)) {
+      fast_value_ = result;
+      return *this;
     }
   }
-  terms_ = std::move(product.terms_);
+  term_map sum = terms();
+  for (const auto& [r, c] : other.terms()) add_into(sum, r, c);
+  set_terms(std::move(sum));
+  return *this;
+}
+
+exact& exact::operator-=(const exact& other) { return *this += -other; }
+
+exact& exact::operator*=(const exact& other) {
+  if (fast_ && other.fast_) {
+    std::array<wide, 8> num{};
+    for (int i = 0; i < 8; ++i) {
+      const std::int64_t x = fast_value_.num[static_cast<std::size_t>(i)];
+      if (x == 0) continue;
+      for (int j = 0; j < 8; ++j) {
+        const std::int64_t y = other.fast_value_.num[static_cast<std::size_t>(j)];
+        if (y == 0) continue;
+        const radical_product p = multiply_radicals(i % 4, j % 4);
+        const wide xy = static_cast<wide>(x) * y * p.coefficient;
+        if (i >= 4 && j >= 4) {
+          // t^2 = 2 + sqrt(2)
+          num[static_cast<std::size_t>(p.index)] += 2 * xy;
+          const radical_product q = multiply_radicals(1, p.index);
+          num[static_cast<std::size_t>(q.index)] += xy * q.coefficient;
+        } else {
+          num[static_cast<std::size_t>(p.index + ((i >= 4 || j >= 4) ? 4 : 0))] += xy;
+        }
+      }
+    }
+    wide den = static_cast<wide>(fast_value_.den) * other.fast_value_.den;
+    fast_form result;
+    if (reduce_fast(num, den, result.num, result.den)) {
+      fast_value_ = result;
+      return *this;
+    }
+  }
+  set_terms(multiply_maps(terms(), other.terms()));
   return *this;
 }
 
 exact exact::inverse() const {
   if (is_zero()) throw std::domain_error("exact::inverse(): division by zero");
-  if (terms_.size() == 1 && !terms_.begin()->first.nested) {
+  const term_map terms = this->terms();
+  if (terms.size() == 1 && !terms.begin()->first.nested) {
     // 1 / (c * sqrt(n)) = sqrt(n) / (c * n)
-    const auto& [r, c] = *terms_.begin();
+    const auto& [r, c] = *terms.begin();
     exact result;
-    result.terms_.emplace(r, cln::cl_RA(1) / (c * cln::cl_RA(static_cast<long>(r.radicand))));
+    result.set_terms(term_map{{r, cln::cl_RA(1) / (c * cln::cl_RA(static_cast<long>(r.radicand)))}});
     return result;
   }
   // Split x = a + b*g for the top generator g (t if any term has it, else sqrt(p) for the
   // largest prime p in any radicand), a and b free of g. Then x * (a - b*g) = a^2 - g^2 b^2
   // has one generator fewer; recurse on it.
-  const bool nested = std::any_of(terms_.begin(), terms_.end(), [](const auto& t) { return t.first.nested; });
+  const bool nested = std::any_of(terms.begin(), terms.end(), [](const auto& t) { return t.first.nested; });
   unsigned long p = 1;
   if (!nested) {
-    for (const auto& term : terms_) p = std::max(p, largest_prime_factor(term.first.radicand));
+    for (const auto& term : terms) p = std::max(p, largest_prime_factor(term.first.radicand));
   }
-  exact a;
-  exact b;
-  for (const auto& [r, c] : terms_) {
+  term_map a_terms;
+  term_map b_terms;
+  for (const auto& [r, c] : terms) {
     if (nested ? r.nested : r.radicand % p == 0) {
-      b.terms_.emplace(radical{nested ? r.radicand : r.radicand / p, false}, c);
+      b_terms.emplace(radical{nested ? r.radicand : r.radicand / p, false}, c);
     } else {
-      a.terms_.emplace(r, c);
+      a_terms.emplace(r, c);
     }
   }
+  exact a;
+  a.set_terms(std::move(a_terms));
+  exact b;
+  b.set_terms(std::move(b_terms));
   exact g;
-  g.terms_.emplace(nested ? radical{1, true} : radical{p, false}, cln::cl_RA(1));
+  g.set_terms(term_map{{nested ? radical{1, true} : radical{p, false}, cln::cl_RA(1)}});
   const exact conjugate = a - b * g;
   const exact norm = a * a - g * g * b * b;
   return conjugate * norm.inverse();
 }
 
 exact& exact::operator/=(const exact& other) { return *this *= other.inverse(); }
-
-int exact::sign() const {
-  if (is_zero()) return 0;
-  if (terms_.size() == 1) return cln::minusp(terms_.begin()->second) ? -1 : 1;
-  // The value is non-zero, so evaluating at growing precision must eventually separate it
-  // from zero by more than the evaluation error.
-  for (unsigned long digits = 40;; digits *= 2) {
-    const cln::float_format_t format = cln::float_format(digits);
-    cln::cl_F sum = cln::cl_float(cln::cl_I(0), format);
-    cln::cl_F magnitude = sum;
-    const cln::cl_F t = cln::sqrt(cln::cl_float(cln::cl_I(2), format) + cln::sqrt(cln::cl_float(cln::cl_I(2), format)));
-    for (const auto& [r, c] : terms_) {
-      cln::cl_F root = cln::sqrt(cln::cl_float(cln::cl_I(static_cast<long>(r.radicand)), format));
-      if (r.nested) root = root * t;
-      const cln::cl_F term = cln::cl_float(c, format) * root;
-      sum = sum + term;
-      magnitude = magnitude + cln::abs(term);
-    }
-    const cln::cl_F bound = magnitude * cln::cl_float(cln::expt(cln::cl_RA(10), -static_cast<long>(digits) + 5), format);
-    if (cln::abs(sum) > bound) return cln::minusp(sum) ? -1 : 1;
-  }
-}
-
-double exact::to_double() const {
-  const double t = std::sqrt(2.0 + std::sqrt(2.0));
-  double value = 0.0;
-  for (const auto& [r, c] : terms_)
-    value += cln::double_approx(c) * std::sqrt(static_cast<double>(r.radicand)) * (r.nested ? t : 1.0);
-  return value;
-}
-
-std::string exact::to_string() const {
-  if (terms_.empty()) return "0";
-  cln::cl_I denominator = 1;
-  for (const auto& term : terms_) denominator = cln::lcm(denominator, cln::denominator(term.second));
-  std::string body;
-  bool first = true;
-  for (const auto& [r, c] : terms_) {
-    const cln::cl_I numerator = cln::numerator(c * cln::cl_RA(denominator));
-    const bool negative = cln::minusp(numerator);
-    const cln::cl_I magnitude = cln::abs(numerator);
-    if (first) {
-      if (negative) body += "-";
-    } else {
-      body += negative ? " - " : " + ";
-    }
-    first = false;
-    std::string factors;
-    if (r.radicand != 1UL) factors = "sqrt(" + std::to_string(r.radicand) + ")";
-    if (r.nested) factors += (factors.empty() ? "" : "*") + std::string("sqrt(2 + sqrt(2))");
-    if (factors.empty()) {
-      body += integer_string(magnitude);
-    } else {
-      if (magnitude != 1) body += integer_string(magnitude) + "*";
-      body += factors;
-    }
-  }
-  if (denominator == 1) return body;
-  const std::string denom = "/" + integer_string(denominator);
-  return terms_.size() == 1 ? body + denom : "(" + body + ")" + denom;
-}
-
-namespace {
-// cos of k*15 degrees for k = 0..6; the rest follows from symmetry.
-exact cos_first_quadrant(int k) {
-  const exact r2 = exact::sqrt_of(2);
-  const exact r3 = exact::sqrt_of(3);
-  const exact r6 = exact::sqrt_of(6);
-  switch (k) {
-    case 0: return 1;
-    case 1: return (r6 + r2) * rational(1, 4);  // cos 15 = (sqrt 6 + sqrt 2) / 4
-    case 2: return r3 * rational(1, 2);
-    case 3: return r2 * rational(1, 2);
-    case 4: return rational(1, 2);
-    case 5: return (r6 - r2) * rational(1, 4);  // cos 75 = (sqrt 6 - sqrt 2) / 4
-    default: return 0;
-  }
-}
-}  // namespace
-
-exact cos_degrees(int degrees) {
-  if (degrees % 15 != 0) {
-    throw std::domain_error("cos_degrees(): " + std::to_string(degrees) +
-                            " is not a multiple of 15 degrees");
-  }
-  int d = ((degrees % 360) + 360) % 360;  // [0, 360)
-  if (d > 180) d = 360 - d;               // cos is even
-  if (d > 90) return -cos_first_quadrant((180 - d) / 15);
-  return cos_first_quadrant(d / 15);
-}
-
-exact sin_degrees(int degrees) {
-  if (degrees % 15 != 0) {
-    throw std::domain_error("sin_degrees(): " + std::to_string(degrees) +
-                            " is not a multiple of 15 degrees");
-  }
-  return cos_degrees(90 - degrees);  // sin t = cos(90 - t)
-}
-
-}  // namespace rotproof
-
-namespace rotproof {
-
-exact cos_half_degrees(int half_of) {
-  if (half_of % 15 != 0) {
-    throw std::domain_error("cos_half_degrees(): " + std::to_string(half_of) + " is not a multiple of 15 degrees");
-  }
-  if (half_of % 30 == 0) return cos_degrees(half_of / 2);
-  // half_of / 2 = a + 22.5 with a a multiple of 15: cos(a + 22.5) = cos a cos 22.5 - sin a sin 22.5,
-  // where cos 22.5 = t/2 and sin 22.5 = t (sqrt(2) - 1)/2 for t = sqrt(2 + sqrt(2)).
-  const int a = (half_of - 45) / 2;
-  const exact t = exact::nested_root();
-  const exact c = t * rational(1, 2);
-  const exact s = t * (exact::sqrt_of(2) - exact(1)) * rational(1, 2);
-  return cos_degrees(a) * c - sin_degrees(a) * s;
-}
-
-exact sin_half_degrees(int half_of) {
-  if (half_of % 15 != 0) {
-    throw std::domain_error("sin_half_degrees(): " + std::to_string(half_of) + " is not a multiple of 15 degrees");
-  }
-  return cos_half_degrees(180 - half_of);  // sin(x/2) = cos(90 - x/2) = cos((180 - x)/2)
-}
 
 }  // namespace rotproof

@@ -6,6 +6,8 @@
 
 #include <cln/rational.h>
 
+#include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -36,7 +38,7 @@ class exact {
   /// sqrt(r) for a rational r >= 0; throws std::domain_error for r < 0.
   static exact sqrt_of(const cln::cl_RA& r);
 
-  bool is_zero() const { return terms_.empty(); }
+  bool is_zero() const;
   /// True when the value is rational (no radical term).
   bool is_rational() const;
   /// The value as a rational; precondition: is_rational().
@@ -51,7 +53,7 @@ class exact {
   std::string to_string() const;
 
   /// Basis element -> coefficient; {1, false} holds the rational part.
-  const std::map<radical, cln::cl_RA>& terms() const { return terms_; }
+  std::map<radical, cln::cl_RA> terms() const;
 
   /// t = sqrt(2 + sqrt(2)).
   static exact nested_root();
@@ -64,12 +66,28 @@ class exact {
   /// 1/x; throws std::domain_error for x = 0.
   exact inverse() const;
 
-  friend bool operator==(const exact& a, const exact& b) { return a.terms_ == b.terms_; }
+  friend bool operator==(const exact& a, const exact& b);
+  /// A total order on representations (not on values): for maps and sorting, never for math.
+  friend bool representation_less(const exact& a, const exact& b);
   friend bool operator!=(const exact& a, const exact& b) { return !(a == b); }
 
  private:
-  void add_term(const radical& r, const cln::cl_RA& coefficient);
-  std::map<radical, cln::cl_RA> terms_;
+  // Two forms of one value, never both: the fast form for Q(sqrt(2), sqrt(3), t) with small
+  // integers, (num[0] + num[1] sqrt(2) + num[2] sqrt(3) + num[3] sqrt(6) + t (num[4] + ...
+  // + num[7] sqrt(6))) / den, reduced (gcd 1, den > 0, every entry below 2^56); and the
+  // general term map for everything else. A value the fast form can hold is always held in it,
+  // so each value has exactly one representation and == compares representations.
+  struct fast_form {
+    std::array<std::int64_t, 8> num{};
+    std::int64_t den = 1;
+  };
+  static bool to_fast(const std::map<radical, cln::cl_RA>& terms, fast_form& out);
+  void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can
+  void add_term(std::map<radical, cln::cl_RA>& terms, const radical& r, const cln::cl_RA& coefficient) const;
+
+  bool fast_ = true;
+  fast_form fast_value_;
+  std::map<radical, cln::cl_RA> terms_;  ///< only when !fast_
 };
 
 inline exact operator+(exact a, const exact& b) { return a += b; }

@@ -3,6 +3,9 @@
 #include "rotproof/exact_matrix.hpp"
 
 namespace rotproof {
+namespace {
+bool structural_less_entry(const exact& a, const exact& b) { return representation_less(a, b); }
+}  // namespace
 
 exact_matrix identity_matrix() {
   exact_matrix m;
@@ -32,6 +35,16 @@ exact determinant(const exact_matrix& m) {
 }
 
 bool is_identity(const exact_matrix& m) { return m == identity_matrix(); }
+
+bool structural_less::operator()(const exact_matrix& a, const exact_matrix& b) const {
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (structural_less_entry(a[i][j], b[i][j])) return true;
+      if (structural_less_entry(b[i][j], a[i][j])) return false;
+    }
+  }
+  return false;
+}
 
 std::string to_string(const exact_vector& v) {
   return "(" + v[0].to_string() + ", " + v[1].to_string() + ", " + v[2].to_string() + ")";

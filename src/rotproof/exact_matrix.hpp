@@ -18,6 +18,11 @@ exact_matrix operator*(const exact_matrix& a, const exact_matrix& b);
 exact determinant(const exact_matrix& m);
 bool is_identity(const exact_matrix& m);
 
+/// Orders matrices by representation, entry by entry: a key order for maps, not mathematics.
+struct structural_less {
+  bool operator()(const exact_matrix& a, const exact_matrix& b) const;
+};
+
 /// "[[a, b, c], [d, e, f], [g, h, i]]" with canonical entries.
 std::string to_string(const exact_matrix& m);
 /// "(a, b, c)" with canonical entries.

@@ -2,6 +2,8 @@
 /// Grid enumeration, exact evaluation, and grouping of equal matrices.
 #include "rotproof/grid.hpp"
 
+#include "rotproof/polynomial_matrix.hpp"
+
 #include <algorithm>
 #include <map>
 #include <stdexcept>
@@ -22,17 +24,20 @@ std::vector<std::array<int, 3>> grid_triples(int step) {
 }
 
 std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step) {
+  const std::vector<std::array<int, 3>> triples = grid_triples(step);
+  std::vector<exact_matrix> matrices = polynomial_matrix(m, sym).on_grid(step);
   std::vector<grid_point> points;
-  for (const auto& t : grid_triples(step)) points.push_back({t, evaluate(m, sym, t)});
+  points.reserve(triples.size());
+  for (std::size_t i = 0; i < triples.size(); ++i) points.push_back({triples[i], std::move(matrices[i])});
   return points;
 }
 
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points) {
-  // The canonical string is a faithful key: equal exact matrices print identically.
-  std::map<std::string, std::size_t> seen;
+  // Equal exact values have equal representations, so a structural order identifies them.
+  std::map<exact_matrix, std::size_t, structural_less> seen;
   std::vector<matrix_class> classes;
   for (const auto& p : points) {
-    auto [it, inserted] = seen.emplace(to_string(p.matrix), classes.size());
+    auto [it, inserted] = seen.emplace(p.matrix, classes.size());
     if (inserted) classes.push_back({p.matrix, {}});
     classes[it->second].triples.push_back(p.degrees);
   }

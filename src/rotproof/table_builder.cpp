@@ -6,6 +6,7 @@
 #include "rotproof/grid.hpp"
 #include "rotproof/group.hpp"
 #include "rotproof/jacobian.hpp"
+#include "rotproof/polynomial_matrix.hpp"
 #include "rotproof/symbolic.hpp"
 
 #include <algorithm>
@@ -26,7 +27,7 @@ std::array<int, 3> table_key(const std::array<int, 3>& angles) {
 class singular_test {
  public:
   singular_test(const GiNaC::matrix& r, const angle_symbols& sym)
-      : sym_(sym), det_(jacobian_gram_determinant(r, sym)) {
+      : det_(jacobian_gram_determinant(r, sym)), det_at_(det_, sym) {
     only_middle_ = true;
     for (const int k : {0, 2})
       if (det_.has(sym.cos[k]) || det_.has(sym.sin[k])) only_middle_ = false;
@@ -41,9 +42,9 @@ class singular_test {
   }
 
  private:
-  bool evaluate_at(const std::array<int, 3>& t) const { return to_exact(det_.subs(angle_values(sym_, t))).is_zero(); }
-  const angle_symbols& sym_;
+  bool evaluate_at(const std::array<int, 3>& t) const { return det_at_.at(t).is_zero(); }
   GiNaC::ex det_;
+  exact_polynomial det_at_;
   bool only_middle_ = false;
   std::map<int, bool> by_middle_;
 };

@@ -54,5 +54,30 @@ TEST_CASE("encodings: axis-angle special cases", "[encodings]") {
   CHECK(to_axis_angle(third).angle_degrees == 120);
   CHECK(to_string(to_axis_angle(third).axis) == "(sqrt(3)/3, sqrt(3)/3, sqrt(3)/3)");
   const exact_matrix skew{{{1, 0, 0}, {0, rational(3, 5), rational(-4, 5)}, {0, rational(4, 5), rational(3, 5)}}};
-  CHECK_THROWS_AS(to_axis_angle(skew), std::invalid_argument);  // 53.13 degrees: off the lattice
+  // 53.13 degrees: off the 15-degree lattice, known by its exact cosine; sin = 4/5 is rational
+  // so the axis stays exact.
+  const axis_angle off = to_axis_angle(skew);
+  CHECK_FALSE(off.angle_known);
+  CHECK(off.cos_angle == rational(3, 5));
+  CHECK(to_string(off.axis) == "(1, 0, 0)");
+  CHECK(off.root == exact(1));
+  CHECK(to_matrix(off) == skew);
+}
+
+TEST_CASE("encodings: off the lattice the axis may need one more square root", "[encodings]") {
+  // Rx(30) Ry(30): angle with cos = (sqrt(3) + ... )/..., sin^2 irrational.
+  const exact c = cos_degrees(30), s = sin_degrees(30);
+  const exact_matrix rx{{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
+  const exact_matrix ry{{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+  const exact_matrix m = rx * ry;
+  const axis_angle aa = to_axis_angle(m);
+  CHECK_FALSE(aa.angle_known);
+  CHECK_FALSE(aa.root.is_rational());
+  CHECK(aa.root * (aa.axis[0] * aa.axis[0] + aa.axis[1] * aa.axis[1] + aa.axis[2] * aa.axis[2]) == exact(1));
+  CHECK(to_matrix(aa) == m);
+  CHECK(axis_component(aa, 0).find(")*sqrt(") != std::string::npos);
+  // A half turn about an axis whose components are not in the field as they stand.
+  const axis_angle half = to_axis_angle(rx * rx * rx * rx * rx * rx * ry * ry * ry * ry * ry * ry);  // Rx(180) Ry(180)
+  CHECK(half.angle_degrees == 180);
+  CHECK(to_matrix(half) == rx * rx * rx * rx * rx * rx * ry * ry * ry * ry * ry * ry);
 }

@@ -48,6 +48,21 @@ TEST_CASE("table: singular flags, combinations and canonical encodings", "[table
   CHECK(t.orientations[2].q == quaternion{0, 0, 1, 0});  // heading 180: half turn about y
 }
 
-TEST_CASE("table: only the 90-degree grid is supported for now", "[table]") {
-  CHECK_THROWS_AS(build_orientation_table(heading_attitude_bank(), 45), std::invalid_argument);
+TEST_CASE("table: finer grids count their distinct orientations; no group there", "[table]") {
+  const orientation_table t45 = build_orientation_table(heading_attitude_bank(), 45);
+  CHECK(t45.combinations == 512);
+  // 8 x 8 x 8 triples: pairs (h, a, b) ~ (h + 180, 180 - a, b + 180) off the poles, and at
+  // each of the 2 poles 8 x 8 triples collapse to 8 orientations.
+  CHECK(t45.orientations.size() == (512 - 2 * 64) / 2 + 2 * 8);
+  CHECK(t45.composition.empty());
+  CHECK(t45.classes.empty());
+  int singular = 0;
+  for (const orientation& o : t45.orientations) {
+    singular += o.singular ? 1 : 0;
+    INFO(o.index);
+    CHECK(to_matrix(o.q) == o.matrix);
+    CHECK(to_matrix(o.rotation) == o.matrix);
+  }
+  CHECK(singular == 16);
+  CHECK_THROWS_AS(build_orientation_table(heading_attitude_bank(), 7), std::invalid_argument);
 }

@@ -1,0 +1,103 @@
+/// @file
+/// Polynomials and polynomial matrices: reading from GiNaC once, evaluating exactly many times.
+#include "rotproof/polynomial_matrix.hpp"
+
+#include "rotproof/grid.hpp"
+
+#include <stdexcept>
+
+namespace rotproof {
+
+exact_polynomial::exact_polynomial(const GiNaC::ex& e, const angle_symbols& sym) {
+  GiNaC::exmap ones;
+  for (int k = 0; k < 3; ++k) {
+    ones[sym.cos[k]] = 1;
+    ones[sym.sin[k]] = 1;
+  }
+  const GiNaC::ex expanded = e.expand();
+  std::vector<GiNaC::ex> terms;
+  if (GiNaC::is_a<GiNaC::add>(expanded)) {
+    for (const auto& t : expanded) terms.push_back(t);
+  } else if (!expanded.is_zero()) {
+    terms.push_back(expanded);
+  }
+  for (const GiNaC::ex& t : terms) {
+    monomial mono;
+    for (int k = 0; k < 3; ++k) mono.powers[static_cast<std::size_t>(k)] = {t.degree(sym.cos[k]), t.degree(sym.sin[k])};
+    mono.coefficient = to_exact(t.subs(ones));  // throws for non-polynomials
+    monomials_.push_back(mono);
+  }
+}
+
+exact exact_polynomial::factor(const std::array<int, 2>& power, int degrees) {
+  exact f = 1;
+  if (power[0] > 0 || power[1] > 0) {
+    const exact c = cos_degrees(degrees);
+    const exact s = sin_degrees(degrees);
+    for (int e = 0; e < power[0]; ++e) f *= c;
+    for (int e = 0; e < power[1]; ++e) f *= s;
+  }
+  return f;
+}
+
+exact exact_polynomial::at(const std::array<int, 3>& degrees) const {
+  exact sum;
+  for (const monomial& mono : monomials_) {
+    exact term = mono.coefficient;
+    for (std::size_t k = 0; k < 3; ++k) term *= factor(mono.powers[k], degrees[k]);
+    sum += term;
+  }
+  return sum;
+}
+
+polynomial_matrix::polynomial_matrix(const GiNaC::matrix& m, const angle_symbols& sym) {
+  if (m.rows() != 3 || m.cols() != 3) throw std::invalid_argument("polynomial_matrix(): not 3x3");
+  for (unsigned i = 0; i < 3; ++i)
+    for (unsigned j = 0; j < 3; ++j) entries_.emplace_back(m(i, j), sym);
+}
+
+exact_matrix polynomial_matrix::at(const std::array<int, 3>& degrees) const {
+  exact_matrix out;
+  for (std::size_t e = 0; e < 9; ++e) out[e / 3][e % 3] = entries_[e].at(degrees);
+  return out;
+}
+
+std::vector<exact_matrix> polynomial_matrix::on_grid(int step) const {
+  const std::vector<std::array<int, 3>> triples = grid_triples(step);  // validates step
+  const int n = 360 / step;
+  // Factors of the third angle, per entry, monomial and grid value.
+  std::vector<std::vector<std::vector<exact>>> third(9);
+  for (std::size_t e = 0; e < 9; ++e) {
+    for (const auto& mono : entries_[e].monomials()) {
+      std::vector<exact> values;
+      for (int v = 0; v < n; ++v) values.push_back(exact_polynomial::factor(mono.powers[2], v * step));
+      third[e].push_back(std::move(values));
+    }
+  }
+  std::vector<exact_matrix> out;
+  out.reserve(triples.size());
+  std::vector<std::vector<exact>> prefix(9);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      // coefficient * f0(a) * f1(b), shared by the n triples (a, b, *).
+      for (std::size_t e = 0; e < 9; ++e) {
+        prefix[e].clear();
+        for (const auto& mono : entries_[e].monomials()) {
+          prefix[e].push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
+                              exact_polynomial::factor(mono.powers[1], b * step));
+        }
+      }
+      for (int c = 0; c < n; ++c) {
+        exact_matrix m;
+        for (std::size_t e = 0; e < 9; ++e) {
+          exact& entry = m[e / 3][e % 3];
+          for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][static_cast<std::size_t>(c)];
+        }
+        out.push_back(m);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace rotproof

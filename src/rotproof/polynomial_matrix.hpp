@@ -1,0 +1,50 @@
+/// @file
+/// Symbolic expressions read once into polynomials in the angles' cosines and sines, then
+/// evaluated at exact angles without GiNaC: the same substitution, thousands of times faster.
+#pragma once
+
+#include "rotproof/exact_matrix.hpp"
+#include "rotproof/symbolic.hpp"
+
+#include <array>
+#include <vector>
+
+namespace rotproof {
+
+/// One polynomial in (cos, sin) of the three angles with exact coefficients.
+class exact_polynomial {
+ public:
+  /// Reads a polynomial in sym's cosines and sines; throws std::invalid_argument otherwise.
+  exact_polynomial(const GiNaC::ex& e, const angle_symbols& sym);
+  /// The value at the given angles (multiples of 15 degrees).
+  exact at(const std::array<int, 3>& degrees) const;
+
+  struct monomial {
+    exact coefficient;
+    std::array<std::array<int, 2>, 3> powers;  ///< per angle: exponent of cos, of sin
+  };
+  const std::vector<monomial>& monomials() const { return monomials_; }
+  /// cos(degrees)^power[0] * sin(degrees)^power[1].
+  static exact factor(const std::array<int, 2>& power, int degrees);
+
+ private:
+  std::vector<monomial> monomials_;
+};
+
+/// A 3x3 matrix of such polynomials.
+class polynomial_matrix {
+ public:
+  polynomial_matrix(const GiNaC::matrix& m, const angle_symbols& sym);
+
+  /// The matrix at the given angles (multiples of 15 degrees).
+  exact_matrix at(const std::array<int, 3>& degrees) const;
+
+  /// The matrix at every grid triple, in grid_triples(step) order; the product of the first
+  /// two angles' factors is shared by all triples that agree on them.
+  std::vector<exact_matrix> on_grid(int step) const;
+
+ private:
+  std::vector<exact_polynomial> entries_;  ///< row-major
+};
+
+}  // namespace rotproof
