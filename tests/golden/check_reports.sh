@@ -10,7 +10,7 @@ trap 'rm -rf "$tmp"' EXIT
 bash "$here/regenerate_reports.sh" "$rotproof" "$tmp/a"
 bash "$here/regenerate_reports.sh" "$rotproof" "$tmp/b"
 status=0
-for f in orientations.md orientations.json orientations.csv orientations.tex proofs.txt; do
+for f in $(cd "$tmp/a" && ls); do  # every report the generator writes
   if ! cmp -s "$tmp/a/$f" "$tmp/b/$f"; then
     echo "FAIL: $f differs between two runs"; status=1
   fi
