@@ -17,8 +17,13 @@ certificate prove_singularities(const proof_input& in) {
   const std::string trig = proper ? "sin" : "cos";
   const std::string poles = proper ? "0 or 180" : "+-90";
   const int n = 360 / in.step;
-  const std::size_t expected_points = static_cast<std::size_t>(2 * n * n);
-  const std::size_t expected_classes = static_cast<std::size_t>(2 * n);
+  // Singular middle angles that lie on the grid: each gives n^2 combinations and n orientations
+  // (only the surviving combination of the outer angles matters there).
+  int grid_poles = 0;
+  for (const int pole : proper ? std::array<int, 2>{0, 180} : std::array<int, 2>{90, 270})
+    if (pole % in.step == 0) ++grid_poles;
+  const std::size_t expected_points = static_cast<std::size_t>(grid_poles * n * n);
+  const std::size_t expected_classes = static_cast<std::size_t>(grid_poles * n);
 
   certificate c;
   c.name = "singularities";
