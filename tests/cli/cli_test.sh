@@ -87,6 +87,37 @@ PY
     run 3 table -o "$tmp/missing-dir/t.md"; err_has "$tmp/missing-dir/t.md"
     [ -z "$(ls "$tmp" | grep -v -e '^out$' -e '^err$' -e '^t.csv$' -e '^keep.md$')" ] || fail "stray files: $(ls "$tmp")"
     ;;
+  conventions)
+    run 0 conventions
+    [ "$(grep -c '^intrinsic-\|^extrinsic-' "$tmp/out")" -eq 24 ] || fail "expected 24 conventions"
+    out_has "intrinsic-YZX  (heading-attitude-bank)"; out_has "aliases: heading-attitude-bank, baker, YZX, ryzx, 2-3-1"
+    run 0 conventions --format json
+    python3 - "$tmp/out" <<'PY' || fail "conventions JSON is not what it should be"
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert len(doc) == 24 and len({c["id"] for c in doc}) == 24
+zxz = next(c for c in doc if c["id"] == "intrinsic-ZXZ")
+assert zxz["singular"].startswith("beta = 0 or 180"), zxz
+assert "3-1-3" in zxz["aliases"], zxz
+PY
+    ;;
+  convention-options)
+    run 0 prove --convention sxyz --passive --format json
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["summary"]["proven"] == 9' "$tmp/out" || fail "passive sxyz not proven"
+    run 0 table --convention roll-pitch-yaw --format json
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["convention"]["angles"] == ["roll", "pitch", "yaw"]; assert d["convention"]["sequence"] == "XYZ"' "$tmp/out" || fail "roll-pitch-yaw table"
+    run 2 table --convention Yzx; err_has "all uppercase (intrinsic) or all lowercase (extrinsic)"
+    run 2 prove --convention nonsense; err_has "unknown convention 'nonsense'"
+    ;;
+  steps)
+    run 0 table --step 45 --format json
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["combinations"] == 512 and d["distinct"] == 208 and "composition" not in d' "$tmp/out" || fail "step 45 table"
+    run 0 prove --step 30
+    [ "$(tail -n 1 "$tmp/out")" = "9 theorems: 9 proven, 0 refuted, 0 undecided" ] || fail "step 30: $(tail -n 1 "$tmp/out")"
+    run 2 table --step 7; err_has "multiple of 15 that divides 360"
+    run 2 table --step 20; err_has "multiple of 15 that divides 360"
+    run 2 prove --step abc; err_has "whole number of degrees"
+    ;;
   *)
     fail "unknown test case"
     ;;
