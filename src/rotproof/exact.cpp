@@ -330,7 +330,7 @@ int exact::sign() const {
       magnitude += std::fabs(term);
     }
     if (non_zero == 1) return sum < 0 ? -1 : 1;
-    if (std::fabs(sum) > 1e-12 * magnitude) return sum < 0 ? -1 : 1;  // see below
+    if (std::fabs(sum) > 1e-12 * magnitude) return sum < 0 ? -1 : 1;  // as for the general form below
   }
   const term_map terms = this->terms();
   if (terms.size() == 1) return cln::minusp(terms.begin()->second) ? -1 : 1;

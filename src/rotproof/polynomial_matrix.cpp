@@ -14,14 +14,7 @@ exact_polynomial::exact_polynomial(const GiNaC::ex& e, const angle_symbols& sym)
     ones[sym.cos[k]] = 1;
     ones[sym.sin[k]] = 1;
   }
-  const GiNaC::ex expanded = e.expand();
-  std::vector<GiNaC::ex> terms;
-  if (GiNaC::is_a<GiNaC::add>(expanded)) {
-    for (const auto& t : expanded) terms.push_back(t);
-  } else if (!expanded.is_zero()) {
-    terms.push_back(expanded);
-  }
-  for (const GiNaC::ex& t : terms) {
+  for (const GiNaC::ex& t : expanded_terms(e)) {
     monomial mono;
     for (int k = 0; k < 3; ++k) mono.powers[static_cast<std::size_t>(k)] = {t.degree(sym.cos[k]), t.degree(sym.sin[k])};
     mono.coefficient = to_exact(t.subs(ones));  // throws for non-polynomials

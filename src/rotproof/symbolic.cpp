@@ -187,8 +187,7 @@ std::string monomial_string(const exponents& e, const std::vector<GiNaC::ex>& sy
 
 }  // namespace
 
-std::string canonical_string(const GiNaC::ex& e, const angle_symbols& sym) {
-  const std::vector<GiNaC::ex> symbols = ordered_symbols(sym);
+std::vector<GiNaC::ex> expanded_terms(const GiNaC::ex& e) {
   const GiNaC::ex expanded = e.expand();
   std::vector<GiNaC::ex> terms;
   if (GiNaC::is_a<GiNaC::add>(expanded)) {
@@ -196,6 +195,12 @@ std::string canonical_string(const GiNaC::ex& e, const angle_symbols& sym) {
   } else if (!expanded.is_zero()) {
     terms.push_back(expanded);
   }
+  return terms;
+}
+
+std::string canonical_string(const GiNaC::ex& e, const angle_symbols& sym) {
+  const std::vector<GiNaC::ex> symbols = ordered_symbols(sym);
+  const std::vector<GiNaC::ex> terms = expanded_terms(e);
   GiNaC::exmap ones;
   for (const auto& s : symbols) ones[s] = 1;
   std::vector<std::pair<exponents, exact>> monomials;

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace rotproof {
 
@@ -48,6 +49,9 @@ exact_matrix evaluate(const GiNaC::matrix& m, const angle_symbols& sym,
 exact to_exact(const GiNaC::ex& e);
 GiNaC::ex to_ex(const exact& value);
 GiNaC::matrix to_ex(const exact_matrix& m);
+
+/// The terms of e.expand() (none for 0), in GiNaC's order: callers that print must sort them.
+std::vector<GiNaC::ex> expanded_terms(const GiNaC::ex& e);
 
 /// A polynomial in the angle symbols with rational coefficients, printed in one fixed order
 /// (graded, then by exponents in symbol order ch, sh, ca, sa, cb, sb), independent of GiNaC's
