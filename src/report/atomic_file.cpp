@@ -3,10 +3,13 @@
 #include "report/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <system_error>
@@ -39,9 +42,55 @@ int create_temporary(const std::string& path, std::string& temporary) {
   return -1;
 }
 
+void write_all(int fd, const std::string& content, const std::function<void(int)>& on_error) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      on_error(errno);
+      return;
+    }
+    // write() may write less than asked (signals, quotas); keep going from where it stopped.
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+}
+
+// A device or pipe (/dev/null, /dev/stdout, a FIFO) cannot be replaced by renaming a file over
+// it, and must not be: it is written in place.
+bool write_to_special_file(const std::string& path, const std::string& content) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) return false;
+  if (S_ISDIR(info.st_mode)) fail(path, EISDIR);
+  if (S_ISREG(info.st_mode)) return false;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) fail(path, errno);
+  write_all(fd, content, [&](int error) {
+    ::close(fd);
+    fail(path, error);
+  });
+  if (::close(fd) != 0) fail(path, errno);
+  return true;
+}
+
+// The file a symbolic link names, so that the rename replaces the target, not the link.
+std::string resolve_link(const std::string& path) {
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return path;
+  char* target = ::realpath(path.c_str(), nullptr);
+  if (target == nullptr) return path;  // a dangling link: replaced like a missing file
+  const std::string resolved = target;
+  std::free(target);
+  return resolved;
+}
+
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& content) {
+void write_file_atomically(const std::string& requested_path, const std::string& content) {
+  if (write_to_special_file(requested_path, content)) return;
+  const std::string path = resolve_link(requested_path);
   std::string temporary;
   int fd = create_temporary(path, temporary);
   if (fd < 0) fail(path, errno);
@@ -52,18 +101,7 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     fail(path, error);
   };
 
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t written = ::write(fd, data, left);
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      abandon(errno);
-    }
-    // write() may write less than asked (signals, quotas); keep going from where it stopped.
-    data += written;
-    left -= static_cast<std::size_t>(written);
-  }
+  write_all(fd, content, abandon);
   // Without fsync a crash right after the rename could leave path naming an empty file.
   if (::fsync(fd) != 0) abandon(errno);
   const int closed = ::close(fd);

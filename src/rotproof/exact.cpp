@@ -200,8 +200,16 @@ bool reduce_fast(std::array<wide, 8>& num, wide& den, std::array<std::int64_t, 8
   bool narrow = den <= limit64 && den >= -limit64;
   for (const wide n : num) narrow = narrow && n <= limit64 && n >= -limit64;
   wide g;
-  if (narrow) {
-    std::uint64_t h = static_cast<std::uint64_t>(den < 0 ? -den : den);
+  const std::uint64_t den64 = narrow ? static_cast<std::uint64_t>(den < 0 ? -den : den) : 0;
+  if (narrow && den64 != 0 && (den64 & (den64 - 1)) == 0) {
+    // A power-of-two denominator (every cosine on the grid has one): the gcd is the smallest
+    // power of two among the trailing zeros, found without a division.
+    int shift = __builtin_ctzll(den64);
+    for (const wide n : num)
+      if (n != 0) shift = std::min(shift, __builtin_ctzll(static_cast<std::uint64_t>(n < 0 ? -n : n)));
+    g = static_cast<wide>(std::uint64_t{1} << shift);
+  } else if (narrow) {
+    std::uint64_t h = den64;
     for (const wide n : num)
       if (n != 0 && h != 1) h = gcd_u64(h, static_cast<std::uint64_t>(n < 0 ? -n : n));
     g = static_cast<wide>(h);
@@ -488,8 +496,39 @@ exact& exact::operator*=(const exact& other) {
   return *this;
 }
 
+namespace {
+
+// The field automorphism that negates one generator: t (basis 4..7), sqrt(3) (radicands 3, 6)
+// or sqrt(2) (radicands 2, 6), applied to the fast form's numerators.
+std::array<std::int64_t, 8> conjugate_numerators(std::array<std::int64_t, 8> num, int generator) {
+  for (std::size_t k = 0; k < 8; ++k) {
+    const std::size_t r = k % 4;
+    const bool flips = generator == 0 ? k >= 4 : generator == 1 ? (r == 2 || r == 3) : (r == 1 || r == 3);
+    if (flips) num[k] = -num[k];
+  }
+  return num;
+}
+
+}  // namespace
+
 exact exact::inverse() const {
   if (is_zero()) throw std::domain_error("exact::inverse(): division by zero");
+  if (fast_) {
+    // x * conj_t(x) has no t; times its sqrt(3)-conjugate, no sqrt(3); times its
+    // sqrt(2)-conjugate, a rational r. So 1/x = (product of the three conjugates) / r.
+    exact norm = *this;
+    exact cofactor = 1;
+    bool stayed_fast = true;
+    for (int generator = 0; generator < 3 && stayed_fast; ++generator) {
+      exact conjugate;
+      conjugate.fast_value_.den = norm.fast_value_.den;
+      conjugate.fast_value_.num = conjugate_numerators(norm.fast_value_.num, generator);
+      cofactor *= conjugate;
+      norm *= conjugate;
+      stayed_fast = norm.fast_ && cofactor.fast_;
+    }
+    if (stayed_fast && norm.is_rational()) return cofactor * exact(cln::cl_RA(1) / norm.rational_value());
+  }
   const term_map terms = this->terms();
   if (terms.size() == 1 && !terms.begin()->first.nested) {
     // 1 / (c * sqrt(n)) = sqrt(n) / (c * n)

@@ -170,3 +170,28 @@ TEST_CASE("write_file_atomically: an unwritable directory keeps the old content"
   CHECK(read(target) == "old");
   CHECK(names_in(dir.path) == std::set<std::string>{"orientations.tex"});
 }
+
+TEST_CASE("write_file_atomically: a device is written in place, never replaced", "[report][atomic]") {
+  // Renaming a temporary file over /dev/null would turn it into a regular file for everyone.
+  write_file_atomically("/dev/null", "discarded\n");
+  struct stat info {};
+  REQUIRE(::stat("/dev/null", &info) == 0);
+  CHECK(S_ISCHR(info.st_mode));
+}
+
+TEST_CASE("write_file_atomically: through a symbolic link the target is replaced, the link kept", "[report][atomic]") {
+  const fs::path dir = fs::temp_directory_path() / ("rotproof-link-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    std::ofstream(dir / "target.txt") << "old\n";
+  }
+  fs::create_symlink(dir / "target.txt", dir / "link.txt");
+  write_file_atomically((dir / "link.txt").string(), "new\n");
+  CHECK(fs::is_symlink(dir / "link.txt"));
+  std::ifstream in(dir / "target.txt");
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "new");
+  CHECK_THROWS_WITH(write_file_atomically(dir.string(), "x"), Catch::Contains("Is a directory"));
+  fs::remove_all(dir);
+}
