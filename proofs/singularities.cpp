@@ -48,10 +48,12 @@ certificate prove_singularities(const proof_input& in) {
   }
 
   // On the grid, singular exactly where the determinant is 0 at the exact angles.
+  // Only the singular points' matrices are needed: decide singularity first, then evaluate.
   const exact_polynomial det_at(gram_det, in.sym);
+  const polynomial_matrix rotation(in.rotation, in.sym);
   std::vector<grid_point> singular_points;
-  for (const grid_point& p : evaluate_grid(in.rotation, in.sym, in.step))
-    if (det_at.at(p.degrees).is_zero()) singular_points.push_back(p);
+  for (const auto& t : grid_triples(in.step))
+    if (det_at.at(t).is_zero()) singular_points.push_back({t, rotation.at(t)});
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;
