@@ -10,6 +10,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ROTPROOF_WERROR "Treat warnings as errors" OFF)
+option(ROTPROOF_FUZZ "Build the libFuzzer targets of the validate readers (clang++ only)" OFF)
+option(ROTPROOF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ROTPROOF_SANITIZE)
+  # Any undefined behaviour aborts (no recovery), so a sanitizer finding fails the test.
+  set(ROTPROOF_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # CLN's own headers shift negative values left: not ours to fix, so UBSan skips them.
+    list(APPEND ROTPROOF_SANITIZE_FLAGS -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizers/ubsan_ignorelist.txt)
+  endif()
+  add_compile_options(${ROTPROOF_SANITIZE_FLAGS})
+  add_link_options(${ROTPROOF_SANITIZE_FLAGS})
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
@@ -30,7 +42,9 @@ configure_file(src/rotproof/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated
 add_subdirectory(src/rotproof)
 add_subdirectory(proofs)
 add_subdirectory(src/report)
+add_subdirectory(src/validate)
 add_subdirectory(src/cli)
+include(cmake/rotproof_install.cmake)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   include(CTest)

@@ -5,6 +5,7 @@ add_library(rotproof_proofs
   gimbal_lock.cpp
   grid.cpp
   group.cpp
+  maxima_input.cpp
   orthogonality.cpp
   proof_support.cpp
   registry.cpp

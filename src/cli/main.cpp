@@ -1,9 +1,13 @@
 /// @file
 /// rotproof's entry point: parses the command line and dispatches to one subcommand.
 #include "conventions_command.hpp"
+#include "detect_command.hpp"
 #include "exit_codes.hpp"
+#include "handout_command.hpp"
 #include "prove_command.hpp"
 #include "table_command.hpp"
+#include "validate_command.hpp"
+#include "vectors_command.hpp"
 
 #include "rotproof/version.hpp"
 
@@ -28,10 +32,18 @@ int main(int argc, char** argv) {
   prove_options prove;
   table_options table;
   conventions_options conventions;
+  handout_options handout;
+  vectors_options vectors;
+  validate_options validate;
+  detect_options detect;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands{
       {setup_prove(app, prove), [&] { return run_prove(prove); }},
       {setup_table(app, table), [&] { return run_table(table); }},
       {setup_conventions(app, conventions), [&] { return run_conventions(conventions); }},
+      {setup_handout(app, handout), [&] { return run_handout(handout); }},
+      {setup_vectors(app, vectors), [&] { return run_vectors(vectors); }},
+      {setup_validate(app, validate), [&] { return run_validate(validate); }},
+      {setup_detect(app, detect), [&] { return run_detect(detect); }},
   };
 
   try {

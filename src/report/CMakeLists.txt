@@ -4,6 +4,12 @@ add_library(rotproof_report
   atomic_file.cpp
   certificate_json.cpp
   certificate_text.cpp
+  handout_cairo.cpp
+  handout_content.cpp
+  handout_geometry.cpp
+  handout_html.cpp
+  handout_tikz.cpp
+  maxima_script.cpp
   table_csv.cpp
   table_json.cpp
   table_latex.cpp
@@ -12,3 +18,6 @@ add_library(rotproof::report ALIAS rotproof_report)
 target_link_libraries(rotproof_report
   PUBLIC rotproof::core nlohmann_json::nlohmann_json
   PRIVATE rotproof_warnings)
+# The handout's PDF and SVG are drawn with cairo (libcairo2-dev).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(rotproof_report PRIVATE PkgConfig::CAIRO)

@@ -14,11 +14,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // "YZX" -> axes; nullopt-like empty result for anything else.
 bool parse_axes(const std::string& letters, std::array<axis, 3>& out) {
   if (letters.size() != 3) return false;

@@ -9,3 +9,11 @@ for format in md json csv tex; do
   "$rotproof" table --format "$format" -o "$out/orientations.$format"
 done
 "$rotproof" prove -o "$out/proofs.txt"
+# Finer grids of the default convention: the tables people read (md) and load (csv).
+for step in 45 30 15; do
+  "$rotproof" table --step "$step" --format md -o "$out/orientations-step$step.md"
+  "$rotproof" table --step "$step" --format csv -o "$out/orientations-step$step.csv"
+done
+for format in pdf svg; do
+  "$rotproof" handout --format "$format" -o "$out/handout.$format"
+done

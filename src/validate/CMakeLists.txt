@@ -1,0 +1,28 @@
+# rotproof_validate (alias rotproof::validate): readers, reference values, checks, diagnosis,
+# detection and test vectors for other implementations' output.
+find_package(FastFloat REQUIRED)
+
+# The readers alone (no GiNaC or CLN), so that the fuzz targets can compile them on their own.
+set(ROTPROOF_VALIDATE_READER_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/columns.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/csv_reader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/jsonl_reader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/number_field.cpp
+  CACHE INTERNAL "validate's reader sources")
+
+add_library(rotproof_validate
+  ${ROTPROOF_VALIDATE_READER_SOURCES}
+  block_reader.cpp
+  checker.cpp
+  detect.cpp
+  diagnosis.cpp
+  fast_rotation.cpp
+  precise.cpp
+  validation.cpp
+  vectors.cpp
+  verdict_report.cpp)
+add_library(rotproof::validate ALIAS rotproof_validate)
+find_package(Threads REQUIRED)
+target_link_libraries(rotproof_validate
+  PUBLIC rotproof::core
+  PRIVATE FastFloat::fast_float fmt::fmt nlohmann_json::nlohmann_json Threads::Threads $<BUILD_INTERFACE:rotproof_warnings>)

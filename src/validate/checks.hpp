@@ -1,0 +1,78 @@
+/// @file
+/// The per-row checks of validate: each representation valid by itself, all of a row's
+/// representations the same rotation, decoded angles canonical; verdicts certified.
+#pragma once
+
+#include "rotproof/convention.hpp"
+#include "validate/columns.hpp"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rotproof::validate {
+
+enum class check_kind : int {
+  matrix_orthogonal,         ///< (M^T M)[i][j] = delta_ij
+  matrix_determinant,        ///< det M = 1
+  matrix_bottom_row,         ///< 4x4: m30 m31 m32 m33 = 0 0 0 1
+  quaternion_norm,           ///< |q| = 1
+  axis_norm,                 ///< |axis| = 1
+  matrix_vs_angles,          ///< m[r][c] = R(angles)[r][c]
+  quaternion_vs_angles,      ///< q = +-q(angles)
+  axis_angle_vs_angles,      ///< (cos(t/2), sin(t/2) axis) = +-q(angles)
+  quaternion_vs_matrix,      ///< R(q)[r][c] = m[r][c]
+  axis_angle_vs_matrix,      ///< R(axis, angle)[r][c] = m[r][c]
+  axis_angle_vs_quaternion,  ///< (cos(t/2), sin(t/2) axis) = +-q
+  canonical_range,           ///< --canonical: angles in the convention's ranges
+  free_angle,                ///< --canonical: the free angle 0 at a singularity
+};
+const char* check_name(check_kind kind);
+/// The entry a check's item number names: "m01", "qx", "(M^T M)[0][1]", "det", "|q|".
+std::string item_name(check_kind kind, int item, const std::array<std::string, 3>& angle_names);
+
+struct check_options {
+  convention conv;
+  bool degrees = true;      ///< angle columns (and the axis-angle angle) in degrees
+  double tolerance = 1e-9;  ///< absolute, per entry
+  bool canonical = false;   ///< notes on ranges and free angles become failures
+};
+
+/// One failed check of one row.
+struct failure {
+  check_kind kind;
+  std::string item;            ///< "m01", "qx", ...
+  double expected = 0;
+  std::string expected_exact;  ///< exact value when known ("sqrt(2)/2"), else empty
+  double found = 0;
+  double error = 0;
+};
+
+/// What one row gave: its failures (empty when it passed), notes, and the likely cause.
+struct row_outcome {
+  long line = 0;
+  double max_error = 0;            ///< largest error over every check of the row
+  std::vector<failure> failures;
+  std::vector<std::string> notes;  ///< non-canonical angles (not failures unless --canonical)
+  std::string cause;               ///< the likely cause of the failures, when one explains them
+  bool precise = false;            ///< a verdict was close: decided in CLN at high precision
+  bool translation = false;        ///< 4x4 with a non-zero translation column (reported, not judged)
+  bool failed() const { return !failures.empty(); }
+};
+
+/// Checks rows of one schema. check() may be called from several threads at once.
+class row_checker {
+ public:
+  row_checker(const schema& s, const check_options& options);
+  ~row_checker();
+  row_checker(const row_checker&) = delete;
+  row_checker& operator=(const row_checker&) = delete;
+  row_outcome check(const row& r) const;
+
+ private:
+  struct impl;
+  std::unique_ptr<impl> impl_;
+};
+
+}  // namespace rotproof::validate

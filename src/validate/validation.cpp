@@ -1,0 +1,136 @@
+/// @file
+/// The validation run: format by the first character, schema from the first line, rows
+/// parsed and checked block by block on worker threads, results merged in file order.
+#include "validate/validation.hpp"
+
+#include "validate/block_reader.hpp"
+#include "validate/csv_reader.hpp"
+#include "validate/input_error.hpp"
+#include "validate/jsonl_reader.hpp"
+#include "validate/parallel_blocks.hpp"
+
+#include <memory>
+
+namespace rotproof::validate {
+
+schema for_each_row_block(const row_stream& stream, input_format& format,
+                          const std::function<void(const schema&)>& schema_ready,
+                          const std::function<merge_step(std::vector<row>&&)>& per_block) {
+  block_reader reader(stream.path);
+  std::string first;
+  bool unterminated = false;
+  if (!reader.first_line(first, unterminated)) throw input_error(1, 0, "empty file (expected a header line or JSON objects)");
+  const std::size_t start = first.find_first_not_of(" \t");
+  format = start != std::string::npos && first[start] == '{' ? input_format::jsonl : input_format::csv;
+
+  schema s;
+  std::unique_ptr<jsonl_parser> json;
+  std::vector<row> first_rows;
+  if (format == input_format::csv) {
+    s = make_schema(split_csv_header(first, 1), stream.naming, 1);
+  } else {
+    s = make_schema(jsonl_keys(first, 1, unterminated), stream.naming, 1, {"exact"});
+    json = std::make_unique<jsonl_parser>(s);
+    first_rows.emplace_back();
+    json->parse(first, 1, first_rows.back(), unterminated);
+  }
+  if (schema_ready) schema_ready(s);
+
+  long rows = static_cast<long>(first_rows.size());
+  if (!first_rows.empty()) per_block(std::move(first_rows))(0);
+  long lines = 1;  // lines before the next block: the header, or the first object
+  // A worker's result: its rows' merge step, how many lines it read, or the error it met
+  // (with the line within the block).
+  struct block_done {
+    long lines = 0;
+    merge_step merge;
+    std::optional<input_error> error;
+  };
+  const auto work = [&](text_block& block) {
+    block_done done;
+    std::vector<row> parsed;
+    parsed.reserve(block.data.size() / 64 + 1);
+    try {
+      for_each_line(block, [&](std::string_view line, long number, bool last_unterminated) {
+        parsed.emplace_back();
+        if (json) json->parse(line, number, parsed.back(), last_unterminated);
+        else parse_csv_row(line, number, s, parsed.back(), last_unterminated);
+      });
+    } catch (const input_error& e) {
+      done.error = e;
+      return done;
+    }
+    done.lines = static_cast<long>(parsed.size());
+    done.merge = per_block(std::move(parsed));
+    return done;
+  };
+  process_blocks(reader, stream.threads, work, [&](block_done&& done) {
+    if (done.error) throw input_error(done.error->line + lines, done.error->column, done.error->reason);
+    done.merge(lines);
+    lines += done.lines;
+    rows += done.lines;
+    if (stream.progress && reader.size() > 0)
+      stream.progress(static_cast<double>(reader.consumed()) / static_cast<double>(reader.size()));
+  });
+  if (rows == 0) throw input_error(2, 0, "no data rows (the file has only a header)");
+  return s;
+}
+
+validation_summary run_validation(const validation_request& request,
+                                  const std::function<void(const schema&, input_format)>& schema_ready,
+                                  const std::function<void(const row_outcome&)>& sink) {
+  validation_summary summary;
+  std::unique_ptr<row_checker> checker;
+  input_format format = input_format::csv;
+  const row_stream stream{request.path, angle_naming{request.options.conv.angle_names, false}, request.threads,
+                          request.progress};
+  // Counters of one block, merged into the summary in file order.
+  struct block_stats {
+    long rows = 0, failed = 0, notes = 0, precise = 0, translation = 0;
+    double max_error = 0;
+    long max_line = 0;
+  };
+  for_each_row_block(
+      stream, format,
+      [&](const schema& s) {
+        checker = std::make_unique<row_checker>(s, request.options);
+        summary.matrix_size = s.matrix_size;
+        if (schema_ready) schema_ready(s, format);
+      },
+      [&](std::vector<row>&& rows) -> merge_step {
+        auto kept = std::make_shared<std::vector<row_outcome>>();
+        block_stats stats;
+        for (const row& r : rows) {
+          row_outcome o = checker->check(r);
+          ++stats.rows;
+          if (o.failed()) ++stats.failed;
+          stats.notes += static_cast<long>(o.notes.size());
+          if (o.precise) ++stats.precise;
+          if (o.translation) ++stats.translation;
+          if (o.max_error > stats.max_error || stats.max_line == 0) {
+            stats.max_error = o.max_error;
+            stats.max_line = o.line;
+          }
+          if (o.failed() || !o.notes.empty()) kept->push_back(std::move(o));
+        }
+        return [kept, stats, &summary, &sink](long offset) {
+          summary.rows += stats.rows;
+          summary.failed += stats.failed;
+          summary.passed += stats.rows - stats.failed;
+          summary.notes += stats.notes;
+          summary.precise_rows += stats.precise;
+          summary.translation_rows += stats.translation;
+          if (stats.rows > 0 && (stats.max_error > summary.max_error || summary.max_error_line == 0)) {
+            summary.max_error = stats.max_error;
+            summary.max_error_line = stats.max_line + offset;
+          }
+          for (row_outcome& o : *kept) {
+            o.line += offset;
+            sink(o);
+          }
+        };
+      });
+  return summary;
+}
+
+}  // namespace rotproof::validate

@@ -1,0 +1,103 @@
+/// @file
+/// Grid and random test vectors with correctly rounded expected values.
+#include "validate/vectors.hpp"
+
+#include "rotproof/grid.hpp"
+#include "validate/fast_rotation.hpp"
+#include "validate/precise.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+
+namespace rotproof::validate {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// A double in [0, 1) from 53 random bits: the same on every platform (std distributions are not).
+double unit_interval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1p-53; }
+
+std::string num(double x) { return fmt::format("{:.17g}", x); }
+
+void canonical_sign(quat& q) {
+  for (double c : q) {
+    if (c == 0) continue;
+    if (c < 0)
+      for (double& d : q) d = -d;
+    return;
+  }
+}
+
+}  // namespace
+
+std::array<double, 3> random_angles(std::uint64_t seed, long index, bool proper_euler) {
+  std::array<double, 3> a{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double u = unit_interval(splitmix64(seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) * 3 + i));
+    if (i == 1) a[i] = proper_euler ? 180 * u : -90 + 180 * u;
+    else a[i] = -180 + 360 * u;
+  }
+  return a;
+}
+
+std::string make_vectors(const vectors_request& request) {
+  const convention& conv = request.conv;
+  std::string out;
+  const auto& names = conv.angle_names;
+  if (!request.jsonl) {
+    out += names[0] + "," + names[1] + "," + names[2];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) out += fmt::format(",m{}{}", r, c);
+    out += ",qw,qx,qy,qz\n";
+  }
+  const auto write_row = [&](const std::array<double, 3>& angles, const mat3& m, quat q, const lattice_entry* exact) {
+    canonical_sign(q);
+    bool negated = false;
+    if (exact != nullptr) {
+      for (std::size_t i = 0; i < 4; ++i)
+        if (q[i] != exact->q[i]) negated = true;
+    }
+    if (!request.jsonl) {
+      out += num(angles[0]) + "," + num(angles[1]) + "," + num(angles[2]);
+      for (double v : m) out += "," + num(v);
+      for (double v : q) out += "," + num(v);
+      out += "\n";
+      return;
+    }
+    static const char* const qn[4] = {"qw", "qx", "qy", "qz"};
+    out += fmt::format("{{\"{}\": {}, \"{}\": {}, \"{}\": {}", names[0], num(angles[0]), names[1], num(angles[1]),
+                       names[2], num(angles[2]));
+    for (std::size_t i = 0; i < 9; ++i) out += fmt::format(", \"m{}{}\": {}", i / 3, i % 3, num(m[i]));
+    for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", qn[i], num(q[i]));
+    if (exact != nullptr) {
+      out += ", \"exact\": {";
+      for (std::size_t i = 0; i < 9; ++i) out += fmt::format("{}\"m{}{}\": \"{}\"", i ? ", " : "", i / 3, i % 3, exact->m_exact[i]);
+      for (std::size_t i = 0; i < 4; ++i)
+        out += fmt::format(", \"{}\": \"{}\"", qn[i], negated ? exact->q_negated[i] : exact->q_exact[i]);
+      out += "}";
+    }
+    out += "}\n";
+  };
+
+  const lattice_cache cache(conv);
+  for (const std::array<int, 3>& t : grid_triples(request.step)) {
+    const lattice_entry& e = cache.get(t);
+    write_row({static_cast<double>(t[0]), static_cast<double>(t[1]), static_cast<double>(t[2])}, e.m, e.q, &e);
+  }
+  for (long i = 0; i < request.random; ++i) {
+    const std::array<double, 3> a = random_angles(request.seed, i, conv.is_proper_euler());
+    mat3 m{};
+    quat q{};
+    correctly_rounded_reference(conv, true, a, m, q);
+    write_row(a, m, q, nullptr);
+  }
+  return out;
+}
+
+}  // namespace rotproof::validate

@@ -1,0 +1,33 @@
+/// @file
+/// Test vectors for other implementations: angles with the expected matrix and quaternion,
+/// in the columns validate reads.
+#pragma once
+
+#include "rotproof/convention.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace rotproof::validate {
+
+struct vectors_request {
+  convention conv;
+  int step = 90;            ///< every grid triple of multiples of step in [0, 360)
+  long random = 0;          ///< then this many random triples in the canonical ranges
+  std::uint64_t seed = 1;   ///< the random triples depend on the seed only (splitmix64)
+  bool jsonl = false;       ///< JSON Lines (with the exact strings of grid rows) instead of CSV
+};
+
+/// The vectors as text: CSV with a header (angles by the convention's names, m00 ... m22,
+/// qw qx qy qz) or JSON Lines with the same keys and, for grid rows, an "exact" object of the
+/// exact values as strings. Numbers have 17 significant digits: grid values are the exact
+/// values rounded to nearest, random ones are computed in CLN at 40 digits and rounded.
+/// The quaternion has its canonical sign (first non-zero of w, x, y, z positive).
+std::string make_vectors(const vectors_request& request);
+
+/// The seed's i-th random angle triple in degrees (first and third in [-180, 180), middle in
+/// [-90, 90] for Tait-Bryan or [0, 180] for proper Euler). Exposed for the tests.
+std::array<double, 3> random_angles(std::uint64_t seed, long index, bool proper_euler);
+
+}  // namespace rotproof::validate

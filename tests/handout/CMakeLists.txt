@@ -1,0 +1,12 @@
+# handout_tests: geometry (drawn axes = R x, R y, R z), content and layout, and the rendered
+# PDF (pdftotext, pdftoppm), SVG, TikZ and HTML; handout_test.sh: the CLI and pdflatex.
+rotproof_catch_test(handout_tests
+  SOURCES
+    test_handout_content.cpp
+    test_handout_geometry.cpp
+    test_handout_render.cpp
+  LIBS rotproof::report)
+foreach(case cli reproducible convention pdflatex html)
+  add_test(NAME handout:${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handout_test.sh $<TARGET_FILE:rotproof> ${case})
+endforeach()
