@@ -52,8 +52,8 @@ certificate prove_singularities(const proof_input& in) {
   const exact_polynomial det_at(gram_det, in.sym);
   const polynomial_matrix rotation(in.rotation, in.sym);
   std::vector<grid_point> singular_points;
-  for (const auto& t : grid_triples(in.step))
-    if (det_at.at(t).is_zero()) singular_points.push_back({t, rotation.at(t)});
+  for (const auto& triple : grid_triples(in.step))
+    if (det_at.at(triple).is_zero()) singular_points.push_back({triple, rotation.at(triple)});
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;

@@ -6,6 +6,7 @@ find_package(FastFloat REQUIRED)
 set(ROTPROOF_VALIDATE_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/columns.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/csv_reader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/input_error.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/jsonl_reader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/number_field.cpp
   CACHE INTERNAL "validate's reader sources")

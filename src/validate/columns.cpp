@@ -8,15 +8,6 @@
 
 namespace rotproof::validate {
 
-input_error::input_error(long line_number, long column_number, const std::string& why)
-    : std::runtime_error(line_number <= 0 ? why
-                                          : "line " + std::to_string(line_number) +
-                                                (column_number > 0 ? ", column " + std::to_string(column_number) : std::string()) +
-                                                ": " + why),
-      line(line_number),
-      column(column_number),
-      reason(why) {}
-
 namespace {
 constexpr const char* quaternion_names[4] = {"qw", "qx", "qy", "qz"};
 constexpr const char* axis_names[4] = {"axis_x", "axis_y", "axis_z", "angle"};
