@@ -124,13 +124,20 @@ rp_claim(name, r) := if r = [true]
 rp_zero(e) := is(ratsimp(e) = 0) or is(radcan(e) = 0)
   or is(ratsimp(trigsimp(trigexpand(e))) = 0) or is(ratsimp(trigreduce(expand(e))) = 0)$
 rp_zero_list(l) := every(rp_zero, l)$
+/* a = b for real algebraic numbers: their difference vanishes, or (when Maxima cannot denest
+   the radicals, as with sqrt(2 + sqrt(2))) their squares agree and their signs do. */
+rp_same(a, b) := rp_zero(a - b) or (rp_zero(a^2 - b^2) and is(float(a)*float(b) >= 0))$
 rp_zero_matrix(m) := rp_zero_list(flatten(args(m)))$
 rp_rad(d) := d*%pi/180$
 /* Exact cosine and sine of d degrees. Maxima evaluates multiples of 30 and 45 degrees itself; a
-   multiple 15 k is written as 45 k - 30 k and expanded, since it leaves cos(%pi/12) alone. */
-rp_cosd(d) := if integerp(d/15) then subst([rp_u = (d/15)*%pi/4, rp_v = -(d/15)*%pi/6], trigexpand(cos(rp_u + rp_v)))
+   multiple 15 k is written as 45 k - 30 k and expanded, since it leaves cos(%pi/12) alone; a
+   multiple of 7.5 (a half angle) by the half-angle formulas, the sign taken from a float (such
+   a value is never near 0: the zeros lie at multiples of 90). */
+rp_cosd(d) := if integerp(d/15) then subst([rp_x45 = (d/15)*%pi/4, rp_x30 = -(d/15)*%pi/6], trigexpand(cos(rp_x45 + rp_x30)))
+  elseif integerp(2*d/15) then (if float(cos(rp_rad(d))) < 0 then -1 else 1)*sqrt((1 + rp_cosd(2*d))/2)
   else cos(rp_rad(d))$
-rp_sind(d) := if integerp(d/15) then subst([rp_u = (d/15)*%pi/4, rp_v = -(d/15)*%pi/6], trigexpand(sin(rp_u + rp_v)))
+rp_sind(d) := if integerp(d/15) then subst([rp_x45 = (d/15)*%pi/4, rp_x30 = -(d/15)*%pi/6], trigexpand(sin(rp_x45 + rp_x30)))
+  elseif integerp(2*d/15) then (if float(sin(rp_rad(d))) < 0 then -1 else 1)*sqrt((1 - rp_cosd(2*d))/2)
   else sin(rp_rad(d))$
 /* Active, right-handed rotations about the coordinate axes and their half-angle quaternions
    (w, x, y, z). */
@@ -150,10 +157,10 @@ rp_qmatrix(q) := block([w: q[1], x: q[2], y: q[3], z: q[4]], matrix(
   [1 - 2*(y^2 + z^2), 2*(x*y - z*w), 2*(x*z + y*w)],
   [2*(x*y + z*w), 1 - 2*(x^2 + z^2), 2*(y*z - x*w)],
   [2*(x*z - y*w), 2*(y*z + x*w), 1 - 2*(x^2 + y^2)]))$
-/* Rodrigues: R = I + sin(t) K + (1 - cos(t)) K^2, K the cross-product matrix of the axis
-   (t in degrees). */
-rp_rodrigues(n, t) := block([k: matrix([0, -n[3], n[2]], [n[3], 0, -n[1]], [-n[2], n[1], 0])],
-  ident(3) + rp_sind(t)*k + (1 - rp_cosd(t))*(k . k))$
+/* Rodrigues: R = I + sin(t) K + (1 - cos(t)) K^2, K the cross-product matrix of the axis,
+   given cos(t) for t in [0, 180] (so sin(t) = sqrt(1 - cos(t)^2)). */
+rp_rodrigues(n, c) := block([k: matrix([0, -n[3], n[2]], [n[3], 0, -n[1]], [-n[2], n[1], 0])],
+  ident(3) + sqrt(1 - c^2)*k + (1 - c)*(k . k))$
 rp_first_nonzero_positive(l) := block([nz: sublist(l, lambda([e], not rp_zero(e)))],
   is(nz # []) and is(first(nz) > 0))$
 )";
@@ -172,8 +179,8 @@ rp_qat(d) := subst(rp_half_trig_at(d), rp_Q)$
 rp_cs: [rp_c1 = cos(rp_t1), rp_s1 = sin(rp_t1), rp_c2 = cos(rp_t2), rp_s2 = sin(rp_t2),
         rp_c3 = cos(rp_t3), rp_s3 = sin(rp_t3)]$
 /* Jacobian of the nine entries by the three angles: rank < 3 exactly where det(J^T J) = 0. */
-rp_v: flatten(args(rp_R))$
-rp_J: apply(matrix, makelist(makelist(diff(rp_v[i], [rp_t1, rp_t2, rp_t3][k]), k, 1, 3), i, 1, 9))$
+rp_entries: flatten(args(rp_R))$
+rp_J: apply(matrix, makelist(makelist(diff(rp_entries[i], [rp_t1, rp_t2, rp_t3][k]), k, 1, 3), i, 1, 9))$
 rp_G: transpose(rp_J) . rp_J$
 rp_gram_det: determinant(rp_G)$
 rp_gram_at(d) := determinant(subst(rp_trig_at(d), rp_G))$
@@ -189,7 +196,7 @@ rp_grid_claim(d, m) := rp_zero_matrix(rp_at(d) - m)
   and rp_zero_matrix(transpose(m) . m - ident(3)) and rp_zero(determinant(m) - 1)$
 /* ... and the combinations the table lists are the whole grid, each once, each reaching its
    orientation's matrix. */
-rp_combinations_claim() := is(sort(apply(append, map(lambda([i], rp_combos[i]), rp_indices))) = sort(rp_triples))
+rp_combinations_claim() := is(sort(lreduce(append, map(lambda([i], rp_combos[i]), rp_indices), [])) = sort(rp_triples))
   and every(lambda([i], every(lambda([d], rp_zero_matrix(rp_at(d) - rp_matrix[i])), rp_combos[i])), rp_indices)$
 /* twenty-four: the 64 quarter-turn combinations give 24 distinct matrices, each a signed
    permutation matrix of determinant +1 (there are exactly 24); the tabulated quarter turns
@@ -205,11 +212,12 @@ rp_distinct_claim() := block([ok: is(rp_qt_count = 24)],
     if rp_zero_matrix(rp_qt_matrix[i] - rp_qt_matrix[j]) then ok: false,
   ok)$
 rp_cube_rotations_claim() := every(lambda([i], rp_signed_permutation(rp_qt_matrix[i])), rp_qt_indices)$
-/* singularities: of the n^3 grid points (n = 360/step) 2 n^2 make J lose rank, reaching 2 n
-   distinct matrices; an orientation is flagged singular exactly where J loses rank at its
+/* singularities: of the n^3 grid points (n = 360/step) k n^2 make J lose rank, reaching k n
+   distinct matrices, k the number of poles on the grid; an orientation is flagged singular exactly where J loses rank at its
    angles. */
-rp_singular_grid_claim() := block([s: sublist(rp_triples, lambda([d], rp_zero(rp_gram_at(d)))), n: 360/rp_step],
-  is(length(s) = 2*n^2) and is(rp_distinct_count(map(rp_at, s)) = 2*n))$
+rp_singular_grid_claim() := block([s: sublist(rp_triples, lambda([d], rp_zero(rp_gram_at(d)))), n: 360/rp_step,
+    k: length(sublist(rp_poles, lambda([p], is(mod(p, rp_step) = 0))))],
+  is(length(s) = k*n^2) and is(rp_distinct_count(map(rp_at, s)) = k*n))$
 rp_singular_claim(i) := is(rp_singular[i] = rp_zero(rp_gram_at(rp_angles[i])))$
 /* encodings: canonical ranges (first and third in (-180, 180], middle in rp_middle, third 0
    at a pole), and the angles rebuild the matrix ... */
@@ -220,13 +228,15 @@ rp_angles_claim(i) := rp_canonical_angles(rp_angles[i]) and rp_zero_matrix(rp_at
    the elementary half-angle quaternions ... */
 rp_quaternion_claim(i) := block([q: rp_q[i], p: rp_qat(rp_angles[i])],
   rp_zero(apply("+", q^2) - 1) and rp_first_nonzero_positive(q)
-  and rp_zero_matrix(rp_qmatrix(q) - rp_matrix[i]) and (rp_zero_list(q - p) or rp_zero_list(q + p)))$
-/* ... and the axis-angle pair (unit axis, angle in [0, 180], axis (1, 0, 0) at 0, first
-   non-zero axis component positive at 180) rebuilds it by Rodrigues' formula. */
-rp_axis_angle_claim(i) := block([n: rp_axis[i], t: rp_angle[i]],
-  rp_zero(apply("+", n^2) - 1) and is(0 <= t) and is(t <= 180)
-  and (if t = 0 then is(n = [1, 0, 0]) elseif t = 180 then rp_first_nonzero_positive(n) else true)
-  and rp_zero_matrix(rp_rodrigues(n, t) - rp_matrix[i]))$
+  and rp_zero_matrix(rp_qmatrix(q) - rp_matrix[i]) and (every(rp_same, q, p) or every(rp_same, q, -p)))$
+/* ... and the axis-angle pair (unit axis, angle in [0, 180] given by its cosine and, when a
+   multiple of 15, in degrees; axis (1, 0, 0) at 0, first non-zero axis component positive at
+   180) rebuilds it by Rodrigues' formula. */
+rp_axis_angle_claim(i) := block([n: rp_axis[i], t: rp_angle[i], c: rp_cos_angle[i]],
+  rp_zero(apply("+", n^2) - 1) and is(-1 <= c) and is(c <= 1)
+  and (not integerp(t) or (is(0 <= t) and is(t <= 180) and rp_zero(rp_cosd(t) - c)))
+  and (if c = 1 then is(n = [1, 0, 0]) elseif c = -1 then rp_first_nonzero_positive(n) else true)
+  and rp_zero_matrix(rp_rodrigues(n, c) - rp_matrix[i]))$
 /* group: the quarter turns contain the identity, every product and every inverse ... */
 rp_qt_find(m) := sublist(rp_qt_indices, lambda([k], is(m = rp_qt_matrix[k])))$
 rp_group_closed_claim() := is(rp_qt_find(ident(3)) # [])
@@ -304,18 +314,21 @@ std::string maxima_script(const maxima_input& in) {
   out += ")$\n";
   out += "rp_step: " + std::to_string(in.step) + "$\n";
   out += "/* The table: index, canonical angles, matrix, quaternion (w, x, y, z), axis, angle in\n"
-         "   degrees, singular, the grid combinations that reach it. */\n";
-  out += "rp_orientation(i, angles, m, q, n, t, singular, combos) := (rp_angles[i]: angles, rp_matrix[i]: m,\n"
-         "  rp_q[i]: q, rp_axis[i]: n, rp_angle[i]: t, rp_singular[i]: singular, rp_combos[i]: combos)$\n";
+         "   degrees (unknown off the 15-degree lattice), its cosine, singular, the grid combinations\n"
+         "   that reach it. */\n";
+  out += "rp_orientation(i, angles, m, q, n, t, c, singular, combos) := (rp_angles[i]: angles, rp_matrix[i]: m,\n"
+         "  rp_q[i]: q, rp_axis[i]: n, rp_angle[i]: t, rp_cos_angle[i]: c, rp_singular[i]: singular,\n"
+         "  rp_combos[i]: combos)$\n";
   for (const orientation& o : in.table.orientations) {
     std::string combos = "[";
     for (std::size_t k = 0; k < o.combinations.size(); ++k) combos += (k > 0 ? ", " : "") + maxima_list(o.combinations[k]);
     combos += "]";
     out += "rp_orientation(" + std::to_string(o.index) + ", " + maxima_list(o.angles) + ", " + maxima_matrix(o.matrix) +
            ",\n  " + maxima_list(std::vector<exact>{o.q.w, o.q.x, o.q.y, o.q.z}) + ", " +
-           maxima_list(std::vector<exact>{o.rotation.axis[0], o.rotation.axis[1], o.rotation.axis[2]}) + ", " +
-           std::to_string(o.rotation.angle_degrees) + ", " + (o.singular ? "true" : "false") + ",\n  " + combos +
-           ")$\n";
+           "[" + axis_component(o.rotation, 0) + ", " + axis_component(o.rotation, 1) + ", " +
+           axis_component(o.rotation, 2) + "], " +
+           (o.rotation.angle_known ? std::to_string(o.rotation.angle_degrees) : std::string("unknown")) + ", " +
+           o.rotation.cos_angle.to_string() + ", " + (o.singular ? "true" : "false") + ",\n  " + combos + ")$\n";
   }
   out += "rp_count: " + std::to_string(in.table.orientations.size()) + "$\n";
   out += "/* The quarter-turn table's matrices (the twenty-four and group theorems). */\n";
