@@ -28,6 +28,7 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
 
 # Warnings live on an interface target that our own targets link PRIVATE, so consumers of
 # rotproof::core never inherit them.
@@ -45,6 +46,11 @@ add_subdirectory(src/report)
 add_subdirectory(src/validate)
 add_subdirectory(src/cli)
 include(cmake/rotproof_install.cmake)
+# Unity builds for the targets whose files share heavy headers (CLI11 in every subcommand,
+# GiNaC in the core and the proofs): about a minute less per build, and ./run test builds three
+# times. A helper name defined in two files of one of these targets then clashes: keep such
+# helpers distinct (or in a named namespace).
+set_target_properties(rotproof rotproof_core rotproof_proofs PROPERTIES UNITY_BUILD ON)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   include(CTest)

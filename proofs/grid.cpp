@@ -4,6 +4,7 @@
 #include "proof_support.hpp"
 
 #include "rotproof/grid.hpp"
+#include "rotproof/parallel.hpp"
 
 namespace rotproof {
 namespace {
@@ -40,14 +41,21 @@ certificate prove_grid(const proof_input& in) {
   c.method = "substitute the exact cosines and sines into the symbolic matrix and check each "
              "matrix in exact arithmetic";
   c.outcome = verdict::proven;
-  for (const grid_point& p : evaluate_grid(in.rotation, in.sym, step)) {
-    const std::string failure = grid_failure(p.matrix, integer);
-    c.steps.push_back({describe_angles(in.conv, p.degrees),
-                       to_string(p.matrix) + (failure.empty() ? ": orthogonal, det 1" : ": " + failure)});
-    if (!failure.empty() && c.outcome == verdict::proven) {
-      c.outcome = verdict::refuted;
-      c.counterexample = describe_angles(in.conv, p.degrees) + ": R = " + to_string(p.matrix) + ", " + failure;
-    }
+  const std::vector<grid_point> points = evaluate_grid(in.rotation, in.sym, step);
+  std::vector<std::string> failures(points.size());
+  c.steps.resize(points.size());
+  // Every point is checked on its own, in exact arithmetic only: spread over the cores.
+  parallel_for(points.size(), 256, [&](std::size_t i) {
+    const grid_point& p = points[i];
+    failures[i] = grid_failure(p.matrix, integer);
+    c.steps[i] = {describe_angles(in.conv, p.degrees),
+                  to_string(p.matrix) + (failures[i].empty() ? ": orthogonal, det 1" : ": " + failures[i])};
+  });
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (failures[i].empty()) continue;
+    c.outcome = verdict::refuted;
+    c.counterexample = describe_angles(in.conv, points[i].degrees) + ": R = " + to_string(points[i].matrix) + ", " + failures[i];
+    break;
   }
   return c;
 }

@@ -11,6 +11,7 @@ add_library(rotproof_core
   grid.cpp
   group.cpp
   jacobian.cpp
+  parallel.cpp
   polynomial_matrix.cpp
   symbolic.cpp
   table_builder.cpp)
@@ -20,4 +21,4 @@ target_include_directories(rotproof_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 # BUILD_INTERFACE: a static library exports even its PRIVATE links; the warnings stay ours.
-target_link_libraries(rotproof_core PUBLIC PkgConfig::GINAC PRIVATE $<BUILD_INTERFACE:rotproof_warnings>)
+target_link_libraries(rotproof_core PUBLIC PkgConfig::GINAC Threads::Threads PRIVATE $<BUILD_INTERFACE:rotproof_warnings>)

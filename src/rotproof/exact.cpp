@@ -53,18 +53,6 @@ wide gcd_wide(wide a, wide b) {
   return a;
 }
 
-// sqrt(radicands[i]) * sqrt(radicands[j]) = coefficient * sqrt(radicands[index]).
-struct radical_product {
-  std::int64_t coefficient;
-  int index;
-};
-radical_product multiply_radicals(int i, int j) {
-  const unsigned long a = radicands[static_cast<std::size_t>(i)];
-  const unsigned long b = radicands[static_cast<std::size_t>(j)];
-  const unsigned long g = gcd_ul(a, b);
-  return {static_cast<std::int64_t>(g), radicand_index((a / g) * (b / g))};
-}
-
 std::string integer_string(const cln::cl_I& value) {
   std::ostringstream out;
   cln::fprintdecimal(out, value);
@@ -184,55 +172,115 @@ term_map exact::terms() const {
 
 namespace {
 
+// Binary gcd: no division, which is what makes the common case cheap.
 std::uint64_t gcd_u64(std::uint64_t a, std::uint64_t b) {
-  while (b != 0) {
-    const std::uint64_t t = a % b;
-    a = b;
-    b = t;
-  }
-  return a;
+  if (a == 0) return b;
+  if (b == 0) return a;
+  const int shift = __builtin_ctzll(a | b);
+  a >>= __builtin_ctzll(a);
+  do {
+    b >>= __builtin_ctzll(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+  } while (b != 0);
+  return a << shift;
 }
 
-// Reduces (num / den) to lowest terms with den > 0; false when it does not fit the fast form.
-bool reduce_fast(std::array<wide, 8>& num, wide& den, std::array<std::int64_t, 8>& out_num, std::int64_t& out_den) {
-  // Most values are small: take the gcd in 64 bits when everything fits (128-bit division is slow).
+std::uint64_t magnitude(std::int64_t n) { return n < 0 ? 0 - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n); }
+
+// Reduces (num / den), den != 0, to lowest terms with den > 0 in 64 bits; false when it does
+// not fit the fast form.
+bool reduce_narrow(std::array<std::int64_t, 8>& num, std::int64_t den, std::int64_t& out_den) {
+  std::uint64_t bits = 0;
+  for (const std::int64_t n : num) bits |= magnitude(n);
+  if (bits == 0) {
+    out_den = 1;
+    return true;
+  }
+  const std::uint64_t den_magnitude = magnitude(den);
+  if ((den_magnitude & (den_magnitude - 1)) == 0) {
+    // Every cosine on the grid has a power-of-two denominator: then the gcd is the lowest set
+    // bit of all entries together, and a shift divides (exactly, so an arithmetic shift, as
+    // C++20 and GCC and Clang before it define it, keeps the sign).
+    const int shift = __builtin_ctzll(bits | den_magnitude);
+    if (shift != 0) {
+      den >>= shift;
+      for (std::int64_t& n : num) n >>= shift;
+    }
+  } else {
+    std::uint64_t g = den_magnitude;
+    for (const std::int64_t n : num)
+      if (n != 0 && g != 1) g = gcd_u64(g, magnitude(n));
+    if (g != 1) {
+      const auto d = static_cast<std::int64_t>(g);
+      den /= d;
+      for (std::int64_t& n : num) n /= d;
+    }
+  }
+  if (den < 0) {
+    den = -den;
+    for (std::int64_t& n : num) n = -n;
+  }
+  if (den >= fast_limit) return false;
+  for (const std::int64_t n : num)
+    if (n >= fast_limit || n <= -fast_limit) return false;
+  out_den = den;
+  return true;
+}
+
+// As reduce_narrow, from 128-bit intermediates (products of two 56-bit numbers, summed).
+bool reduce_fast(const std::array<wide, 8>& num, wide den, std::array<std::int64_t, 8>& out_num, std::int64_t& out_den) {
   constexpr wide limit64 = static_cast<wide>(INT64_MAX);
   bool narrow = den <= limit64 && den >= -limit64;
   for (const wide n : num) narrow = narrow && n <= limit64 && n >= -limit64;
-  wide g;
-  const std::uint64_t den64 = narrow ? static_cast<std::uint64_t>(den < 0 ? -den : den) : 0;
-  if (narrow && den64 != 0 && (den64 & (den64 - 1)) == 0) {
-    // A power-of-two denominator (every cosine on the grid has one): the gcd is the smallest
-    // power of two among the trailing zeros, found without a division.
-    int shift = __builtin_ctzll(den64);
-    for (const wide n : num)
-      if (n != 0) shift = std::min(shift, __builtin_ctzll(static_cast<std::uint64_t>(n < 0 ? -n : n)));
-    g = static_cast<wide>(std::uint64_t{1} << shift);
-  } else if (narrow) {
-    std::uint64_t h = den64;
-    for (const wide n : num)
-      if (n != 0 && h != 1) h = gcd_u64(h, static_cast<std::uint64_t>(n < 0 ? -n : n));
-    g = static_cast<wide>(h);
-  } else {
-    g = den;
-    for (const wide n : num) g = gcd_wide(g, n);
+  if (narrow) {
+    for (std::size_t k = 0; k < 8; ++k) out_num[k] = static_cast<std::int64_t>(num[k]);
+    return reduce_narrow(out_num, static_cast<std::int64_t>(den), out_den);
   }
-  if (g == 0) g = 1;
+  wide g = den;
+  for (const wide n : num) g = gcd_wide(g, n);
   if (den < 0) g = -g;
-  if (g != 1) {
-    den /= g;
-    for (wide& n : num) n /= g;
-  }
+  den /= g;
   if (den >= fast_limit) return false;
-  bool all_zero = true;
   for (std::size_t k = 0; k < 8; ++k) {
-    if (num[k] >= fast_limit || num[k] <= -fast_limit) return false;
-    out_num[k] = static_cast<std::int64_t>(num[k]);
-    all_zero = all_zero && out_num[k] == 0;
+    const wide n = num[k] / g;
+    if (n >= fast_limit || n <= -fast_limit) return false;
+    out_num[k] = static_cast<std::int64_t>(n);
   }
-  out_den = all_zero ? 1 : static_cast<std::int64_t>(den);
+  out_den = static_cast<std::int64_t>(den);
   return true;
 }
+
+// The product of basis elements i and j (index r + 4 n for sqrt(radicands[r]) t^n) as up to
+// two terms coefficient * basis: sqrt(a) sqrt(b) = g sqrt(a b / g^2), and t^2 = 2 + sqrt(2).
+struct basis_product {
+  int index[2];
+  std::int64_t coefficient[2];  // 0 when the term is absent
+};
+constexpr int radicand_slot(unsigned long n) { return n == 1 ? 0 : n == 2 ? 1 : n == 3 ? 2 : 3; }
+constexpr unsigned long gcd_constexpr(unsigned long a, unsigned long b) { return b == 0 ? a : gcd_constexpr(b, a % b); }
+constexpr std::array<std::array<basis_product, 8>, 8> make_basis_products() {
+  std::array<std::array<basis_product, 8>, 8> table{};
+  for (int i = 0; i < 8; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      const unsigned long a = radicands[static_cast<std::size_t>(i % 4)];
+      const unsigned long b = radicands[static_cast<std::size_t>(j % 4)];
+      const unsigned long g = gcd_constexpr(a, b);
+      const unsigned long m = (a / g) * (b / g);
+      const auto c = static_cast<std::int64_t>(g);
+      basis_product& p = table[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+      if (i >= 4 && j >= 4) {
+        // c sqrt(m) t^2 = 2 c sqrt(m) + c sqrt(m) sqrt(2)
+        const unsigned long h = gcd_constexpr(m, 2);
+        p = {{radicand_slot(m), radicand_slot((m / h) * (2 / h))}, {2 * c, c * static_cast<std::int64_t>(h)}};
+      } else {
+        p = {{radicand_slot(m) + ((i >= 4 || j >= 4) ? 4 : 0), 0}, {c, 0}};
+      }
+    }
+  }
+  return table;
+}
+constexpr auto basis_products = make_basis_products();
 
 }  // namespace
 
@@ -443,17 +491,27 @@ exact exact::operator-() const {
 
 exact& exact::operator+=(const exact& other) {
   if (fast_ && other.fast_) {
-    // a/d1 + b/d2 = (a (d2/g) + b (d1/g)) / (d1 d2 / g)
-    const wide g = gcd_wide(fast_value_.den, other.fast_value_.den);
-    const wide f1 = other.fast_value_.den / g;
-    const wide f2 = fast_value_.den / g;
-    std::array<wide, 8> num{};
-    for (std::size_t k = 0; k < 8; ++k) num[k] = fast_value_.num[k] * f1 + other.fast_value_.num[k] * f2;
-    wide den = static_cast<wide>(fast_value_.den) * f1;
+    const std::int64_t d1 = fast_value_.den;
+    const std::int64_t d2 = other.fast_value_.den;
     fast_form result;
-    if (reduce_fast(num, den, result.num, result.den)) {
-      fast_value_ = result;
-      return *this;
+    if (d1 == d2) {
+      // One denominator (the common case): entries below 2^56 cannot overflow when added.
+      for (std::size_t k = 0; k < 8; ++k) result.num[k] = fast_value_.num[k] + other.fast_value_.num[k];
+      if (reduce_narrow(result.num, d1, result.den)) {
+        fast_value_ = result;
+        return *this;
+      }
+    } else {
+      // a/d1 + b/d2 = (a (d2/g) + b (d1/g)) / (d1 d2 / g)
+      const auto g = static_cast<std::int64_t>(gcd_u64(static_cast<std::uint64_t>(d1), static_cast<std::uint64_t>(d2)));
+      const wide f1 = d2 / g;
+      const wide f2 = d1 / g;
+      std::array<wide, 8> num{};
+      for (std::size_t k = 0; k < 8; ++k) num[k] = fast_value_.num[k] * f1 + other.fast_value_.num[k] * f2;
+      if (reduce_fast(num, static_cast<wide>(d1) * f1, result.num, result.den)) {
+        fast_value_ = result;
+        return *this;
+      }
     }
   }
   term_map sum = terms();
@@ -464,30 +522,52 @@ exact& exact::operator+=(const exact& other) {
 
 exact& exact::operator-=(const exact& other) { return *this += -other; }
 
+namespace {
+
+// num += x * y over the basis, accumulated in Acc (64 bits when the operands are small enough
+// that no sum can overflow, 128 bits otherwise).
+template <typename Acc>
+std::array<Acc, 8> multiply_numerators(const std::array<std::int64_t, 8>& a, const std::array<std::int64_t, 8>& b) {
+  std::array<Acc, 8> num{};
+  for (std::size_t i = 0; i < 8; ++i) {
+    const std::int64_t x = a[i];
+    if (x == 0) continue;
+    for (std::size_t j = 0; j < 8; ++j) {
+      const std::int64_t y = b[j];
+      if (y == 0) continue;
+      const basis_product& p = basis_products[i][j];
+      const Acc xy = static_cast<Acc>(x) * y;
+      num[static_cast<std::size_t>(p.index[0])] += xy * p.coefficient[0];
+      if (p.coefficient[1] != 0) num[static_cast<std::size_t>(p.index[1])] += xy * p.coefficient[1];
+    }
+  }
+  return num;
+}
+
+std::uint64_t magnitude_bits(const std::array<std::int64_t, 8>& num) {
+  std::uint64_t bits = 0;
+  for (const std::int64_t n : num) bits |= magnitude(n);
+  return bits;
+}
+
+}  // namespace
+
 exact& exact::operator*=(const exact& other) {
   if (fast_ && other.fast_) {
-    std::array<wide, 8> num{};
-    for (int i = 0; i < 8; ++i) {
-      const std::int64_t x = fast_value_.num[static_cast<std::size_t>(i)];
-      if (x == 0) continue;
-      for (int j = 0; j < 8; ++j) {
-        const std::int64_t y = other.fast_value_.num[static_cast<std::size_t>(j)];
-        if (y == 0) continue;
-        const radical_product p = multiply_radicals(i % 4, j % 4);
-        const wide xy = static_cast<wide>(x) * y * p.coefficient;
-        if (i >= 4 && j >= 4) {
-          // t^2 = 2 + sqrt(2)
-          num[static_cast<std::size_t>(p.index)] += 2 * xy;
-          const radical_product q = multiply_radicals(1, p.index);
-          num[static_cast<std::size_t>(q.index)] += xy * q.coefficient;
-        } else {
-          num[static_cast<std::size_t>(p.index + ((i >= 4 || j >= 4) ? 4 : 0))] += xy;
-        }
-      }
-    }
-    wide den = static_cast<wide>(fast_value_.den) * other.fast_value_.den;
     fast_form result;
-    if (reduce_fast(num, den, result.num, result.den)) {
+    // Below 2^26 each product is below 2^52; times a basis coefficient (at most 12) and summed
+    // over at most 64 products it stays below 2^62, so 64 bits hold it (and den below 2^62).
+    constexpr std::uint64_t small = std::uint64_t{1} << 26;
+    constexpr std::int64_t small_den = std::int64_t{1} << 31;
+    if ((magnitude_bits(fast_value_.num) | magnitude_bits(other.fast_value_.num)) < small &&
+        fast_value_.den < small_den && other.fast_value_.den < small_den) {
+      result.num = multiply_numerators<std::int64_t>(fast_value_.num, other.fast_value_.num);
+      if (reduce_narrow(result.num, fast_value_.den * other.fast_value_.den, result.den)) {
+        fast_value_ = result;
+        return *this;
+      }
+    } else if (reduce_fast(multiply_numerators<wide>(fast_value_.num, other.fast_value_.num),
+                           static_cast<wide>(fast_value_.den) * other.fast_value_.den, result.num, result.den)) {
       fast_value_ = result;
       return *this;
     }

@@ -3,6 +3,7 @@
 #include "rotproof/polynomial_matrix.hpp"
 
 #include "rotproof/grid.hpp"
+#include "rotproof/parallel.hpp"
 
 #include <stdexcept>
 
@@ -67,29 +68,27 @@ std::vector<exact_matrix> polynomial_matrix::on_grid(int step) const {
       third[e].push_back(std::move(values));
     }
   }
-  std::vector<exact_matrix> out;
-  out.reserve(triples.size());
-  std::vector<std::vector<exact>> prefix(9);
-  for (int a = 0; a < n; ++a) {
-    for (int b = 0; b < n; ++b) {
-      // coefficient * f0(a) * f1(b), shared by the n triples (a, b, *).
-      for (std::size_t e = 0; e < 9; ++e) {
-        prefix[e].clear();
-        for (const auto& mono : entries_[e].monomials()) {
-          prefix[e].push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
-                              exact_polynomial::factor(mono.powers[1], b * step));
-        }
-      }
-      for (int c = 0; c < n; ++c) {
-        exact_matrix m;
-        for (std::size_t e = 0; e < 9; ++e) {
-          exact& entry = m[e / 3][e % 3];
-          for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][static_cast<std::size_t>(c)];
-        }
-        out.push_back(m);
+  std::vector<exact_matrix> out(triples.size());
+  // Each (a, b) fills its own n matrices: independent work, spread over the cores.
+  parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
+    const int a = static_cast<int>(ab) / n;
+    const int b = static_cast<int>(ab) % n;
+    // coefficient * f0(a) * f1(b), shared by the n triples (a, b, *).
+    std::array<std::vector<exact>, 9> prefix;
+    for (std::size_t e = 0; e < 9; ++e) {
+      for (const auto& mono : entries_[e].monomials()) {
+        prefix[e].push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
+                            exact_polynomial::factor(mono.powers[1], b * step));
       }
     }
-  }
+    for (int c = 0; c < n; ++c) {
+      exact_matrix& m = out[ab * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
+      for (std::size_t e = 0; e < 9; ++e) {
+        exact& entry = m[e / 3][e % 3];
+        for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][static_cast<std::size_t>(c)];
+      }
+    }
+  });
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include "rotproof/grid.hpp"
 #include "rotproof/group.hpp"
 #include "rotproof/jacobian.hpp"
+#include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 #include "rotproof/symbolic.hpp"
 
@@ -85,18 +86,30 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   table.angle_names = conv.angle_names;
   table.step = step;
   table.combinations = static_cast<int>(points.size());
-  for (auto& cls : distinct_matrices(points)) {
-    orientation o;
-    o.angles = to_canonical_angles(cls.matrix, conv);
-    o.matrix = cls.matrix;
+  std::vector<matrix_class> classes = distinct_matrices(points);
+  table.orientations.resize(classes.size());
+  // The encodings are exact arithmetic only, one orientation each: spread over the cores.
+  parallel_for(classes.size(), 64, [&](std::size_t i) {
+    orientation& o = table.orientations[i];
+    o.angles = to_canonical_angles(classes[i].matrix, conv);
+    o.matrix = classes[i].matrix;
     o.q = canonical_sign(from_euler(conv, o.angles));
-    o.rotation = to_axis_angle(cls.matrix);
-    o.singular = singular(cls.triples.front());
-    o.combinations = std::move(cls.triples);
-    table.orientations.push_back(std::move(o));
+    o.rotation = to_axis_angle(classes[i].matrix);
+  });
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    orientation& o = table.orientations[i];
+    o.singular = singular(classes[i].triples.front());  // caches, so on this thread only
+    o.combinations = std::move(classes[i].triples);
   }
-  std::sort(table.orientations.begin(), table.orientations.end(),
-            [](const orientation& a, const orientation& b) { return table_key(a.angles) < table_key(b.angles); });
+  // Sort by key, then move each orientation once (they are large: sorting them directly
+  // moves each many times).
+  std::vector<std::pair<std::array<int, 3>, std::size_t>> order;
+  for (std::size_t i = 0; i < table.orientations.size(); ++i) order.emplace_back(table_key(table.orientations[i].angles), i);
+  std::sort(order.begin(), order.end());
+  std::vector<orientation> sorted;
+  sorted.reserve(order.size());
+  for (const auto& entry : order) sorted.push_back(std::move(table.orientations[entry.second]));
+  table.orientations = std::move(sorted);
   for (std::size_t i = 0; i < table.orientations.size(); ++i) table.orientations[i].index = static_cast<int>(i + 1);
   if (step == 90) add_group_structure(table);
   return table;

@@ -1,0 +1,19 @@
+/// @file
+/// Spreads independent pieces of exact work over the machine's cores.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace rotproof {
+
+/// Calls body(i) for every i in [0, n), in contiguous blocks on up to as many threads as the
+/// machine has cores (ROTPROOF_THREADS, when set to a positive number, caps that), each
+/// thread taking at least min_per_thread items so that small jobs stay on one thread.
+/// body(i) may write only what belongs to index i and must not touch GiNaC objects (their
+/// reference counts are not thread-safe; exact values share nothing), so results never depend
+/// on the thread count. When calls throw, one of the exceptions is rethrown once all threads
+/// have finished.
+void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function<void(std::size_t)>& body);
+
+}  // namespace rotproof

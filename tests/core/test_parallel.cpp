@@ -1,0 +1,61 @@
+/// @file
+/// parallel_for: every index exactly once, the same results on one thread as on all, and
+/// exceptions carried back to the caller.
+#include "rotproof/exact.hpp"
+#include "rotproof/parallel.hpp"
+#include "rotproof/polynomial_matrix.hpp"
+#include "rotproof/convention.hpp"
+#include "rotproof/symbolic.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+using namespace rotproof;
+
+namespace {
+
+// Sets ROTPROOF_THREADS for one scope.
+struct thread_cap {
+  explicit thread_cap(const char* value) { ::setenv("ROTPROOF_THREADS", value, 1); }
+  ~thread_cap() { ::unsetenv("ROTPROOF_THREADS"); }
+};
+
+std::vector<exact_matrix> grid_with(const char* threads) {
+  const thread_cap cap(threads);
+  const convention& conv = heading_attitude_bank();
+  const angle_symbols sym = make_angle_symbols(conv);
+  return polynomial_matrix(rotation_matrix(conv, sym), sym).on_grid(30);
+}
+
+}  // namespace
+
+TEST_CASE("parallel_for: every index exactly once, also when the work is split", "[parallel]") {
+  for (const std::size_t n : {0UL, 1UL, 7UL, 1000UL, 4097UL}) {
+    std::vector<std::atomic<int>> visits(n);
+    parallel_for(n, 1, [&](std::size_t i) { visits[i].fetch_add(1); });
+    for (std::size_t i = 0; i < n; ++i) REQUIRE(visits[i].load() == 1);
+  }
+}
+
+TEST_CASE("parallel_for: one thread and all threads give the same exact grid", "[parallel]") {
+  const std::vector<exact_matrix> one = grid_with("1");
+  const std::vector<exact_matrix> all = grid_with("64");
+  REQUIRE(one.size() == 1728);
+  REQUIRE(one == all);
+  // And the comparison can fail: a changed entry is seen.
+  std::vector<exact_matrix> changed = all;
+  changed[1000][1][2] = changed[1000][1][2] + exact(1);
+  REQUIRE_FALSE(one == changed);
+}
+
+TEST_CASE("parallel_for: an exception in the work reaches the caller", "[parallel]") {
+  REQUIRE_THROWS_AS(parallel_for(1000, 1,
+                                 [](std::size_t i) {
+                                   if (i == 777) throw std::domain_error("index 777");
+                                 }),
+                    std::domain_error);
+}
