@@ -355,8 +355,13 @@ handout_content build_handout(const orientation_table& table, const convention& 
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t j = 0; j < 3; ++j) c.matrix[i][j] = display(o.matrix[i][j]);
     c.quaternion = "q = " + display_tuple({&o.q.w, &o.q.x, &o.q.y, &o.q.z});
-    const auto& ax = o.rotation.axis;
-    c.axis_angle = "axis " + display_tuple({&ax[0], &ax[1], &ax[2]}) + ", angle " + signed_degrees(o.rotation.angle_degrees);
+    // Off the quarter-turn grid the unit axis may carry one more root, (a, b, c) sqrt(r), and
+    // the angle may not be a whole number of degrees: then its exact cosine names it.
+    const axis_angle& aa = o.rotation;
+    std::string axis = display_tuple({&aa.axis[0], &aa.axis[1], &aa.axis[2]});
+    if (!(aa.root == exact(1))) axis += " " + radicals("sqrt(" + aa.root.to_string() + ")");
+    c.axis_angle = "axis " + axis + ", angle " +
+                   (aa.angle_known ? signed_degrees(aa.angle_degrees) : "arccos(" + display(aa.cos_angle) + ")");
     c.picture = aeroplane_figure(active_rotation(o, table.passive), {0, 0, cell_picture_width, cell_picture_height},
                                  {true, true, 0.32});
     c.source = o;
@@ -379,6 +384,25 @@ constexpr double cell_title_size = 7.5;
 constexpr double cell_text_size = 7;
 constexpr double line_step = 9.4;
 constexpr double cell_pad = 6;
+
+// Greedy breaks after ", " so that each line fits `width` (estimated); a piece wider than
+// that stays whole on a line of its own. Continuation lines are indented by the caller.
+std::vector<std::string> wrap_after_commas(const std::string& text, double width, double size) {
+  std::vector<std::string> lines{""};
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(", ", start);
+    end = end == std::string::npos ? text.size() : end + 2;
+    const std::string piece = text.substr(start, end - start);
+    const double room = lines.size() == 1 ? width : width - 8;  // continuation lines are indented 8 points
+    if (!lines.back().empty() && estimated_width(lines.back() + piece, size) > room) lines.emplace_back();
+    lines.back() += piece;
+    start = end;
+  }
+  for (std::string& line : lines)
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+  return lines;
+}
 
 double section_heading(page& p, double y, const std::string& text) {
   p.texts.push_back({{page_margin, y}, text, 11, true, align::left});
@@ -482,9 +506,21 @@ page_layout layout_pages(const handout_content& content) {
   layout.columns = 3;
   while (layout.columns > 1 && (usable - (layout.columns - 1) * cell_gap) / layout.columns < needed) --layout.columns;
   const double cell_w = (usable - (layout.columns - 1) * cell_gap) / layout.columns;
-  // One cell to a row (long values of finer grids): the picture goes left of the text.
-  const bool side_by_side = layout.columns == 1;
-  const double text_height = 6 * line_step + 2;
+  // One cell to a row (long values of finer grids): the picture goes left of the text when
+  // the matrix fits beside it, and above it otherwise (step 15's longest entries).
+  const bool side_by_side = layout.columns == 1 && matrix_width + 4 + cell_picture_width + 2 * cell_pad <= cell_w;
+  // Quaternion and axis-angle lines still too long for one cell (finer grids) break after a
+  // comma; every cell gets the height of the tallest.
+  const double text_room = side_by_side ? cell_w - 4 - cell_picture_width - 2 * cell_pad : cell_w - 2 * cell_pad;
+  std::vector<std::vector<std::string>> quaternion_lines;
+  std::vector<std::vector<std::string>> axis_lines;
+  std::size_t extra_lines = 0;
+  for (const cell& c : content.cells) {
+    quaternion_lines.push_back(wrap_after_commas(c.quaternion, text_room, cell_text_size));
+    axis_lines.push_back(wrap_after_commas(c.axis_angle, text_room, cell_text_size));
+    extra_lines = std::max(extra_lines, quaternion_lines.back().size() + axis_lines.back().size() - 2);
+  }
+  const double text_height = (6 + static_cast<double>(extra_lines)) * line_step + 2;
   const double cell_h = side_by_side ? std::max(cell_picture_height, text_height) + 12
                                      : 4 + cell_picture_height + 4 + text_height + 8;
   const double top = 62;
@@ -529,10 +565,13 @@ page_layout layout_pages(const handout_content& content) {
                              cell_text_size, false, align::right});
       }
       p.brackets.push_back({{matrix_left + 3 * (matrix_column + 8) - 1, line - 3 * line_step + 2.4, 4, 3 * line_step}, false});
-      line += line_step + 2;  // clear of the bracket
-      p.texts.push_back({{left, line}, c.quaternion, cell_text_size, false, align::left});
-      line += line_step;
-      p.texts.push_back({{left, line}, c.axis_angle, cell_text_size, false, align::left});
+      line += 2;  // clear of the bracket
+      for (const auto* lines : {&quaternion_lines[n], &axis_lines[n]}) {
+        for (std::size_t k = 0; k < lines->size(); ++k) {
+          line += line_step;
+          p.texts.push_back({{left + (k > 0 ? 8.0 : 0.0), line}, (*lines)[k], cell_text_size, false, align::left});
+        }
+      }
     }
     layout.pages.push_back(std::move(p));
   }

@@ -53,12 +53,6 @@ std::string text(const std::string& plain) {
   return out;
 }
 
-std::string tuple(const std::vector<const exact*>& values) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i > 0 ? ", " : "") + to_latex(*values[i]);
-  return out + ")";
-}
-
 std::string captioned(const captioned_figure& f) {
   return "\\begin{minipage}[t]{" + number(f.picture.box.w) + "pt}\\centering\n" + figure_to_tikz(f.picture) +
          "\\\\[1pt]\n{\\scriptsize " + text(f.caption) + "\\par}\n\\end{minipage}";
@@ -137,7 +131,6 @@ std::string handout_to_latex(const handout_content& content) {
   for (std::size_t n = 0; n < content.cells.size(); ++n) {
     const cell& c = content.cells[n];
     const orientation& o = c.source;
-    const auto& axis = o.rotation.axis;
     out += "\\begin{minipage}[t]{0.32\\textwidth}\\centering\n";
     out += figure_to_tikz(c.picture, c.singular) + "\\\\[1pt]\n\\raggedright\\footnotesize\n";
     out += "\\textbf{" + std::to_string(c.index) + "}\\enspace ";
@@ -150,9 +143,8 @@ std::string handout_to_latex(const handout_content& content) {
       for (std::size_t j = 0; j < 3; ++j) out += (j == 0 ? " " : " & ") + to_latex(o.matrix[i][j]);
     }
     out += " \\end{pmatrix}$\\\\[2pt]\n";
-    out += "$q = " + tuple({&o.q.w, &o.q.x, &o.q.y, &o.q.z}) + "$\\\\\n";
-    out += "axis $" + tuple({&axis[0], &axis[1], &axis[2]}) + "$, angle $" + std::to_string(o.rotation.angle_degrees) +
-           "^\\circ$\n";
+    out += "$q = " + tuple_latex({&o.q.w, &o.q.x, &o.q.y, &o.q.z}) + "$\\\\\n";
+    out += "axis $" + axis_latex(o.rotation) + "$, angle $" + angle_latex(o.rotation) + "$\n";
     out += "\\end{minipage}";
     out += (n % 3 == 2 || n + 1 == content.cells.size()) ? "\n\n\\medskip\n" : "\\hfill\n";
   }

@@ -23,14 +23,6 @@ std::string integer_string(const cln::cl_I& value) {
 
 std::string math(const std::string& body) { return "$" + body + "$"; }
 
-std::string tuple(const std::vector<const exact*>& values) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out += ", ";
-    out += to_latex(*values[i]);
-  }
-  return out + ")";
-}
 
 std::string matrix_latex(const exact_matrix& m) {
   std::string out = "\\begin{pmatrix}";
@@ -60,6 +52,26 @@ std::string counted(Count n, const std::string& noun) {
 }
 
 }  // namespace
+
+std::string tuple_latex(const std::vector<const exact*>& values) {
+  std::string out = "(";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += to_latex(*values[i]);
+  }
+  return out + ")";
+}
+
+std::string axis_latex(const axis_angle& aa) {
+  const auto& axis = aa.axis;
+  std::string text = tuple_latex({&axis[0], &axis[1], &axis[2]});
+  if (!(aa.root == exact(1))) text += "\\sqrt{" + to_latex(aa.root) + "}";
+  return text;
+}
+
+std::string angle_latex(const axis_angle& aa) {
+  return aa.angle_known ? std::to_string(aa.angle_degrees) + "^\\circ" : "\\arccos\\left(" + to_latex(aa.cos_angle) + "\\right)";
+}
 
 std::string to_latex(const exact& value) {
   const auto& terms = value.terms();
@@ -148,16 +160,11 @@ std::string table_to_latex(const orientation_table& table) {
   out += "\\hline\n" + head + "\\hline\n\\endhead\n";
   out += "\\hline\n\\endfoot\n";
   for (const orientation& o : table.orientations) {
-    const axis_angle& aa = o.rotation;
-    const auto& axis = aa.axis;
-    // Off the quarter-turn grid the unit axis may carry one more root: (a, b, c) sqrt(r).
-    std::string axis_text = tuple({&axis[0], &axis[1], &axis[2]});
-    if (!(aa.root == exact(1))) axis_text += "\\sqrt{" + to_latex(aa.root) + "}";
-    const std::string angle_text =
-        aa.angle_known ? std::to_string(aa.angle_degrees) + "^\\circ" : "\\arccos\\left(" + to_latex(aa.cos_angle) + "\\right)";
+    const std::string axis_text = axis_latex(o.rotation);
+    const std::string angle_text = angle_latex(o.rotation);
     out += std::to_string(o.index) + " & " + integer_math(o.angles[0]) + " & " + integer_math(o.angles[1]) + " & " +
            integer_math(o.angles[2]) + " & " + math(matrix_latex(o.matrix)) + " & " +
-           math(tuple({&o.q.w, &o.q.x, &o.q.y, &o.q.z})) + " & " + math(axis_text) + " & " + math(angle_text) + " & " +
+           math(tuple_latex({&o.q.w, &o.q.x, &o.q.y, &o.q.z})) + " & " + math(axis_text) + " & " + math(angle_text) + " & " +
            (o.singular ? "yes" : "no") + " & " + combinations_latex(o.combinations) + " \\\\[3pt]\n";
   }
   out += "\\end{longtable}\n";

@@ -197,3 +197,59 @@ TEST_CASE("every convention gets a handout: proper Euler and extrinsic sequences
             .intro.steps[0]
             .find("the fixed world X axis") != std::string::npos);
 }
+
+namespace {
+
+// Where a text run ends on the right, by the layout's own width estimate.
+double right_edge(const text_run& t) {
+  const double width = estimated_width(t.text, t.size);
+  return t.anchor == align::left ? t.at.x + width : t.anchor == align::right ? t.at.x : t.at.x + width / 2;
+}
+
+}  // namespace
+
+TEST_CASE("finer grids: the axis keeps its root, an off-lattice angle its arccos, every line fits its cell",
+          "[handout][layout]") {
+  const convention& conv = heading_attitude_bank();
+  const orientation_table table = build_orientation_table(conv, 45);
+  const handout_content content = build_handout(table, conv);
+  bool saw_root = false;
+  bool saw_arccos = false;
+  for (std::size_t n = 0; n < content.cells.size(); ++n) {
+    const axis_angle& aa = table.orientations[n].rotation;
+    const std::string& text = content.cells[n].axis_angle;
+    if (!(aa.root == exact(1))) {
+      saw_root = true;
+      // The unit axis is (a, b, c) sqrt(r): without the root the printed axis is not unit.
+      CHECK(text.find(") \xE2\x88\x9A") != std::string::npos);
+    }
+    if (!aa.angle_known) {
+      saw_arccos = true;
+      CHECK(text.find("angle arccos(" + display(aa.cos_angle) + ")") != std::string::npos);
+    } else {
+      CHECK(text.find("angle " + std::to_string(aa.angle_degrees) + "\xC2\xB0") != std::string::npos);
+    }
+  }
+  CHECK(saw_root);
+  CHECK(saw_arccos);
+
+  // Every text run that starts inside a cell ends inside it too (long quaternions wrap).
+  const page_layout layout = layout_pages(content);
+  std::size_t checked = 0;
+  for (const page& p : layout.pages) {
+    if (p.cells.empty()) continue;  // the first page explains the convention
+    for (const text_run& t : p.texts) {
+      for (const rect& cell_box : p.cells) {
+        if (t.at.x < cell_box.x || t.at.x > cell_box.right() || t.at.y < cell_box.y || t.at.y > cell_box.bottom()) continue;
+        CHECK(right_edge(t) <= cell_box.right());
+        ++checked;
+      }
+    }
+    for (const bracket& b : p.brackets) {
+      bool inside = false;
+      for (const rect& cell_box : p.cells) inside = inside || (b.box.x >= cell_box.x && b.box.right() <= cell_box.right());
+      CHECK(inside);
+    }
+  }
+  CHECK(checked > 6 * content.cells.size());
+}

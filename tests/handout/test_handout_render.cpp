@@ -226,6 +226,22 @@ TEST_CASE("TeX: TikZ draws the same figures, matrices exact", "[handout][tex]") 
   CHECK(tex.find(expected) != std::string::npos);
 }
 
+TEST_CASE("TeX on a finer grid: axes keep their root, off-lattice angles their arccos", "[handout][tex]") {
+  const convention& conv = heading_attitude_bank();
+  const orientation_table table = build_orientation_table(conv, 45);
+  const std::string tex = handout_to_latex(build_handout(table, conv));
+  std::size_t roots = 0;
+  std::size_t arccos = 0;
+  for (const orientation& o : table.orientations) {
+    roots += o.rotation.root == exact(1) ? 0 : 1;
+    arccos += o.rotation.angle_known ? 0 : 1;
+  }
+  REQUIRE(roots > 0);
+  REQUIRE(arccos > 0);
+  CHECK(occurrences(tex, ")\\sqrt{") == roots);
+  CHECK(occurrences(tex, "angle $\\arccos\\left(") == arccos);
+}
+
 TEST_CASE("HTML: self-contained, inline SVG, readable without scripts", "[handout][html]") {
   const std::string html = handout_to_html(test::hab_handout());
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
