@@ -100,6 +100,7 @@ int run_validate(const validate_options& options) {
     std::cout.flush();
     return summary.failed == 0 ? exit_ok : exit_refuted;
   } catch (const validate::input_error& e) {
+    writer.abort(e);
     std::cout.flush();
     std::cerr << "rotproof validate: " << options.input << ": " << e.what() << "\n";
     return exit_usage;

@@ -24,6 +24,7 @@ verdict_writer::verdict_writer(std::ostream& out, bool json, const check_options
 
 void verdict_writer::begin() {
   if (!json_) return;
+  begun_ = true;
   nlohmann::ordered_json head{{"input", input_},
                               {"convention", options_.conv.full_id()},
                               {"angles", options_.degrees ? "deg" : "rad"},
@@ -89,6 +90,13 @@ void verdict_writer::end(const validation_summary& s) {
          << s.translation_rows << " rows (reported, not judged)\n";
   if (s.precise_rows > 0)
     out_ << "precise rechecks: " << s.precise_rows << " rows had a verdict within rounding of the tolerance, decided in CLN\n";
+}
+
+void verdict_writer::abort(const input_error& error) {
+  if (!json_) return;
+  if (!begun_) begin();
+  const nlohmann::ordered_json why{{"line", error.line}, {"column", error.column}, {"message", error.reason}};
+  out_ << (failures_written_ ? "\n" : "") << "],\"notes\":[" << notes_json_ << "],\"error\":" << why.dump() << "}\n";
 }
 
 }  // namespace rotproof::validate

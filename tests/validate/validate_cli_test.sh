@@ -98,6 +98,12 @@ PY
     check_bad "line 1: missing column 'm22' (the matrix needs all of its columns)"
     printf '%s\n%s\n%s\n' "$header" "$identity" "0,0,0,1,0,0,0,x1,0,0,0,1" >"$tmp/bad.csv"
     check_bad "line 3, column 8: not a number (m11): 'x1'"
+    # In JSON the document is closed all the same: an "error" in place of the summary.
+    run 2 validate "$tmp/bad.csv" --format json
+    $py -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["error"] == {"line": 3, "column": 8, "message": "not a number (m11): '"'"'x1'"'"'"}, d
+assert "summary" not in d and d["failures"] == [], d' "$tmp/out" || fail "validate --format json on bad input: $(cat "$tmp/out")"
     printf '%s\n%s\n' "$header" "0,0,0,1,0,0,0,1,0,0,0,NaN" >"$tmp/bad.csv"
     check_bad "line 2, column 12: NaN or infinity is not a value (m22)"
     printf '%s\n%s\n' "$header" "0,0,inf,1,0,0,0,1,0,0,0,1" >"$tmp/bad.csv"
