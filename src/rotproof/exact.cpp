@@ -544,6 +544,14 @@ std::array<Acc, 8> multiply_numerators(const std::array<std::int64_t, 8>& a, con
   return num;
 }
 
+// An integer below 2^27 in magnitude: the product of two stays below the fast form's 2^56.
+bool small_integer(const std::array<std::int64_t, 8>& num, std::int64_t den) {
+  if (den != 1 || magnitude(num[0]) >= (std::uint64_t{1} << 27)) return false;
+  for (std::size_t k = 1; k < 8; ++k)
+    if (num[k] != 0) return false;
+  return true;
+}
+
 std::uint64_t magnitude_bits(const std::array<std::int64_t, 8>& num) {
   std::uint64_t bits = 0;
   for (const std::int64_t n : num) bits |= magnitude(n);
@@ -555,6 +563,11 @@ std::uint64_t magnitude_bits(const std::array<std::int64_t, 8>& num) {
 exact& exact::operator*=(const exact& other) {
   if (fast_ && other.fast_) {
     fast_form result;
+    // Integers (every quarter-turn matrix entry): one product, nothing to reduce.
+    if (small_integer(fast_value_.num, fast_value_.den) && small_integer(other.fast_value_.num, other.fast_value_.den)) {
+      fast_value_.num[0] *= other.fast_value_.num[0];
+      return *this;
+    }
     // Below 2^26 each product is below 2^52; times a basis coefficient (at most 12) and summed
     // over at most 64 products it stays below 2^62, so 64 bits hold it (and den below 2^62).
     constexpr std::uint64_t small = std::uint64_t{1} << 26;

@@ -8,9 +8,12 @@
 namespace rotproof {
 namespace {
 
-std::map<std::string, int> index_by_key(const std::vector<exact_matrix>& m) {
-  std::map<std::string, int> index;
-  for (std::size_t i = 0; i < m.size(); ++i) index.emplace(to_string(m[i]), static_cast<int>(i));
+// Equal exact values have equal representations, so the structural order finds a matrix.
+using matrix_index = std::map<exact_matrix, int, structural_less>;
+
+matrix_index index_by_key(const std::vector<exact_matrix>& m) {
+  matrix_index index;
+  for (std::size_t i = 0; i < m.size(); ++i) index.emplace(m[i], static_cast<int>(i));
   return index;
 }
 
@@ -30,11 +33,11 @@ rotation_kind classify(const axis_angle& rotation) {
 }
 
 std::vector<std::vector<int>> composition_table(const std::vector<exact_matrix>& m) {
-  const std::map<std::string, int> index = index_by_key(m);
+  const matrix_index index = index_by_key(m);
   std::vector<std::vector<int>> table(m.size(), std::vector<int>(m.size(), 0));
   for (std::size_t i = 0; i < m.size(); ++i) {
     for (std::size_t j = 0; j < m.size(); ++j) {
-      const auto it = index.find(to_string(m[i] * m[j]));
+      const auto it = index.find(m[i] * m[j]);
       table[i][j] = it == index.end() ? 0 : it->second + 1;
     }
   }
@@ -42,7 +45,7 @@ std::vector<std::vector<int>> composition_table(const std::vector<exact_matrix>&
 }
 
 std::vector<std::vector<int>> conjugacy_classes(const std::vector<exact_matrix>& m) {
-  const std::map<std::string, int> index = index_by_key(m);
+  const matrix_index index = index_by_key(m);
   std::vector<int> class_of(m.size(), -1);
   std::vector<std::vector<int>> classes;
   for (std::size_t g = 0; g < m.size(); ++g) {
@@ -50,7 +53,7 @@ std::vector<std::vector<int>> conjugacy_classes(const std::vector<exact_matrix>&
     std::set<int> members;
     // For rotations the inverse is the transpose: h g h^-1 = h g h^T.
     for (const exact_matrix& h : m) {
-      const auto it = index.find(to_string(h * m[g] * transpose(h)));
+      const auto it = index.find(h * m[g] * transpose(h));
       if (it != index.end()) members.insert(it->second);
     }
     const int id = static_cast<int>(classes.size());
