@@ -60,11 +60,7 @@ certificate prove_closed_form(const proof_input& in) {
   const GiNaC::matrix residual = in.product.sub(in.closed_form);
   c.steps.push_back({"product minus stated closed form, normal form",
                      canonical_string(reduce_trig(residual, in.sym), in.sym)});
-  if (vanishes_identically(residual, in.sym)) {
-    c.outcome = verdict::proven;
-  } else {
-    refute_identity(c, residual, in, "product - closed form");
-  }
+  settle_identity(c, residual, in, "product - closed form");
   return c;
 }
 

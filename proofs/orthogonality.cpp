@@ -15,11 +15,7 @@ certificate prove_orthogonality(const proof_input& in) {
   c.steps.push_back({"R^T R, expanded", canonical_string(gram, in.sym)});
   const GiNaC::matrix residual = gram.sub(GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(3)));
   c.steps.push_back({"R^T R - I, normal form", canonical_string(reduce_trig(residual, in.sym), in.sym)});
-  if (vanishes_identically(residual, in.sym)) {
-    c.outcome = verdict::proven;
-  } else {
-    refute_identity(c, residual, in, "R^T R - I");
-  }
+  settle_identity(c, residual, in, "R^T R - I");
   return c;
 }
 

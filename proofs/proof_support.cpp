@@ -55,4 +55,12 @@ void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_
   }
 }
 
+void settle_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in, const std::string& what) {
+  if (vanishes_identically(residual, in.sym)) {
+    c.outcome = verdict::proven;
+  } else {
+    refute_identity(c, residual, in, what);
+  }
+}
+
 }  // namespace rotproof

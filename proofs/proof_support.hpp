@@ -31,4 +31,8 @@ std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, con
 void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in,
                      const std::string& what, const pinned_angle& pinned = {});
 
+/// The verdict on "residual = 0 for all angles": proven when it vanishes modulo c^2 + s^2 = 1,
+/// refuted with refute_identity's witness otherwise.
+void settle_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in, const std::string& what);
+
 }  // namespace rotproof

@@ -14,11 +14,7 @@ certificate prove_unit_determinant(const proof_input& in) {
   c.steps.push_back({"det R, expanded", canonical_string(det, in.sym)});
   const GiNaC::matrix residual{{det - 1}};
   c.steps.push_back({"det R - 1, normal form", canonical_string(reduce_trig(det - 1, in.sym), in.sym)});
-  if (vanishes_identically(residual, in.sym)) {
-    c.outcome = verdict::proven;
-  } else {
-    refute_identity(c, residual, in, "det R - 1");
-  }
+  settle_identity(c, residual, in, "det R - 1");
   return c;
 }
 

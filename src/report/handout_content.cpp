@@ -370,6 +370,14 @@ handout_content build_handout(const orientation_table& table, const convention& 
   return content;
 }
 
+std::string two_decimals(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", value);
+  std::string out = text;
+  if (out == "-0.00") out = "0.00";
+  return out;
+}
+
 double estimated_width(const std::string& text, double size) {
   std::size_t characters = 0;
   for (const char ch : text)

@@ -165,6 +165,10 @@ struct page_layout {
 /// chosen so that the longest cell text fits, estimated at 0.55 em per character).
 page_layout layout_pages(const handout_content& content);
 
+/// A coordinate with two decimals, never "-0.00": the same bytes on every run and compiler
+/// (the TikZ and SVG/HTML renderers).
+std::string two_decimals(double value);
+
 /// An estimate of a DejaVu Sans text width (0.55 em per character, UTF-8 aware), for layout.
 double estimated_width(const std::string& text, double size);
 

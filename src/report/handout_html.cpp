@@ -7,14 +7,6 @@
 namespace rotproof::handout {
 namespace {
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f", value);
-  std::string out = text;
-  if (out == "-0.00") out = "0.00";
-  return out;
-}
-
 std::string escape(const std::string& plain) {
   std::string out;
   for (const char c : plain) {
@@ -40,10 +32,10 @@ std::string colour(const rgb& c) {
 
 std::string stroke_attributes(const paint& look) {
   if (look.width <= 0) return " stroke=\"none\"";
-  std::string out = " stroke=\"" + colour(look.stroke) + "\" stroke-width=\"" + number(look.width) + "\" stroke-linejoin=\"round\"";
+  std::string out = " stroke=\"" + colour(look.stroke) + "\" stroke-width=\"" + two_decimals(look.width) + "\" stroke-linejoin=\"round\"";
   if (look.style == dash::dashed) out += " stroke-dasharray=\"3 2\"";
   if (look.style == dash::dotted)
-    out += " stroke-dasharray=\"0.01 " + number(2 * look.width) + "\" stroke-linecap=\"round\"";
+    out += " stroke-dasharray=\"0.01 " + two_decimals(2 * look.width) + "\" stroke-linecap=\"round\"";
   return out;
 }
 
@@ -82,9 +74,9 @@ table.matrix td{padding:0 .5em;text-align:right}
 
 std::string figure_to_svg(const figure& fig) {
   const rect& box = fig.box;
-  auto at = [&box](const point& p) { return number(p.x - box.x) + "," + number(p.y - box.y); };
-  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(box.w) + "\" height=\"" +
-                    number(box.h) + "\" viewBox=\"0 0 " + number(box.w) + " " + number(box.h) + "\">";
+  auto at = [&box](const point& p) { return two_decimals(p.x - box.x) + "," + two_decimals(p.y - box.y); };
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + two_decimals(box.w) + "\" height=\"" +
+                    two_decimals(box.h) + "\" viewBox=\"0 0 " + two_decimals(box.w) + " " + two_decimals(box.h) + "\">";
   for (const polygon& p : fig.polygons) {
     if (p.points.empty()) continue;
     out += "<polygon points=\"";
@@ -92,12 +84,12 @@ std::string figure_to_svg(const figure& fig) {
     out += "\" fill=\"" + (p.look.filled ? colour(p.look.fill) : std::string("none")) + "\"" + stroke_attributes(p.look) + "/>";
   }
   for (const segment& s : fig.segments) {
-    out += "<line x1=\"" + number(s.from.x - box.x) + "\" y1=\"" + number(s.from.y - box.y) + "\" x2=\"" +
-           number(s.to.x - box.x) + "\" y2=\"" + number(s.to.y - box.y) + "\"" + stroke_attributes(s.look) + "/>";
+    out += "<line x1=\"" + two_decimals(s.from.x - box.x) + "\" y1=\"" + two_decimals(s.from.y - box.y) + "\" x2=\"" +
+           two_decimals(s.to.x - box.x) + "\" y2=\"" + two_decimals(s.to.y - box.y) + "\"" + stroke_attributes(s.look) + "/>";
   }
   for (const label& l : fig.labels) {
-    out += "<text x=\"" + number(l.at.x - box.x) + "\" y=\"" + number(l.at.y - box.y + 0.35 * l.size) +
-           "\" font-size=\"" + number(l.size) + "\" text-anchor=\"middle\"" + (l.italic ? " font-style=\"italic\"" : "") +
+    out += "<text x=\"" + two_decimals(l.at.x - box.x) + "\" y=\"" + two_decimals(l.at.y - box.y + 0.35 * l.size) +
+           "\" font-size=\"" + two_decimals(l.size) + "\" text-anchor=\"middle\"" + (l.italic ? " font-style=\"italic\"" : "") +
            ">" + escape(l.text) + "</text>";
   }
   return out + "</svg>";

@@ -4,32 +4,22 @@
 
 #include "report/table_latex.hpp"
 
-#include <cstdio>
 
 namespace rotproof::handout {
 namespace {
 
-// Two decimals, never "-0.00": the same bytes on every run and compiler.
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f", value);
-  std::string out = text;
-  if (out == "-0.00") out = "0.00";
-  return out;
-}
-
 std::string coordinate(const point& p, const rect& box) {
-  return "(" + number(p.x - box.x) + "," + number(box.y - p.y) + ")";
+  return "(" + two_decimals(p.x - box.x) + "," + two_decimals(box.y - p.y) + ")";
 }
 
 std::string colour(const rgb& c) {
-  return "{rgb,1:red," + number(c.r) + ";green," + number(c.g) + ";blue," + number(c.b) + "}";
+  return "{rgb,1:red," + two_decimals(c.r) + ";green," + two_decimals(c.g) + ";blue," + two_decimals(c.b) + "}";
 }
 
 std::string stroke_options(const paint& look) {
-  std::string out = "draw=" + colour(look.stroke) + ",line width=" + number(look.width) + "pt";
+  std::string out = "draw=" + colour(look.stroke) + ",line width=" + two_decimals(look.width) + "pt";
   if (look.style == dash::dashed) out += ",dash pattern=on 3pt off 2pt";
-  if (look.style == dash::dotted) out += ",dash pattern=on 0.01pt off " + number(2 * look.width) + "pt,line cap=round";
+  if (look.style == dash::dotted) out += ",dash pattern=on 0.01pt off " + two_decimals(2 * look.width) + "pt,line cap=round";
   return out;
 }
 
@@ -54,7 +44,7 @@ std::string text(const std::string& plain) {
 }
 
 std::string captioned(const captioned_figure& f) {
-  return "\\begin{minipage}[t]{" + number(f.picture.box.w) + "pt}\\centering\n" + figure_to_tikz(f.picture) +
+  return "\\begin{minipage}[t]{" + two_decimals(f.picture.box.w) + "pt}\\centering\n" + figure_to_tikz(f.picture) +
          "\\\\[1pt]\n{\\scriptsize " + text(f.caption) + "\\par}\n\\end{minipage}";
 }
 
@@ -63,8 +53,8 @@ std::string captioned(const captioned_figure& f) {
 std::string figure_to_tikz(const figure& fig, bool dashed_frame) {
   const rect& box = fig.box;
   std::string out = "\\begin{tikzpicture}[x=1pt,y=1pt,line join=round]\n";
-  out += "\\useasboundingbox (0,0) rectangle (" + number(box.w) + "," + number(-box.h) + ");\n";
-  if (dashed_frame) out += "\\draw[line width=1.2pt,dash pattern=on 4pt off 2pt] (0,0) rectangle (" + number(box.w) + "," + number(-box.h) + ");\n";
+  out += "\\useasboundingbox (0,0) rectangle (" + two_decimals(box.w) + "," + two_decimals(-box.h) + ");\n";
+  if (dashed_frame) out += "\\draw[line width=1.2pt,dash pattern=on 4pt off 2pt] (0,0) rectangle (" + two_decimals(box.w) + "," + two_decimals(-box.h) + ");\n";
   for (const polygon& p : fig.polygons) {
     if (p.points.empty()) continue;
     std::string options;
@@ -77,7 +67,7 @@ std::string figure_to_tikz(const figure& fig, bool dashed_frame) {
   for (const segment& s : fig.segments)
     out += "\\draw[" + stroke_options(s.look) + "] " + coordinate(s.from, box) + " -- " + coordinate(s.to, box) + ";\n";
   for (const label& l : fig.labels)
-    out += "\\node[inner sep=0pt,font=\\fontsize{" + number(l.size) + "}{" + number(l.size * 1.2) + "}\\selectfont" +
+    out += "\\node[inner sep=0pt,font=\\fontsize{" + two_decimals(l.size) + "}{" + two_decimals(l.size * 1.2) + "}\\selectfont" +
            (l.italic ? "\\itshape" : "") + "] at " + coordinate(l.at, box) + " {" + text(l.text) + "};\n";
   out += "\\end{tikzpicture}";
   return out;
@@ -97,7 +87,7 @@ std::string handout_to_latex(const handout_content& content) {
   out += "\\section*{" + text(intro.title) + "}\n";
   out += text(intro.subtitle) + "\n\n\\medskip\n";
 
-  out += "\\begin{minipage}[t]{" + number(intro.body_axes.picture.box.w) + "pt}\\vspace{0pt}\\centering\n" +
+  out += "\\begin{minipage}[t]{" + two_decimals(intro.body_axes.picture.box.w) + "pt}\\vspace{0pt}\\centering\n" +
          figure_to_tikz(intro.body_axes.picture) + "\\\\\n{\\scriptsize " + text(intro.body_axes.caption) +
          "\\par}\n\\end{minipage}\\hfill\n";
   out += "\\begin{minipage}[t]{0.44\\textwidth}\\vspace{0pt}\n\\textbf{Body axes and parts}\n";
@@ -121,7 +111,7 @@ std::string handout_to_latex(const handout_content& content) {
   out += "\\subsection*{Singular cases (gimbal lock)}\n";
   out += "\\begin{minipage}[t]{0.46\\textwidth}\\vspace{0pt}\\small " + text(intro.singular_text) +
          "\\end{minipage}\\hfill\n";
-  for (const captioned_figure& f : intro.singular_figures) out += "\\begin{minipage}[t]{" + number(f.picture.box.w + 4) +
+  for (const captioned_figure& f : intro.singular_figures) out += "\\begin{minipage}[t]{" + two_decimals(f.picture.box.w + 4) +
                                                                    "pt}\\vspace{0pt}" + captioned(f) + "\\end{minipage}\n";
   out += "\n\\medskip\n{\\small " + text(intro.summary) + "\\par}\n";
   out += "\\newpage\n";

@@ -1,5 +1,6 @@
 /// @file
 /// certificates_to_json: key order, steps, counterexample only when refuted, summary counts.
+#include "json_keys.hpp"
 #include "report/certificate_json.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,10 +13,11 @@ using rotproof::certificate;
 using rotproof::certificates_to_json;
 using rotproof::verdict;
 using ojson = nlohmann::ordered_json;
+using rotproof::test::keys;
 
 namespace {
 
-certificate make(const std::string& name, verdict outcome, const std::string& counterexample = "") {
+certificate json_certificate(const std::string& name, verdict outcome, const std::string& counterexample = "") {
   certificate c;
   c.name = name;
   c.statement = "the claim of " + name;
@@ -26,18 +28,12 @@ certificate make(const std::string& name, verdict outcome, const std::string& co
   return c;
 }
 
-std::vector<std::string> keys(const ojson& object) {
-  std::vector<std::string> out;
-  for (const auto& item : object.items()) out.push_back(item.key());
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("certificates_to_json: shape and key order", "[report][certificate][json]") {
-  const std::vector<certificate> certificates{make("orthogonality", verdict::proven),
-                                              make("determinant", verdict::refuted, "bank = 90: det = -1"),
-                                              make("singularities", verdict::undecided, "ignored")};
+  const std::vector<certificate> certificates{json_certificate("orthogonality", verdict::proven),
+                                              json_certificate("determinant", verdict::refuted, "bank = 90: det = -1"),
+                                              json_certificate("singularities", verdict::undecided, "ignored")};
   const std::string text = certificates_to_json(certificates);
   REQUIRE(text.back() == '\n');
   const ojson doc = ojson::parse(text);

@@ -14,7 +14,7 @@ using rotproof::verdict;
 
 namespace {
 
-certificate make(const std::string& name, verdict outcome, const std::string& counterexample = "") {
+certificate text_certificate(const std::string& name, verdict outcome, const std::string& counterexample = "") {
   certificate c;
   c.name = name;
   c.statement = name + " holds";
@@ -29,8 +29,8 @@ certificate make(const std::string& name, verdict outcome, const std::string& co
 
 TEST_CASE("summary_line: counts each verdict", "[report][certificate]") {
   CHECK(summary_line({}) == "0 theorems: 0 proven, 0 refuted, 0 undecided");
-  CHECK(summary_line({make("a", verdict::proven)}) == "1 theorem: 1 proven, 0 refuted, 0 undecided");
-  std::vector<certificate> eight(8, make("p", verdict::proven));
+  CHECK(summary_line({text_certificate("a", verdict::proven)}) == "1 theorem: 1 proven, 0 refuted, 0 undecided");
+  std::vector<certificate> eight(8, text_certificate("p", verdict::proven));
   CHECK(summary_line(eight) == "8 theorems: 8 proven, 0 refuted, 0 undecided");
   eight[2].outcome = verdict::refuted;
   eight[5].outcome = verdict::undecided;
@@ -39,8 +39,8 @@ TEST_CASE("summary_line: counts each verdict", "[report][certificate]") {
 }
 
 TEST_CASE("certificates_to_text: exact layout", "[report][certificate]") {
-  const std::vector<certificate> certificates{make("orthogonality", verdict::proven),
-                                              make("determinant", verdict::refuted, "heading = 90: det = -1")};
+  const std::vector<certificate> certificates{text_certificate("orthogonality", verdict::proven),
+                                              text_certificate("determinant", verdict::refuted, "heading = 90: det = -1")};
   CHECK(certificates_to_text(certificates) ==
         "theorem: orthogonality\n"
         "statement: orthogonality holds\n"
@@ -68,15 +68,15 @@ TEST_CASE("certificates_to_text: exact layout", "[report][certificate]") {
 
 TEST_CASE("certificates_to_text: counterexample appears only when refuted", "[report][certificate]") {
   const std::string stray = "a stray witness";
-  CHECK(certificates_to_text({make("p", verdict::proven, stray)}).find(stray) == std::string::npos);
-  CHECK(certificates_to_text({make("u", verdict::undecided, stray)}).find(stray) == std::string::npos);
-  CHECK(certificates_to_text({make("u", verdict::undecided)}).find("counterexample") == std::string::npos);
-  CHECK(certificates_to_text({make("r", verdict::refuted, stray)}).find("counterexample: " + stray + "\n") !=
+  CHECK(certificates_to_text({text_certificate("p", verdict::proven, stray)}).find(stray) == std::string::npos);
+  CHECK(certificates_to_text({text_certificate("u", verdict::undecided, stray)}).find(stray) == std::string::npos);
+  CHECK(certificates_to_text({text_certificate("u", verdict::undecided)}).find("counterexample") == std::string::npos);
+  CHECK(certificates_to_text({text_certificate("r", verdict::refuted, stray)}).find("counterexample: " + stray + "\n") !=
         std::string::npos);
 }
 
 TEST_CASE("certificates_to_text: multi-line results stay inside their step", "[report][certificate]") {
-  certificate c = make("m", verdict::proven);
+  certificate c = text_certificate("m", verdict::proven);
   c.steps = {{"expand", "line one\nline two"}};
   const std::string text = certificates_to_text({c});
   CHECK(text.find("  1. expand\n     result: line one\n             line two\nverdict: proven\n") !=
@@ -85,7 +85,7 @@ TEST_CASE("certificates_to_text: multi-line results stay inside their step", "[r
 }
 
 TEST_CASE("certificates_to_text: ten or more steps keep results aligned", "[report][certificate]") {
-  certificate c = make("long", verdict::proven);
+  certificate c = text_certificate("long", verdict::proven);
   c.steps.assign(10, {"step", "x"});
   const std::string text = certificates_to_text({c});
   CHECK(text.find("  10. step\n      result: x\n") != std::string::npos);

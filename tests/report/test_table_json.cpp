@@ -1,5 +1,6 @@
 /// @file
 /// table_to_json: shape, key order and exact strings, on the real and a hand-made table.
+#include "json_keys.hpp"
 #include "report/table_json.hpp"
 #include "sample_tables.hpp"
 
@@ -13,16 +14,7 @@ using rotproof::table_to_json;
 using rotproof::test::real_table;
 using rotproof::test::tricky_table;
 using ojson = nlohmann::ordered_json;
-
-namespace {
-
-std::vector<std::string> keys(const ojson& object) {
-  std::vector<std::string> out;
-  for (const auto& item : object.items()) out.push_back(item.key());
-  return out;
-}
-
-}  // namespace
+using rotproof::test::keys;
 
 TEST_CASE("table_to_json: document header and key order", "[report][json]") {
   const std::string text = table_to_json(real_table());
