@@ -16,6 +16,7 @@
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,7 +27,9 @@ int main(int argc, char** argv) {
                "rotproof"};
   app.set_version_flag("--version", std::string("rotproof ") + rotproof::version_string);
   app.require_subcommand(0, 1);  // zero is reported below, more clearly than CLI11 would
-  app.footer(exit_code_help);
+  app.footer(std::string(exit_code_help) +
+             "\nEnvironment: ROTPROOF_THREADS=N caps the threads that prove, table and handout use for exact\n"
+             "work (one per core by default); the output is the same for every N.\n");
 
   // One entry per subcommand: its parsed options live here, its run function is bound to them.
   prove_options prove;

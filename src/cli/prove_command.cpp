@@ -20,7 +20,7 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
     listing += (listing.empty() ? "" : ", ") + t.name;
   }
   CLI::App* sub = app.add_subcommand(
-      "prove", "Prove the theorems about heading-attitude-bank and print their certificates");
+      "prove", "Prove the theorems about a convention (default heading-attitude-bank) and print their certificates");
   sub->add_option("name", options.theorem, "Run only this theorem: " + listing)
       ->type_name("NAME")
       ->check(CLI::IsMember(names));

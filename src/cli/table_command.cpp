@@ -14,7 +14,7 @@ namespace rotproof::cli {
 
 CLI::App* setup_table(CLI::App& app, table_options& options) {
   CLI::App* sub = app.add_subcommand(
-      "table", "Write the 24 distinct orientations of the 90-degree grid with exact matrices, "
+      "table", "Write the distinct orientations of a grid (default: the 24 of the 90-degree grid) with exact matrices, "
                "quaternions, axis-angle pairs, canonical angles and the combinations reaching each");
   sub->add_option("--format", options.format, "Output format: md, json, csv or tex (default md)")
       ->check(CLI::IsMember({"md", "json", "csv", "tex"}));

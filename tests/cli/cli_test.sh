@@ -118,6 +118,18 @@ PY
     run 2 table --step 20; err_has "multiple of 15 that divides 360"
     run 2 prove --step abc; err_has "whole number of degrees"
     ;;
+  threads)
+    # The exact work is spread over the cores; one thread must give the same bytes.
+    run 0 --help; out_has "ROTPROOF_THREADS=N"
+    for cmd in "prove --step 30" "table --step 30 --format json" "handout --step 45 --format svg"; do
+      # shellcheck disable=SC2086  # the command words split on purpose
+      "$bin" $cmd >"$tmp/all" 2>&1 || fail "rotproof $cmd failed"
+      # shellcheck disable=SC2086
+      ROTPROOF_THREADS=1 "$bin" $cmd >"$tmp/one" 2>&1 || fail "ROTPROOF_THREADS=1 rotproof $cmd failed"
+      cmp -s "$tmp/all" "$tmp/one" || fail "rotproof $cmd: one thread and all threads differ"
+      [ -s "$tmp/one" ] || fail "rotproof $cmd wrote nothing"
+    done
+    ;;
   *)
     fail "unknown test case"
     ;;
