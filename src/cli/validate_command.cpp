@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <exception>
 #include <iostream>
 #include <thread>
 
@@ -104,6 +105,11 @@ int run_validate(const validate_options& options) {
     std::cout.flush();
     std::cerr << "rotproof validate: " << options.input << ": " << e.what() << "\n";
     return exit_usage;
+  } catch (const std::exception& e) {
+    // Not the input's fault (main reports it, exit 4), but the JSON document still closes.
+    writer.abort(validate::input_error(0, 0, e.what()));
+    std::cout.flush();
+    throw;
   }
 }
 

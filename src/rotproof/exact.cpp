@@ -137,11 +137,14 @@ bool exact::to_fast(const term_map& terms, fast_form& out) {
     if (radicand_index(r.radicand) < 0) return false;
     denominator = cln::lcm(denominator, cln::denominator(c));
   }
-  if (cln::integer_length(denominator) > 55) return false;
+  // The same bound as the arithmetic's (every entry below fast_limit = 2^56 in magnitude):
+  // a value the fast form can hold must be held in it, however it was built, or == would
+  // see two representations of one value.
+  if (cln::integer_length(denominator) > 56) return false;
   out.den = cln::cl_I_to_long(denominator);
   for (const auto& [r, c] : terms) {
     const cln::cl_I n = cln::numerator(c * cln::cl_RA(denominator));
-    if (cln::integer_length(n) > 55) return false;
+    if (cln::integer_length(cln::abs(n)) > 56) return false;
     out.num[static_cast<std::size_t>(radicand_index(r.radicand) + (r.nested ? 4 : 0))] = cln::cl_I_to_long(n);
   }
   return true;

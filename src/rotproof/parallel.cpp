@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
-#include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -30,23 +30,30 @@ void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;
   }
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
+  // One slot per block: the exception rethrown is the one of the lowest block, as a serial
+  // run would have met first, whatever the timing.
+  std::vector<std::exception_ptr> failures(threads);
   auto run_block = [&](std::size_t t) {
     const std::size_t begin = n * t / threads;
     const std::size_t end = n * (t + 1) / threads;
     try {
       for (std::size_t i = begin; i < end; ++i) body(i);
     } catch (...) {
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
+      failures[t] = std::current_exception();
     }
   };
   std::vector<std::thread> workers;
-  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run_block, t);
+  std::size_t started = 1;
+  try {
+    for (; started < threads; ++started) workers.emplace_back(run_block, started);
+  } catch (const std::system_error&) {
+    // No thread to be had: the caller's thread does the remaining blocks itself.
+  }
   run_block(0);
+  for (std::size_t t = started; t < threads; ++t) run_block(t);
   for (std::thread& w : workers) w.join();
-  if (failure) std::rethrow_exception(failure);
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace rotproof

@@ -3,6 +3,9 @@
 
 #include "rotproof/exact.hpp"
 
+#include <cln/integer.h>
+#include <cln/rational.h>
+
 #include <cmath>
 
 using rotproof::exact;
@@ -74,4 +77,20 @@ TEST_CASE("exact: the nested root t = sqrt(2 + sqrt(2)) and multiples of 7.5 deg
     CHECK(c.sign() == (std::cos(half_of * M_PI / 360) > 1e-12 ? 1 : std::cos(half_of * M_PI / 360) < -1e-12 ? -1 : 0));
   }
   CHECK_THROWS_AS(rotproof::cos_half_degrees(10), std::domain_error);
+}
+
+TEST_CASE("exact: one representation near the fast form's bound, however the value was built", "[exact]") {
+  // Entries just below 2^56 stay in the fast form both from arithmetic and from CLN
+  // rationals; equal values must compare equal either way.
+  const long half = 1L << 54;
+  const cln::cl_I two55 = cln::expt_pos(cln::cl_I(2), 55);
+  CHECK(exact(half) + exact(half) == exact(cln::cl_RA(two55)));
+  CHECK(exact(1L << 55) == exact(cln::cl_RA(two55)));
+  CHECK(rational(1, 1L << 40) * rational(1, 1L << 15) == exact(cln::cl_RA(1) / cln::cl_RA(two55)));
+  const exact root2 = exact::sqrt_of(2);
+  CHECK(root2 * exact(1L << 55) == exact::sqrt_of(cln::cl_RA(cln::expt_pos(cln::cl_I(2), 111))));
+  // Past the bound both roads lead to the general form, and still agree.
+  const cln::cl_I two57 = cln::expt_pos(cln::cl_I(2), 57);
+  CHECK(exact(1L << 56) * exact(2) == exact(cln::cl_RA(two57)));
+  CHECK((exact(1L << 56) * exact(2)).to_string() == "144115188075855872");
 }

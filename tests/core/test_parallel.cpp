@@ -52,10 +52,18 @@ TEST_CASE("parallel_for: one thread and all threads give the same exact grid", "
   REQUIRE_FALSE(one == changed);
 }
 
-TEST_CASE("parallel_for: an exception in the work reaches the caller", "[parallel]") {
+TEST_CASE("parallel_for: an exception reaches the caller, the one a serial run meets first", "[parallel]") {
   REQUIRE_THROWS_AS(parallel_for(1000, 1,
                                  [](std::size_t i) {
                                    if (i == 777) throw std::domain_error("index 777");
                                  }),
                     std::domain_error);
+  // Two failures in different blocks: the lower index wins on every run and thread count.
+  auto two_failures = [](std::size_t i) {
+    if (i == 900) throw std::runtime_error("late");
+    if (i == 100) throw std::runtime_error("early");
+  };
+  for (int run = 0; run < 20; ++run) REQUIRE_THROWS_WITH(parallel_for(1000, 1, two_failures), "early");
+  const thread_cap one("1");
+  REQUIRE_THROWS_WITH(parallel_for(1000, 1, two_failures), "early");
 }
