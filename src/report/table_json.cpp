@@ -2,7 +2,13 @@
 /// JSON emitter for the orientation table.
 #include "report/table_json.hpp"
 
+#include "rotproof/parallel.hpp"
+
 #include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace rotproof {
 namespace {
@@ -56,15 +62,40 @@ std::string table_to_json(const orientation_table& table) {
   convention["frame"] = table.frame;
   convention["angles"] = json::array({table.angle_names[0], table.angle_names[1], table.angle_names[2]});
 
-  json orientations = json::array();
-  for (const orientation& o : table.orientations) orientations.push_back(orientation_json(o, table.angle_names, table.step));
+  // Thousands of orientations on the finer grids: each is built and pretty-printed on its own,
+  // spread over the cores, then spliced in where a marker stands. nlohmann prints an element
+  // of "orientations" (depth 2) exactly as its own dump(2) with four more spaces on every line.
+  std::vector<std::string> printed(table.orientations.size());
+  parallel_for(printed.size(), 64, [&](std::size_t i) {
+    const std::string text = orientation_json(table.orientations[i], table.angle_names, table.step).dump(2);
+    std::string& out = printed[i];
+    out.reserve(text.size() + text.size() / 8);
+    out += "    ";
+    for (const char c : text) {
+      out += c;
+      if (c == '\n') out += "    ";
+    }
+  });
+  std::string orientations = "[]";
+  if (!printed.empty()) {
+    std::size_t size = 8;
+    for (const std::string& p : printed) size += p.size() + 2;
+    orientations.clear();
+    orientations.reserve(size);
+    orientations += "[\n";
+    for (std::size_t i = 0; i < printed.size(); ++i) orientations += (i > 0 ? ",\n" : "") + printed[i];
+    orientations += "\n  ]";
+  }
+  // A string no table can contain (NUL is escaped in JSON output, so "\u0000" never comes from
+  // data printed raw): dump() writes it as "\"\\u0000rotproof-orientations\"".
+  const std::string marker = std::string(1, '\0') + "rotproof-orientations";
 
   json document = json::object();
   document["convention"] = std::move(convention);
   document["step"] = table.step;
   document["combinations"] = table.combinations;
   document["distinct"] = table.orientations.size();
-  document["orientations"] = std::move(orientations);
+  document["orientations"] = marker;
   // The group structure exists only on the quarter-turn grid (finer grids are not closed).
   if (!table.classes.empty()) {
     json classes = json::array();
@@ -73,7 +104,13 @@ std::string table_to_json(const orientation_table& table) {
     document["classes"] = std::move(classes);
   }
   if (!table.composition.empty()) document["composition"] = table.composition;
-  return document.dump(2) + "\n";
+  std::string text = document.dump(2);
+  const std::string quoted_marker = "\"\\u0000rotproof-orientations\"";
+  const std::size_t at = text.find(quoted_marker);
+  if (at == std::string::npos || text.find(quoted_marker, at + 1) != std::string::npos)
+    throw std::logic_error("table_to_json(): the orientations marker is not where it belongs");
+  text.replace(at, quoted_marker.size(), orientations);
+  return text + "\n";
 }
 
 }  // namespace rotproof
