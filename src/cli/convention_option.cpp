@@ -1,5 +1,5 @@
 /// @file
-/// --convention / --passive: parsed and validated with the core's spelling rules.
+/// The shared subcommand options: --convention / --passive (with the core's spelling rules), --step, -o.
 #include "convention_option.hpp"
 
 #include <stdexcept>
@@ -49,6 +49,10 @@ void add_step_option(CLI::App* sub, int& step) {
   sub->add_option("--step", step, "Grid step in degrees: 15, 30, 45, 60, 90 (default), 120, 180 or 360")
       ->type_name("S")
       ->check(lattice);
+}
+
+void add_output_option(CLI::App* sub, std::string& path) {
+  sub->add_option("-o,--output", path, "Write to FILE (replaced atomically) instead of stdout")->type_name("FILE");
 }
 
 }  // namespace rotproof::cli

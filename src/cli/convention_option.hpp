@@ -1,5 +1,5 @@
 /// @file
-/// The --convention, --passive and --step options shared by every subcommand that builds matrices.
+/// The options shared by the subcommands that build matrices: --convention, --passive, --step, -o.
 #pragma once
 
 #include "rotproof/convention.hpp"
@@ -23,5 +23,8 @@ void add_convention_options(CLI::App* sub, convention_choice& choice);
 
 /// Adds --step S: the grid spacing in degrees, a multiple of 15 that divides 360 (default 90).
 void add_step_option(CLI::App* sub, int& step);
+
+/// Adds -o,--output FILE: written atomically (temporary file, then rename) instead of stdout.
+void add_output_option(CLI::App* sub, std::string& path);
 
 }  // namespace rotproof::cli

@@ -21,8 +21,7 @@ CLI::App* setup_handout(CLI::App& app, handout_options& options) {
                   "Output format: pdf, svg (cairo, vector), tex (LaTeX + TikZ) or html (one page, inline SVG); "
                   "default pdf")
       ->check(CLI::IsMember({"pdf", "svg", "tex", "html"}));
-  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
-      ->type_name("FILE");
+  add_output_option(sub, options.output);
   sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
   return sub;
 }

@@ -34,8 +34,7 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
       ->excludes(format);
   add_convention_options(sub, options.convention);
   add_step_option(sub, options.step);
-  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
-      ->type_name("FILE");
+  add_output_option(sub, options.output);
   sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
               "2 bad command line, 3 the output file could not be written.\n");
   return sub;

@@ -20,8 +20,7 @@ CLI::App* setup_table(CLI::App& app, table_options& options) {
       ->check(CLI::IsMember({"md", "json", "csv", "tex"}));
   add_convention_options(sub, options.convention);
   add_step_option(sub, options.step);
-  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")
-      ->type_name("FILE");
+  add_output_option(sub, options.output);
   sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
   return sub;
 }

@@ -20,7 +20,7 @@ CLI::App* setup_vectors(CLI::App& app, vectors_options& options) {
   sub->add_option("--seed", options.seed, "Seed of the random triples (default 1); the same seed gives the same file")
       ->type_name("K");
   sub->add_option("--format", options.format, "Output: csv or jsonl (default csv)")->check(CLI::IsMember({"csv", "jsonl"}));
-  sub->add_option("-o,--output", options.output, "Write to FILE (replaced atomically) instead of stdout")->type_name("FILE");
+  add_output_option(sub, options.output);
   sub->footer("Numbers have 17 significant digits; jsonl adds the exact values of grid rows as strings.\n"
               "Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
   return sub;
