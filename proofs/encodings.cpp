@@ -4,7 +4,6 @@
 #include "proof_support.hpp"
 
 #include "rotproof/euler.hpp"
-#include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
 namespace rotproof {
@@ -82,22 +81,15 @@ certificate prove_encodings(const proof_input& in) {
   c.outcome = verdict::proven;
   const polynomial_matrix rotation(in.rotation, in.sym);
   const std::vector<orientation>& all = in.table.orientations;
-  std::vector<std::string> failures(all.size());
-  c.steps.resize(all.size());
-  // Each orientation is checked on its own, in exact arithmetic only: spread over the cores.
-  parallel_for(all.size(), 64, [&](std::size_t i) {
-    const orientation& o = all[i];
-    failures[i] = check_orientation(o, in, rotation);
-    c.steps[i] = {"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles),
-                  "q = " + quaternion_string(o.q) + ", axis " + axis_string(o.rotation) + " angle " +
-                      angle_string(o.rotation) + ": " + (failures[i].empty() ? "all rebuild " + to_string(o.matrix) : failures[i])};
-  });
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (failures[i].empty()) continue;
-    c.outcome = verdict::refuted;
-    c.counterexample = "orientation " + std::to_string(all[i].index) + ": " + failures[i];
-    break;
-  }
+  check_each(
+      c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation); },
+      [&](std::size_t i, const std::string& failure) {
+        const orientation& o = all[i];
+        return proof_step{"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles),
+                          "q = " + quaternion_string(o.q) + ", axis " + axis_string(o.rotation) + " angle " +
+                              angle_string(o.rotation) + ": " + (failure.empty() ? "all rebuild " + to_string(o.matrix) : failure)};
+      },
+      [&](std::size_t i, const std::string& failure) { return "orientation " + std::to_string(all[i].index) + ": " + failure; });
   if (in.table.orientations.empty()) {
     c.outcome = verdict::refuted;
     c.counterexample = "the table has no orientations";

@@ -4,7 +4,6 @@
 #include "proof_support.hpp"
 
 #include "rotproof/grid.hpp"
-#include "rotproof/parallel.hpp"
 
 namespace rotproof {
 namespace {
@@ -42,21 +41,15 @@ certificate prove_grid(const proof_input& in) {
              "matrix in exact arithmetic";
   c.outcome = verdict::proven;
   const std::vector<grid_point> points = evaluate_grid(in.rotation, in.sym, step);
-  std::vector<std::string> failures(points.size());
-  c.steps.resize(points.size());
-  // Every point is checked on its own, in exact arithmetic only: spread over the cores.
-  parallel_for(points.size(), 256, [&](std::size_t i) {
-    const grid_point& p = points[i];
-    failures[i] = grid_failure(p.matrix, integer);
-    c.steps[i] = {describe_angles(in.conv, p.degrees),
-                  to_string(p.matrix) + (failures[i].empty() ? ": orthogonal, det 1" : ": " + failures[i])};
-  });
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (failures[i].empty()) continue;
-    c.outcome = verdict::refuted;
-    c.counterexample = describe_angles(in.conv, points[i].degrees) + ": R = " + to_string(points[i].matrix) + ", " + failures[i];
-    break;
-  }
+  check_each(
+      c, points.size(), 256, [&](std::size_t i) { return grid_failure(points[i].matrix, integer); },
+      [&](std::size_t i, const std::string& failure) {
+        return proof_step{describe_angles(in.conv, points[i].degrees),
+                          to_string(points[i].matrix) + (failure.empty() ? ": orthogonal, det 1" : ": " + failure)};
+      },
+      [&](std::size_t i, const std::string& failure) {
+        return describe_angles(in.conv, points[i].degrees) + ": R = " + to_string(points[i].matrix) + ", " + failure;
+      });
   return c;
 }
 

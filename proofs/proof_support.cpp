@@ -3,6 +3,9 @@
 #include "proof_support.hpp"
 
 #include "rotproof/grid.hpp"
+#include "rotproof/parallel.hpp"
+
+#include <vector>
 
 namespace rotproof {
 
@@ -60,6 +63,25 @@ void settle_identity(certificate& c, const GiNaC::matrix& residual, const proof_
     c.outcome = verdict::proven;
   } else {
     refute_identity(c, residual, in, what);
+  }
+}
+
+void check_each(certificate& c, std::size_t n, std::size_t min_per_thread,
+                const std::function<std::string(std::size_t)>& check,
+                const std::function<proof_step(std::size_t, const std::string&)>& step,
+                const std::function<std::string(std::size_t, const std::string&)>& counterexample) {
+  std::vector<std::string> failures(n);
+  c.steps.resize(c.steps.size() + n);
+  const std::size_t first_step = c.steps.size() - n;
+  parallel_for(n, min_per_thread, [&](std::size_t i) {
+    failures[i] = check(i);
+    c.steps[first_step + i] = step(i, failures[i]);
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    if (failures[i].empty()) continue;
+    c.outcome = verdict::refuted;
+    c.counterexample = counterexample(i, failures[i]);
+    return;
   }
 }
 

@@ -5,6 +5,8 @@
 #include "theorem.hpp"
 
 #include <array>
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -34,5 +36,13 @@ void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_
 /// The verdict on "residual = 0 for all angles": proven when it vanishes modulo c^2 + s^2 = 1,
 /// refuted with refute_identity's witness otherwise.
 void settle_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in, const std::string& what);
+
+/// Checks items 0 .. n-1 on every core (check(i) is "" when item i passes, else why it fails;
+/// it must not touch GiNaC objects): c.steps[i] = step(i, failure) in item order, and c is
+/// refuted with counterexample(i, failure) for the first failing item.
+void check_each(certificate& c, std::size_t n, std::size_t min_per_thread,
+                const std::function<std::string(std::size_t)>& check,
+                const std::function<proof_step(std::size_t, const std::string&)>& step,
+                const std::function<std::string(std::size_t, const std::string&)>& counterexample);
 
 }  // namespace rotproof

@@ -69,23 +69,15 @@ std::string table_to_json(const orientation_table& table) {
   parallel_for(printed.size(), 64, [&](std::size_t i) {
     const std::string text = orientation_json(table.orientations[i], table.angle_names, table.step).dump(2);
     std::string& out = printed[i];
-    out.reserve(text.size() + text.size() / 8);
-    out += "    ";
+    out = "    ";
     for (const char c : text) {
       out += c;
       if (c == '\n') out += "    ";
     }
   });
-  std::string orientations = "[]";
-  if (!printed.empty()) {
-    std::size_t size = 8;
-    for (const std::string& p : printed) size += p.size() + 2;
-    orientations.clear();
-    orientations.reserve(size);
-    orientations += "[\n";
-    for (std::size_t i = 0; i < printed.size(); ++i) orientations += (i > 0 ? ",\n" : "") + printed[i];
-    orientations += "\n  ]";
-  }
+  std::string orientations = printed.empty() ? "[]" : "[\n";
+  for (std::size_t i = 0; i < printed.size(); ++i) orientations += (i > 0 ? ",\n" : "") + printed[i];
+  if (!printed.empty()) orientations += "\n  ]";
   // A string no table can contain (NUL is escaped in JSON output, so "\u0000" never comes from
   // data printed raw): dump() writes it as "\"\\u0000rotproof-orientations\"".
   const std::string marker = std::string(1, '\0') + "rotproof-orientations";

@@ -191,11 +191,18 @@ std::uint64_t gcd_u64(std::uint64_t a, std::uint64_t b) {
 
 std::uint64_t magnitude(std::int64_t n) { return n < 0 ? 0 - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n); }
 
+// The OR of all magnitudes: zero exactly when all are, below 2^k exactly when all are.
+std::uint64_t magnitude_bits(const std::array<std::int64_t, 8>& num) {
+  std::uint64_t bits = 0;
+  for (const std::int64_t n : num) bits |= magnitude(n);
+  return bits;
+}
+
+
 // Reduces (num / den), den != 0, to lowest terms with den > 0 in 64 bits; false when it does
 // not fit the fast form.
 bool reduce_narrow(std::array<std::int64_t, 8>& num, std::int64_t den, std::int64_t& out_den) {
-  std::uint64_t bits = 0;
-  for (const std::int64_t n : num) bits |= magnitude(n);
+  const std::uint64_t bits = magnitude_bits(num);
   if (bits == 0) {
     out_den = 1;
     return true;
@@ -553,12 +560,6 @@ bool small_integer(const std::array<std::int64_t, 8>& num, std::int64_t den) {
   for (std::size_t k = 1; k < 8; ++k)
     if (num[k] != 0) return false;
   return true;
-}
-
-std::uint64_t magnitude_bits(const std::array<std::int64_t, 8>& num) {
-  std::uint64_t bits = 0;
-  for (const std::int64_t n : num) bits |= magnitude(n);
-  return bits;
 }
 
 }  // namespace
