@@ -29,6 +29,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+include(cmake/rotproof_static.cmake)
+rotproof_use_static_archives(GINAC)
 
 # Warnings live on an interface target that our own targets link PRIVATE, so consumers of
 # rotproof::core never inherit them.

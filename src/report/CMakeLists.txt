@@ -20,4 +20,5 @@ target_link_libraries(rotproof_report
   PRIVATE rotproof_warnings)
 # The handout's PDF and SVG are drawn with cairo (libcairo2-dev).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+rotproof_use_static_archives(CAIRO)
 target_link_libraries(rotproof_report PRIVATE PkgConfig::CAIRO)

@@ -499,8 +499,30 @@ exact exact::operator-() const {
   return result;
 }
 
+namespace {
+
+// An integer below 2^27 in magnitude: the product of two stays below the fast form's 2^56.
+bool small_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den) {
+  if (den != 1 || magnitude(num[0]) >= (std::uint64_t{1} << 27)) return false;
+  for (std::size_t k = 1; k < 8; ++k)
+    if (num[k] != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+bool exact::small_integer(long& value) const {
+  if (!fast_ || !small_integer_form(fast_value_.num, fast_value_.den)) return false;
+  value = static_cast<long>(fast_value_.num[0]);
+  return true;
+}
+
 exact& exact::operator+=(const exact& other) {
   if (fast_ && other.fast_) {
+    if (small_integer_form(fast_value_.num, fast_value_.den) && small_integer_form(other.fast_value_.num, other.fast_value_.den)) {
+      fast_value_.num[0] += other.fast_value_.num[0];  // below 2^28: still reduced and fast
+      return *this;
+    }
     const std::int64_t d1 = fast_value_.den;
     const std::int64_t d2 = other.fast_value_.den;
     fast_form result;
@@ -554,13 +576,6 @@ std::array<Acc, 8> multiply_numerators(const std::array<std::int64_t, 8>& a, con
   return num;
 }
 
-// An integer below 2^27 in magnitude: the product of two stays below the fast form's 2^56.
-bool small_integer(const std::array<std::int64_t, 8>& num, std::int64_t den) {
-  if (den != 1 || magnitude(num[0]) >= (std::uint64_t{1} << 27)) return false;
-  for (std::size_t k = 1; k < 8; ++k)
-    if (num[k] != 0) return false;
-  return true;
-}
 
 }  // namespace
 
@@ -568,7 +583,7 @@ exact& exact::operator*=(const exact& other) {
   if (fast_ && other.fast_) {
     fast_form result;
     // Integers (every quarter-turn matrix entry): one product, nothing to reduce.
-    if (small_integer(fast_value_.num, fast_value_.den) && small_integer(other.fast_value_.num, other.fast_value_.den)) {
+    if (small_integer_form(fast_value_.num, fast_value_.den) && small_integer_form(other.fast_value_.num, other.fast_value_.den)) {
       fast_value_.num[0] *= other.fast_value_.num[0];
       return *this;
     }

@@ -43,6 +43,9 @@ class exact {
   bool is_rational() const;
   /// The value as a rational; precondition: is_rational().
   cln::cl_RA rational_value() const;
+  /// True, with the value in `value`, when it is an integer below 2^27 in magnitude, so that
+  /// integer-only work (the quarter-turn matrices) can run on machine words.
+  bool small_integer(long& value) const;
   /// -1, 0 or +1, decided exactly (the value is known to be non-zero before any rounding).
   int sign() const;
   double to_double() const;

@@ -3,10 +3,6 @@
 #include "rotproof/exact_matrix.hpp"
 
 namespace rotproof {
-namespace {
-bool structural_less_entry(const exact& a, const exact& b) { return representation_less(a, b); }
-}  // namespace
-
 exact_matrix identity_matrix() {
   exact_matrix m;
   for (int i = 0; i < 3; ++i) m[i][i] = 1;
@@ -20,7 +16,29 @@ exact_matrix transpose(const exact_matrix& m) {
   return t;
 }
 
+namespace {
+
+// The entries as machine integers when every one is a small integer (see exact::small_integer).
+bool small_integers(const exact_matrix& m, std::array<std::array<long, 3>, 3>& out) {
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      if (!m[i][j].small_integer(out[i][j])) return false;
+  return true;
+}
+
+}  // namespace
+
 exact_matrix operator*(const exact_matrix& a, const exact_matrix& b) {
+  // Quarter-turn matrices (the group tables multiply hundreds) are integer: on machine words
+  // the product costs a twentieth. Entries below 2^27 give sums below 2^56, well inside long.
+  std::array<std::array<long, 3>, 3> x{};
+  std::array<std::array<long, 3>, 3> y{};
+  if (small_integers(a, x) && small_integers(b, y)) {
+    exact_matrix p;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) p[i][j] = x[i][0] * y[0][j] + x[i][1] * y[1][j] + x[i][2] * y[2][j];
+    return p;
+  }
   exact_matrix p;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -39,8 +57,9 @@ bool is_identity(const exact_matrix& m) { return m == identity_matrix(); }
 bool structural_less::operator()(const exact_matrix& a, const exact_matrix& b) const {
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
-      if (structural_less_entry(a[i][j], b[i][j])) return true;
-      if (structural_less_entry(b[i][j], a[i][j])) return false;
+      // Most compared entries are equal (equality is the cheaper test), so one order test
+      // decides at the first that differs.
+      if (!(a[i][j] == b[i][j])) return representation_less(a[i][j], b[i][j]);
     }
   }
   return false;

@@ -2,11 +2,16 @@
 /// Symbolic Jacobian Gram matrix of an Euler parametrisation.
 #include "rotproof/jacobian.hpp"
 
+#include <algorithm>
 #include <array>
+#include <map>
+#include <mutex>
+#include <vector>
 
 namespace rotproof {
+namespace {
 
-GiNaC::matrix jacobian_gram(const GiNaC::matrix& r, const angle_symbols& sym) {
+GiNaC::matrix derive_gram(const GiNaC::matrix& r, const angle_symbols& sym) {
   std::array<GiNaC::matrix, 3> partial;
   for (int k = 0; k < 3; ++k) {
     partial[k] = GiNaC::matrix(3, 3);
@@ -26,8 +31,44 @@ GiNaC::matrix jacobian_gram(const GiNaC::matrix& r, const angle_symbols& sym) {
   return gram;
 }
 
+struct derived_jacobian {
+  GiNaC::matrix gram;
+  GiNaC::ex determinant;
+};
+
+// The derivation is the costliest GiNaC work of a run (about 8 M instructions) and both the
+// table (to mark singular cells) and the singularities theorem need it for the same matrix:
+// keep it per matrix and symbols. Any other matrix (a refutation test's wrong one) has another
+// key and is derived afresh. Keys compare structurally (symbols are unique per name).
+struct expression_list_less {
+  bool operator()(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b) const {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), GiNaC::ex_is_less());
+  }
+};
+
+const derived_jacobian& derived(const GiNaC::matrix& r, const angle_symbols& sym) {
+  static std::mutex guard;
+  static std::map<std::vector<GiNaC::ex>, derived_jacobian, expression_list_less> seen;
+  std::vector<GiNaC::ex> key(sym.cos.begin(), sym.cos.end());
+  key.insert(key.end(), sym.sin.begin(), sym.sin.end());
+  for (unsigned i = 0; i < r.rows(); ++i)
+    for (unsigned j = 0; j < r.cols(); ++j) key.push_back(r(i, j));
+  const std::lock_guard<std::mutex> lock(guard);
+  auto it = seen.find(key);
+  if (it == seen.end()) {
+    GiNaC::matrix gram = derive_gram(r, sym);
+    GiNaC::ex det = reduce_trig(gram.determinant(), sym);
+    it = seen.emplace(std::move(key), derived_jacobian{std::move(gram), std::move(det)}).first;
+  }
+  return it->second;
+}
+
+}  // namespace
+
+GiNaC::matrix jacobian_gram(const GiNaC::matrix& r, const angle_symbols& sym) { return derived(r, sym).gram; }
+
 GiNaC::ex jacobian_gram_determinant(const GiNaC::matrix& r, const angle_symbols& sym) {
-  return reduce_trig(jacobian_gram(r, sym).determinant(), sym);
+  return derived(r, sym).determinant;
 }
 
 }  // namespace rotproof

@@ -8,17 +8,35 @@
 #include <sstream>
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 namespace rotproof {
 
+namespace {
+
+// One symbol per name for the whole process: two conventions (or two calls for one) that name
+// an angle alike then build structurally equal expressions, so derived results can be shared
+// (jacobian.cpp keeps the Jacobian of each matrix it has seen).
+GiNaC::ex named_symbol(const std::string& name) {
+  static std::mutex guard;
+  static std::map<std::string, GiNaC::ex> symbols;
+  const std::lock_guard<std::mutex> lock(guard);
+  auto it = symbols.find(name);
+  if (it == symbols.end()) it = symbols.emplace(name, GiNaC::realsymbol(name)).first;
+  return it->second;
+}
+
+}  // namespace
+
 angle_symbols make_angle_symbols(const convention& conv) {
   angle_symbols sym;
   for (int i = 0; i < 3; ++i) {
-    sym.cos[i] = GiNaC::realsymbol("c" + conv.angle_letters[i]);
-    sym.sin[i] = GiNaC::realsymbol("s" + conv.angle_letters[i]);
+    sym.cos[i] = named_symbol("c" + conv.angle_letters[i]);
+    sym.sin[i] = named_symbol("s" + conv.angle_letters[i]);
   }
   return sym;
 }

@@ -16,7 +16,8 @@ namespace rotproof {
 
 /// cos and sin of each of the three angles as independent symbols (ch, sh, ca, sa, cb, sb for
 /// heading-attitude-bank); identities are proved modulo c^2 + s^2 = 1 for each angle.
-/// Each entry holds a GiNaC::realsymbol (kept as ex: copying symbols by value slices them).
+/// Each entry holds a GiNaC::realsymbol (kept as ex: copying symbols by value slices them);
+/// a name always gives the same symbol, so equal conventions build equal expressions.
 struct angle_symbols {
   std::array<GiNaC::ex, 3> cos;
   std::array<GiNaC::ex, 3> sin;

@@ -26,4 +26,4 @@ add_library(rotproof::validate ALIAS rotproof_validate)
 find_package(Threads REQUIRED)
 target_link_libraries(rotproof_validate
   PUBLIC rotproof::core
-  PRIVATE FastFloat::fast_float fmt::fmt nlohmann_json::nlohmann_json Threads::Threads $<BUILD_INTERFACE:rotproof_warnings>)
+  PRIVATE FastFloat::fast_float ${ROTPROOF_FMT} nlohmann_json::nlohmann_json Threads::Threads $<BUILD_INTERFACE:rotproof_warnings>)

@@ -1,0 +1,53 @@
+# Fully static executables (ROTPROOF_STATIC): rotproof answers one question per process, and
+# loading the 28 shared libraries GiNaC, CLN and cairo pull in costs about 10 ms per start on
+# the reference machine against 1-3 ms for a static binary (tests/bench/README.md), which is
+# most of a step-90 run. The libraries stay static archives either way; only executables
+# change, and the installed CMake package still links GiNaC as its consumers find it.
+option(ROTPROOF_STATIC "Link executables statically (default on; off with sanitizers or fuzzing)" ON)
+if(ROTPROOF_SANITIZE OR ROTPROOF_FUZZ)
+  # The sanitizer runtimes need a dynamic executable.
+  set(ROTPROOF_STATIC OFF CACHE BOOL "" FORCE)
+endif()
+
+if(ROTPROOF_STATIC)
+  # Static PIE rather than plain -static: its start files leave exceptions to the .eh_frame_hdr
+  # lookup table (which both compilers omit from static links unless asked), whereas plain
+  # -static registers every frame entry, and the first exception thrown (CLI11 throws to end
+  # parsing) then sorts them all: about 8 ms for this binary.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-static-pie>
+                   $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-Wl,--eh-frame-hdr>)
+endif()
+
+# rotproof_use_static_archives(PREFIX): when static, point the imported target PkgConfig::PREFIX
+# (from pkg_check_modules(PREFIX ... IMPORTED_TARGET ...)) at the archives `pkg-config --static`
+# names instead of the shared objects, after checking that every archive is installed.
+function(rotproof_use_static_archives prefix)
+  if(NOT ROTPROOF_STATIC)
+    return()
+  endif()
+  set(missing "")
+  foreach(lib IN LISTS ${prefix}_STATIC_LIBRARIES)
+    if(lib MATCHES "^(m|pthread|dl|rt|c)$")
+      continue()  # part of glibc's static libc
+    endif()
+    find_library(ROTPROOF_ARCHIVE_${lib} NAMES lib${lib}.a HINTS ${${prefix}_STATIC_LIBRARY_DIRS})
+    if(NOT ROTPROOF_ARCHIVE_${lib})
+      list(APPEND missing lib${lib}.a)
+    endif()
+  endforeach()
+  if(missing)
+    message(FATAL_ERROR "ROTPROOF_STATIC: ${prefix} needs ${missing}, which are not installed; "
+                        "install the matching -dev packages or configure with -DROTPROOF_STATIC=OFF")
+  endif()
+  set_property(TARGET PkgConfig::${prefix} PROPERTY INTERFACE_LINK_LIBRARIES ${${prefix}_STATIC_LIBRARIES})
+  set_property(TARGET PkgConfig::${prefix} PROPERTY INTERFACE_LINK_DIRECTORIES ${${prefix}_STATIC_LIBRARY_DIRS})
+  set_property(TARGET PkgConfig::${prefix} PROPERTY INTERFACE_LINK_OPTIONS ${${prefix}_STATIC_LDFLAGS_OTHER})
+endfunction()
+
+# fmt ships no static archive on Debian: static builds compile it into each user instead.
+if(ROTPROOF_STATIC)
+  set(ROTPROOF_FMT fmt::fmt-header-only)
+else()
+  set(ROTPROOF_FMT fmt::fmt)
+endif()
