@@ -8,33 +8,39 @@ namespace rotproof {
 namespace {
 
 // Continuation lines of a multi-line value line up under its first line, so a step never
-// looks like the start of the next one.
-std::string indented(const std::string& text, const std::string& indent) {
-  std::string out;
-  for (char c : text) {
-    out += c;
-    if (c == '\n') out += indent;
+// looks like the start of the next one. Appends in place: step-15 certificates run to
+// megabytes.
+void append_indented(std::string& out, const std::string& text, const std::string& indent) {
+  std::size_t start = 0;
+  for (std::size_t newline = text.find('\n'); newline != std::string::npos; newline = text.find('\n', start)) {
+    out.append(text, start, newline + 1 - start);
+    out += indent;
+    start = newline + 1;
   }
-  return out;
+  out.append(text, start, std::string::npos);
 }
 
-std::string certificate_text(const certificate& c) {
-  std::string out;
-  out += "theorem: " + indented(c.name, "         ") + "\n";
-  out += "statement: " + indented(c.statement, "           ") + "\n";
-  out += "method: " + indented(c.method, "        ") + "\n";
+void append_line(std::string& out, const std::string& label, const std::string& text) {
+  out += label;
+  append_indented(out, text, std::string(label.size(), ' '));
+  out += '\n';
+}
+
+void append_certificate_text(std::string& out, const certificate& c) {
+  append_line(out, "theorem: ", c.name);
+  append_line(out, "statement: ", c.statement);
+  append_line(out, "method: ", c.method);
   out += "steps:\n";
   for (std::size_t i = 0; i < c.steps.size(); ++i) {
     const std::string number = "  " + std::to_string(i + 1) + ". ";
     const std::string indent(number.size(), ' ');
-    out += number + indented(c.steps[i].description, indent) + "\n";
-    out += indent + "result: " + indented(c.steps[i].result, indent + "        ") + "\n";
+    out += number;
+    append_indented(out, c.steps[i].description, indent);
+    out += '\n';
+    append_line(out, indent + "result: ", c.steps[i].result);
   }
   out += std::string("verdict: ") + to_string(c.outcome) + "\n";
-  if (c.outcome == verdict::refuted) {
-    out += "counterexample: " + indented(c.counterexample, "                ") + "\n";
-  }
-  return out;
+  if (c.outcome == verdict::refuted) append_line(out, "counterexample: ", c.counterexample);
 }
 
 }  // namespace
@@ -51,7 +57,10 @@ std::string summary_line(const std::vector<certificate>& certificates) {
 
 std::string certificates_to_text(const std::vector<certificate>& certificates) {
   std::string out;
-  for (const certificate& c : certificates) out += certificate_text(c) + "\n";
+  for (const certificate& c : certificates) {
+    append_certificate_text(out, c);
+    out += '\n';
+  }
   return out + summary_line(certificates) + "\n";
 }
 

@@ -10,6 +10,8 @@
 #include <cln/real.h>
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -26,6 +28,11 @@ __extension__ typedef __int128 wide;  // products of two 56-bit numbers, summed
 // The fast form's basis: index r + 4 n stands for sqrt(radicands[r]) * t^n.
 constexpr std::array<unsigned long, 4> radicands{1, 2, 3, 6};
 constexpr std::int64_t fast_limit = std::int64_t{1} << 56;  // keeps every product sum inside 128 bits
+
+// Branch-free: the arithmetic asks this of both operands of every product and sum.
+inline bool all_zero(const std::array<std::int64_t, 8>& num) {
+  return (num[0] | num[1] | num[2] | num[3] | num[4] | num[5] | num[6] | num[7]) == 0;
+}
 
 int radicand_index(unsigned long n) {
   for (int i = 0; i < 4; ++i)
@@ -232,8 +239,7 @@ bool reduce_narrow(std::array<std::int64_t, 8>& num, std::int64_t den, std::int6
     for (std::int64_t& n : num) n = -n;
   }
   if (den >= fast_limit) return false;
-  for (const std::int64_t n : num)
-    if (n >= fast_limit || n <= -fast_limit) return false;
+  if (magnitude_bits(num) >= static_cast<std::uint64_t>(fast_limit)) return false;
   out_den = den;
   return true;
 }
@@ -336,7 +342,7 @@ exact exact::sqrt_of(const cln::cl_RA& r) {
 
 bool exact::is_zero() const {
   if (!fast_) return terms_.empty();
-  return std::all_of(fast_value_.num.begin(), fast_value_.num.end(), [](std::int64_t n) { return n == 0; });
+  return all_zero(fast_value_.num);
 }
 
 bool operator==(const exact& a, const exact& b) {
@@ -466,16 +472,64 @@ struct printed_term {
 
 }  // namespace
 
-std::string exact::to_string() const {
-  if (fast_) {
-    // Reduced: gcd(all numerators, den) = 1, so den is the common denominator of the terms.
-    std::vector<printed_term> terms;
-    for (std::size_t k = 0; k < 8; ++k) {
-      const std::int64_t n = fast_value_.num[k];
-      if (n != 0) terms.push_back({radical{radicands[k % 4], k >= 4}, n < 0, std::to_string(n < 0 ? -n : n)});
+namespace {
+
+void append_integer(std::string& out, std::uint64_t n) {
+  std::array<char, 24> digits{};
+  const auto end = std::to_chars(digits.data(), digits.data() + digits.size(), n).ptr;
+  out.append(digits.data(), end);
+}
+
+// The fast form's canonical string, the same text canonical_string() gives, written straight
+// into one string: reports print millions of these at step 15.
+std::string fast_form_string(const std::array<std::int64_t, 8>& num, std::int64_t den) {
+  const auto terms = std::count_if(num.begin(), num.end(), [](std::int64_t n) { return n != 0; });
+  if (terms == 0) return "0";
+  std::string out;
+  out.reserve(48);
+  const bool grouped = terms > 1 && den != 1;
+  if (grouped) out += '(';
+  bool first = true;
+  for (std::size_t k = 0; k < 8; ++k) {
+    const std::int64_t n = num[k];
+    if (n == 0) continue;
+    if (first) {
+      if (n < 0) out += '-';
+    } else {
+      out += n < 0 ? " - " : " + ";
     }
-    return canonical_string(terms, std::to_string(fast_value_.den), fast_value_.den == 1);
+    first = false;
+    const std::uint64_t size = magnitude(n);
+    const unsigned long radicand = radicands[k % 4];
+    const bool nested = k >= 4;
+    if (radicand == 1 && !nested) {
+      append_integer(out, size);
+      continue;
+    }
+    if (size != 1) {
+      append_integer(out, size);
+      out += '*';
+    }
+    if (radicand != 1) {
+      out += "sqrt(";
+      append_integer(out, radicand);
+      out += ')';
+    }
+    if (nested) out += radicand != 1 ? "*sqrt(2 + sqrt(2))" : "sqrt(2 + sqrt(2))";
   }
+  if (grouped) out += ')';
+  if (den != 1) {
+    out += '/';
+    append_integer(out, static_cast<std::uint64_t>(den));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string exact::to_string() const {
+  // Reduced: gcd(all numerators, den) = 1, so den is the common denominator of the terms.
+  if (fast_) return fast_form_string(fast_value_.num, fast_value_.den);
   const term_map terms = this->terms();
   cln::cl_I denominator = 1;
   for (const auto& term : terms) denominator = cln::lcm(denominator, cln::denominator(term.second));
@@ -519,6 +573,11 @@ bool exact::small_integer(long& value) const {
 
 exact& exact::operator+=(const exact& other) {
   if (fast_ && other.fast_) {
+    if (all_zero(other.fast_value_.num)) return *this;
+    if (all_zero(fast_value_.num)) {
+      fast_value_ = other.fast_value_;
+      return *this;
+    }
     if (small_integer_form(fast_value_.num, fast_value_.den) && small_integer_form(other.fast_value_.num, other.fast_value_.den)) {
       fast_value_.num[0] += other.fast_value_.num[0];  // below 2^28: still reduced and fast
       return *this;
@@ -556,10 +615,21 @@ exact& exact::operator-=(const exact& other) { return *this += -other; }
 
 namespace {
 
+bool no_nested_part(const std::array<std::int64_t, 8>& num) { return (num[4] | num[5] | num[6] | num[7]) == 0; }
+
 // num += x * y over the basis, accumulated in Acc (64 bits when the operands are small enough
 // that no sum can overflow, 128 bits otherwise).
 template <typename Acc>
 std::array<Acc, 8> multiply_numerators(const std::array<std::int64_t, 8>& a, const std::array<std::int64_t, 8>& b) {
+  if (no_nested_part(a) && no_nested_part(b)) {
+    // Q(sqrt(2), sqrt(3)) alone, as every value on a 15-degree grid: the product written out
+    // (sqrt(2) sqrt(3) = sqrt(6), sqrt(2) sqrt(6) = 2 sqrt(3), sqrt(3) sqrt(6) = 3 sqrt(2)),
+    // 16 multiplications instead of the table walk. Coefficients at most 12, as below.
+    const Acc a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+    const Acc b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    return {a0 * b0 + 2 * a1 * b1 + 3 * a2 * b2 + 6 * a3 * b3, a0 * b1 + a1 * b0 + 3 * (a2 * b3 + a3 * b2),
+            a0 * b2 + a2 * b0 + 2 * (a1 * b3 + a3 * b1), a0 * b3 + a3 * b0 + a1 * b2 + a2 * b1, 0, 0, 0, 0};
+  }
   std::array<Acc, 8> num{};
   for (std::size_t i = 0; i < 8; ++i) {
     const std::int64_t x = a[i];
@@ -581,6 +651,12 @@ std::array<Acc, 8> multiply_numerators(const std::array<std::int64_t, 8>& a, con
 
 exact& exact::operator*=(const exact& other) {
   if (fast_ && other.fast_) {
+    // Zeros fill most matrices (every quarter-turn one, the skew matrices of Rodrigues).
+    if (all_zero(fast_value_.num)) return *this;
+    if (all_zero(other.fast_value_.num)) {
+      fast_value_ = fast_form{};
+      return *this;
+    }
     fast_form result;
     // Integers (every quarter-turn matrix entry): one product, nothing to reduce.
     if (small_integer_form(fast_value_.num, fast_value_.den) && small_integer_form(other.fast_value_.num, other.fast_value_.den)) {
