@@ -19,8 +19,14 @@ std::string grid_failure(const exact_matrix& m, bool integer) {
       }
     }
   }
-  const exact_matrix gram = transpose(m) * m;
-  if (!is_identity(gram)) return "R^T R = " + to_string(gram) + ", not I";
+  // R^T R is symmetric whatever R is, so its upper triangle decides R^T R = I; the full
+  // product is formed only to report a failure.
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = i; j < 3; ++j) {
+      const exact dot = m[0][i] * m[0][j] + m[1][i] * m[1][j] + m[2][i] * m[2][j];
+      if (dot != exact(i == j ? 1 : 0)) return "R^T R = " + to_string(transpose(m) * m) + ", not I";
+    }
+  }
   const exact det = determinant(m);
   if (det != exact(1)) return "det R = " + det.to_string() + ", not 1";
   return "";

@@ -69,11 +69,15 @@ std::string table_to_json(const orientation_table& table) {
   parallel_for(printed.size(), 64, [&](std::size_t i) {
     const std::string text = orientation_json(table.orientations[i], table.angle_names, table.step).dump(2);
     std::string& out = printed[i];
+    out.reserve(text.size() + text.size() / 8);
     out = "    ";
-    for (const char c : text) {
-      out += c;
-      if (c == '\n') out += "    ";
+    std::size_t start = 0;
+    for (std::size_t newline = text.find('\n'); newline != std::string::npos; newline = text.find('\n', start)) {
+      out.append(text, start, newline + 1 - start);
+      out += "    ";
+      start = newline + 1;
     }
+    out.append(text, start, std::string::npos);
   });
   std::string orientations = printed.empty() ? "[]" : "[\n";
   for (std::size_t i = 0; i < printed.size(); ++i) orientations += (i > 0 ? ",\n" : "") + printed[i];

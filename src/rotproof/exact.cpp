@@ -565,6 +565,10 @@ bool small_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den
 
 }  // namespace
 
+bool exact::unit_integer(const fast_form& f) {
+  return f.den == 1 && (f.num[0] == 1 || f.num[0] == -1) && (f.num[1] | f.num[2] | f.num[3] | f.num[4] | f.num[5] | f.num[6] | f.num[7]) == 0;
+}
+
 bool exact::small_integer(long& value) const {
   if (!fast_ || !small_integer_form(fast_value_.num, fast_value_.den)) return false;
   value = static_cast<long>(fast_value_.num[0]);
@@ -655,6 +659,19 @@ exact& exact::operator*=(const exact& other) {
     if (all_zero(fast_value_.num)) return *this;
     if (all_zero(other.fast_value_.num)) {
       fast_value_ = fast_form{};
+      return *this;
+    }
+    // Times +-1 (the coefficients of every rotation polynomial): a copy or a sign change.
+    if (unit_integer(other.fast_value_)) {
+      if (other.fast_value_.num[0] < 0)
+        for (std::int64_t& n : fast_value_.num) n = -n;
+      return *this;
+    }
+    if (unit_integer(fast_value_)) {
+      const bool negative = fast_value_.num[0] < 0;
+      fast_value_ = other.fast_value_;
+      if (negative)
+        for (std::int64_t& n : fast_value_.num) n = -n;
       return *this;
     }
     fast_form result;

@@ -24,13 +24,13 @@ exact_polynomial::exact_polynomial(const GiNaC::ex& e, const angle_symbols& sym)
 }
 
 exact exact_polynomial::factor(const std::array<int, 2>& power, int degrees) {
-  exact f = 1;
-  if (power[0] > 0 || power[1] > 0) {
-    const exact c = cos_degrees(degrees);
-    const exact s = sin_degrees(degrees);
-    for (int e = 0; e < power[0]; ++e) f *= c;
-    for (int e = 0; e < power[1]; ++e) f *= s;
-  }
+  if (power[0] == 0 && power[1] == 0) return 1;
+  // Rotation entries have degree one in each angle: start from the first factor, not from 1.
+  const exact c = power[0] > 0 ? cos_degrees(degrees) : exact();
+  const exact s = power[1] > 0 ? sin_degrees(degrees) : exact();
+  exact f = power[0] > 0 ? c : s;
+  for (int e = 1; e < power[0]; ++e) f *= c;
+  for (int e = power[0] > 0 ? 0 : 1; e < power[1]; ++e) f *= s;
   return f;
 }
 
