@@ -45,6 +45,20 @@ function(rotproof_use_static_archives prefix)
   set_property(TARGET PkgConfig::${prefix} PROPERTY INTERFACE_LINK_OPTIONS ${${prefix}_STATIC_LDFLAGS_OTHER})
 endfunction()
 
+# rotproof_allocator: what an executable links for its allocator. Static builds take jemalloc
+# (libjemalloc-dev) with transparent huge pages (src/cli/jemalloc_options.cpp says why), whole,
+# so that its malloc replaces glibc's; other builds keep the default allocator.
+add_library(rotproof_allocator INTERFACE)
+if(ROTPROOF_STATIC)
+  find_library(ROTPROOF_JEMALLOC NAMES libjemalloc_pic.a)
+  if(NOT ROTPROOF_JEMALLOC)
+    message(FATAL_ERROR "ROTPROOF_STATIC: libjemalloc_pic.a not found; install libjemalloc-dev "
+                        "or configure with -DROTPROOF_STATIC=OFF")
+  endif()
+  target_sources(rotproof_allocator INTERFACE ${PROJECT_SOURCE_DIR}/src/cli/jemalloc_options.cpp)
+  target_link_libraries(rotproof_allocator INTERFACE -Wl,--whole-archive ${ROTPROOF_JEMALLOC} -Wl,--no-whole-archive)
+endif()
+
 # fmt ships no static archive on Debian: static builds compile it into each user instead.
 if(ROTPROOF_STATIC)
   set(ROTPROOF_FMT fmt::fmt-header-only)

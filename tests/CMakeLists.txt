@@ -6,7 +6,7 @@ include(Catch)
 function(rotproof_catch_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain rotproof_warnings ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain rotproof_warnings rotproof_allocator ${ARG_LIBS})
   # One translation unit per test program: Catch2's single header and GiNaC's are then parsed
   # once, not once per file (./run test builds the suite three times). File-local helpers
   # therefore need distinct names across the files of one program.

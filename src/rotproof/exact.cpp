@@ -162,15 +162,15 @@ void exact::set_terms(term_map terms) {
   if (to_fast(terms, f)) {
     fast_ = true;
     fast_value_ = f;
-    terms_.clear();
+    general_.reset();
   } else {
     fast_ = false;
-    terms_ = std::move(terms);
+    general_ = std::make_shared<const term_map>(std::move(terms));
   }
 }
 
 term_map exact::terms() const {
-  if (!fast_) return terms_;
+  if (!fast_) return *general_;
   term_map out;
   for (std::size_t k = 0; k < 8; ++k) {
     if (fast_value_.num[k] == 0) continue;
@@ -341,20 +341,22 @@ exact exact::sqrt_of(const cln::cl_RA& r) {
 // ---- queries --------------------------------------------------------------------------
 
 bool exact::is_zero() const {
-  if (!fast_) return terms_.empty();
+  if (!fast_) return general_->empty();
   return all_zero(fast_value_.num);
 }
 
 bool operator==(const exact& a, const exact& b) {
   if (a.fast_ != b.fast_) return false;  // each value has one representation
-  if (!a.fast_) return a.terms_ == b.terms_;
+  if (!a.fast_) return *a.general_ == *b.general_;
   return a.fast_value_.den == b.fast_value_.den && a.fast_value_.num == b.fast_value_.num;
 }
 
 bool representation_less(const exact& a, const exact& b) {
   if (a.fast_ != b.fast_) return a.fast_;
   if (!a.fast_) {
-    return std::lexicographical_compare(a.terms_.begin(), a.terms_.end(), b.terms_.begin(), b.terms_.end(),
+    const term_map& x_terms = *a.general_;
+    const term_map& y_terms = *b.general_;
+    return std::lexicographical_compare(x_terms.begin(), x_terms.end(), y_terms.begin(), y_terms.end(),
                                         [](const auto& x, const auto& y) {
                                           if (x.first < y.first) return true;
                                           if (y.first < x.first) return false;
@@ -367,13 +369,13 @@ bool representation_less(const exact& a, const exact& b) {
 
 bool exact::is_rational() const {
   if (fast_) return std::all_of(fast_value_.num.begin() + 1, fast_value_.num.end(), [](std::int64_t n) { return n == 0; });
-  return terms_.empty() || (terms_.size() == 1 && terms_.begin()->first == radical{});
+  return general_->empty() || (general_->size() == 1 && general_->begin()->first == radical{});
 }
 
 cln::cl_RA exact::rational_value() const {
   if (!is_rational()) throw std::domain_error("exact::rational_value(): value has a radical");
   if (fast_) return cln::cl_RA(static_cast<long>(fast_value_.num[0])) / cln::cl_RA(static_cast<long>(fast_value_.den));
-  return terms_.empty() ? cln::cl_RA(0) : terms_.begin()->second;
+  return general_->empty() ? cln::cl_RA(0) : general_->begin()->second;
 }
 
 double exact::to_double() const {
@@ -384,7 +386,7 @@ double exact::to_double() const {
         value += static_cast<double>(fast_value_.num[k]) * basis_value(radical{radicands[k % 4], k >= 4});
     return value / static_cast<double>(fast_value_.den);
   }
-  for (const auto& [r, c] : terms_) value += cln::double_approx(c) * basis_value(r);
+  for (const auto& [r, c] : *general_) value += cln::double_approx(c) * basis_value(r);
   return value;
 }
 
@@ -548,7 +550,9 @@ exact exact::operator-() const {
   if (fast_) {
     for (std::int64_t& n : result.fast_value_.num) n = -n;
   } else {
-    for (auto& term : result.terms_) term.second = -term.second;
+    term_map negated = *general_;
+    for (auto& term : negated) term.second = -term.second;
+    result.general_ = std::make_shared<const term_map>(std::move(negated));
   }
   return result;
 }

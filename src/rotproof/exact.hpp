@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace rotproof {
@@ -91,7 +92,9 @@ class exact {
 
   bool fast_ = true;
   fast_form fast_value_;
-  std::map<radical, cln::cl_RA> terms_;  ///< only when !fast_
+  // Only when !fast_; shared because a value never changes once built, so copies (matrices
+  // copy entries all the time) cost a pointer, and the fast form carries no map at all.
+  std::shared_ptr<const std::map<radical, cln::cl_RA>> general_;
 };
 
 inline exact operator+(exact a, const exact& b) { return a += b; }

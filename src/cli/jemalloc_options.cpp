@@ -1,0 +1,9 @@
+/// @file
+/// jemalloc's options, read at its start-up: transparent huge pages for data and metadata.
+// Why: on the reference machine a page fault costs microseconds (a paravirtualised guest), and
+// a step-15 run touches about 90 MB; 2 MB pages cut its faults from 24,000 to 2,000 and its
+// time by half or more (tests/bench/README.md). Linked only into the static executables
+// (cmake/rotproof_static.cmake); the sanitizer builds keep their own allocator.
+// jemalloc declares it `const char *malloc_conf` (weak, empty by default) and looks it up by name.
+extern "C" const char* malloc_conf;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+const char* malloc_conf = "thp:always,metadata_thp:always";
