@@ -46,7 +46,8 @@ certificate prove_grid(const proof_input& in) {
   c.method = "substitute the exact cosines and sines into the symbolic matrix and check each "
              "matrix in exact arithmetic";
   c.outcome = verdict::proven;
-  const std::vector<grid_point> points = evaluate_grid(in.rotation, in.sym, step);
+  const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(in.rotation, in.sym, step);
+  const std::vector<grid_point>& points = *grid;
   check_each(
       c, points.size(), 256, [&](std::size_t i) { return grid_failure(points[i].matrix, integer); },
       [&](std::size_t i, const std::string& failure) {

@@ -6,6 +6,7 @@
 
 #include "rotproof/grid.hpp"
 #include "rotproof/jacobian.hpp"
+#include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
 namespace rotproof {
@@ -51,9 +52,12 @@ certificate prove_singularities(const proof_input& in) {
   // Only the singular points' matrices are needed: decide singularity first, then evaluate.
   const exact_polynomial det_at(gram_det, in.sym);
   const polynomial_matrix rotation(in.rotation, in.sym);
+  const std::vector<std::array<int, 3>> triples = grid_triples(in.step);
+  std::vector<char> singular(triples.size(), 0);
+  parallel_for(triples.size(), 512, [&](std::size_t i) { singular[i] = det_at.at(triples[i]).is_zero() ? 1 : 0; });
   std::vector<grid_point> singular_points;
-  for (const auto& triple : grid_triples(in.step))
-    if (det_at.at(triple).is_zero()) singular_points.push_back({triple, rotation.at(triple)});
+  for (std::size_t i = 0; i < triples.size(); ++i)
+    if (singular[i] != 0) singular_points.push_back({triples[i], rotation.at(triples[i])});
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -365,6 +366,19 @@ bool representation_less(const exact& a, const exact& b) {
   }
   if (a.fast_value_.den != b.fast_value_.den) return a.fast_value_.den < b.fast_value_.den;
   return a.fast_value_.num < b.fast_value_.num;
+}
+
+std::size_t exact::representation_hash() const {
+  if (!fast_) return std::hash<std::string>()(to_string());  // rare: off the 7.5-degree lattice
+  // FNV-1a over the nine words: cheap, and grid values differ in many of them.
+  std::uint64_t h = 14695981039346656037ULL;
+  auto mix = [&h](std::int64_t word) {
+    h ^= static_cast<std::uint64_t>(word);
+    h *= 1099511628211ULL;
+  };
+  for (const std::int64_t n : fast_value_.num) mix(n);
+  mix(fast_value_.den);
+  return static_cast<std::size_t>(h);
 }
 
 bool exact::is_rational() const {

@@ -73,6 +73,8 @@ class exact {
   friend bool operator==(const exact& a, const exact& b);
   /// A total order on representations (not on values): for maps and sorting, never for math.
   friend bool representation_less(const exact& a, const exact& b);
+  /// A hash of the representation: equal values hash alike (each has one representation).
+  std::size_t representation_hash() const;
   friend bool operator!=(const exact& a, const exact& b) { return !(a == b); }
 
  private:

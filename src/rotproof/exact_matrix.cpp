@@ -65,6 +65,13 @@ bool structural_less::operator()(const exact_matrix& a, const exact_matrix& b) c
   return false;
 }
 
+std::size_t structural_hash::operator()(const exact_matrix& m) const {
+  std::size_t h = 0;
+  for (const auto& row : m)
+    for (const exact& e : row) h = h * 31 + e.representation_hash();
+  return h;
+}
+
 std::string to_string(const exact_vector& v) {
   return "(" + v[0].to_string() + ", " + v[1].to_string() + ", " + v[2].to_string() + ")";
 }

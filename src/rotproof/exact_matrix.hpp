@@ -23,6 +23,11 @@ struct structural_less {
   bool operator()(const exact_matrix& a, const exact_matrix& b) const;
 };
 
+/// Hashes matrices by representation (equal matrices hash alike), for unordered containers.
+struct structural_hash {
+  std::size_t operator()(const exact_matrix& m) const;
+};
+
 /// "[[a, b, c], [d, e, f], [g, h, i]]" with canonical entries.
 std::string to_string(const exact_matrix& m);
 /// "(a, b, c)" with canonical entries.

@@ -5,7 +5,8 @@
 #include "rotproof/polynomial_matrix.hpp"
 
 #include <algorithm>
-#include <map>
+#include <mutex>
+#include <unordered_map>
 #include <stdexcept>
 #include <string>
 
@@ -32,14 +33,39 @@ std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbol
   return points;
 }
 
+std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step) {
+  static std::mutex guard;
+  static std::vector<GiNaC::ex> last_key;
+  static int last_step = 0;
+  static std::shared_ptr<const std::vector<grid_point>> last;
+  std::vector<GiNaC::ex> key(sym.cos.begin(), sym.cos.end());
+  key.insert(key.end(), sym.sin.begin(), sym.sin.end());
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) key.push_back(m(i, j));
+  const std::lock_guard<std::mutex> lock(guard);
+  const bool same = last && last_step == step && key.size() == last_key.size() &&
+                    std::equal(key.begin(), key.end(), last_key.begin(),
+                               [](const GiNaC::ex& a, const GiNaC::ex& b) { return a.is_equal(b); });
+  if (!same) {
+    last = std::make_shared<const std::vector<grid_point>>(evaluate_grid(m, sym, step));
+    last_key = std::move(key);
+    last_step = step;
+  }
+  return last;
+}
+
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points) {
-  // Equal exact values have equal representations, so a structural order identifies them.
-  std::map<exact_matrix, std::size_t, structural_less> seen;
+  // Equal exact values have equal representations, so hashing and comparing representations
+  // identifies them. The set holds indices into points (no matrix copies); the classes come out
+  // in order of first appearance, whatever the hash.
+  const auto hash = [&points](std::size_t i) { return structural_hash()(points[i].matrix); };
+  const auto equal = [&points](std::size_t i, std::size_t j) { return points[i].matrix == points[j].matrix; };
+  std::unordered_map<std::size_t, std::size_t, decltype(hash), decltype(equal)> seen(points.size(), hash, equal);
   std::vector<matrix_class> classes;
-  for (const auto& p : points) {
-    auto [it, inserted] = seen.emplace(p.matrix, classes.size());
-    if (inserted) classes.push_back({p.matrix, {}});
-    classes[it->second].triples.push_back(p.degrees);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    auto [it, inserted] = seen.emplace(i, classes.size());
+    if (inserted) classes.push_back({points[i].matrix, {}});
+    classes[it->second].triples.push_back(points[i].degrees);
   }
   for (auto& c : classes) std::sort(c.triples.begin(), c.triples.end());
   return classes;

@@ -6,6 +6,7 @@
 #include "rotproof/symbolic.hpp"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace rotproof {
@@ -21,6 +22,11 @@ std::vector<std::array<int, 3>> grid_triples(int step);
 
 /// The matrix m evaluated exactly at every grid triple.
 std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step);
+
+/// evaluate_grid, keeping the last grid asked for: the table and the grid theorem of one run
+/// ask for the same one (13,824 matrices at step 15). Any other matrix, step or symbols (a
+/// refutation test's wrong matrix) is evaluated afresh. Call from one thread (GiNaC).
+std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step);
 
 /// Distinct matrices among the points, each with the triples that reach it (sorted), in order
 /// of first appearance.

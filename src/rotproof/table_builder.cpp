@@ -74,7 +74,8 @@ void add_group_structure(orientation_table& table) {
 orientation_table build_orientation_table(const convention& conv, int step) {
   const angle_symbols sym = make_angle_symbols(conv);
   const GiNaC::matrix r = rotation_matrix(conv, sym);
-  const std::vector<grid_point> points = evaluate_grid(r, sym, step);
+  const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(r, sym, step);
+  const std::vector<grid_point>& points = *grid;
   singular_test singular(r, sym);
 
   orientation_table table;

@@ -32,3 +32,41 @@ TEST_CASE("grid: 64 exact matrices group into 24 classes of sizes 2 and 4", "[gr
   CHECK(fours == 8);  // singular: only h +- b matters
   CHECK(classes.front().triples == std::vector<std::array<int, 3>>{{0, 0, 0}, {180, 180, 180}});
 }
+
+TEST_CASE("grid: the shared grid is kept for the same matrix and evaluated afresh for another", "[grid]") {
+  const convention& conv = heading_attitude_bank();
+  const angle_symbols sym = make_angle_symbols(conv);
+  const GiNaC::matrix r = rotation_matrix(conv, sym);
+  const auto first = shared_grid(r, sym, 90);
+  // A second build of the same convention's matrix (symbols are shared per name) hits the copy.
+  const angle_symbols again = make_angle_symbols(conv);
+  CHECK(shared_grid(rotation_matrix(conv, again), again, 90) == first);
+  const std::vector<grid_point> direct = evaluate_grid(r, sym, 90);
+  REQUIRE(first->size() == direct.size());
+  for (std::size_t i = 0; i < direct.size(); ++i) CHECK((*first)[i].matrix == direct[i].matrix);
+
+  GiNaC::matrix wrong = r;
+  wrong(0, 1) = -wrong(0, 1);  // one sign flipped: another matrix, another grid
+  const auto other = shared_grid(wrong, sym, 90);
+  CHECK(other != first);
+  REQUIRE((*first)[17].degrees == std::array<int, 3>{90, 0, 90});  // entry (0, 1) = sh sb = 1 there
+  CHECK((*other)[17].matrix != (*first)[17].matrix);
+  CHECK(shared_grid(r, sym, 45) != shared_grid(wrong, sym, 45));
+}
+
+TEST_CASE("grid: distinct matrices hash by representation, so equal values built apart meet", "[grid]") {
+  // The same two matrices, one written with sqrt(6) and one as sqrt(2)*sqrt(3): one class.
+  const exact root6 = exact::sqrt_of(6);
+  const exact product = exact::sqrt_of(2) * exact::sqrt_of(3);
+  REQUIRE(root6 == product);
+  CHECK(root6.representation_hash() == product.representation_hash());
+  exact_matrix a = identity_matrix();
+  exact_matrix b = identity_matrix();
+  a[0][1] = root6;
+  b[0][1] = product;
+  const std::vector<grid_point> points{{{0, 0, 0}, a}, {{0, 0, 15}, identity_matrix()}, {{0, 0, 30}, b}};
+  const auto classes = distinct_matrices(points);
+  REQUIRE(classes.size() == 2);
+  CHECK(classes[0].triples == std::vector<std::array<int, 3>>{{0, 0, 0}, {0, 0, 30}});
+  CHECK(classes[1].triples == std::vector<std::array<int, 3>>{{0, 0, 15}});
+}
