@@ -49,17 +49,21 @@ quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees)
 }
 
 exact_matrix to_matrix(const quaternion& q) {
+  // The nine products once each (the usual formula names each twice).
+  const exact xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const exact xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+  const exact wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
   const exact two = 2;
   exact_matrix m;
-  m[0][0] = exact(1) - two * (q.y * q.y + q.z * q.z);
-  m[0][1] = two * (q.x * q.y - q.z * q.w);
-  m[0][2] = two * (q.x * q.z + q.y * q.w);
-  m[1][0] = two * (q.x * q.y + q.z * q.w);
-  m[1][1] = exact(1) - two * (q.x * q.x + q.z * q.z);
-  m[1][2] = two * (q.y * q.z - q.x * q.w);
-  m[2][0] = two * (q.x * q.z - q.y * q.w);
-  m[2][1] = two * (q.y * q.z + q.x * q.w);
-  m[2][2] = exact(1) - two * (q.x * q.x + q.y * q.y);
+  m[0][0] = exact(1) - two * (yy + zz);
+  m[0][1] = two * (xy - wz);
+  m[0][2] = two * (xz + wy);
+  m[1][0] = two * (xy + wz);
+  m[1][1] = exact(1) - two * (xx + zz);
+  m[1][2] = two * (yz - wx);
+  m[2][0] = two * (xz - wy);
+  m[2][1] = two * (yz + wx);
+  m[2][2] = exact(1) - two * (xx + yy);
   return m;
 }
 
@@ -88,10 +92,24 @@ exact_matrix to_matrix(const axis_angle& aa) {
   } else {
     s_root = aa.root;
   }
-  const exact_matrix k2 = k * k;
-  exact_matrix r = identity_matrix();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] += s_root * k[i][j] + one_minus_c * aa.root * k2[i][j];
+  // K(a)^2 = a a^T - |a|^2 I for every a, so with w = (1 - cos t) r the entries are
+  // 1 - w (a_j^2 + a_k^2) on the diagonal and w a_i a_j + sin(t) sqrt(r) K_ij off it: the same
+  // matrix as I + ... + w K^2 from a third of the products.
+  const exact w = one_minus_c * aa.root;
+  const exact_vector a{x, y, z};
+  const exact_vector square{x * x, y * y, z * z};
+  exact_matrix r;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (i == j) {
+        r[i][i] = exact(1) - w * (square[(i + 1) % 3] + square[(i + 2) % 3]);
+      } else if (i < j) {
+        const exact wa = w * (a[i] * a[j]);
+        r[i][j] = wa + s_root * k[i][j];
+        r[j][i] = wa + s_root * k[j][i];
+      }
+    }
+  }
   return r;
 }
 

@@ -692,6 +692,19 @@ exact& exact::operator*=(const exact& other) {
         for (std::int64_t& n : fast_value_.num) n = -n;
       return *this;
     }
+    // Times a small integer (the 2 of every doubled product): scale, then reduce.
+    if (small_integer_form(other.fast_value_.num, other.fast_value_.den) &&
+        magnitude_bits(fast_value_.num) < (std::uint64_t{1} << 28)) {
+      const std::int64_t k = other.fast_value_.num[0];
+      std::array<std::int64_t, 8> scaled = fast_value_.num;
+      for (std::int64_t& n : scaled) n *= k;  // below 2^28 * 2^27 = 2^55
+      std::int64_t den = 1;
+      if (reduce_narrow(scaled, fast_value_.den, den)) {
+        fast_value_.num = scaled;
+        fast_value_.den = den;
+        return *this;
+      }
+    }
     fast_form result;
     // Integers (every quarter-turn matrix entry): one product, nothing to reduce.
     if (small_integer_form(fast_value_.num, fast_value_.den) && small_integer_form(other.fast_value_.num, other.fast_value_.den)) {
