@@ -759,11 +759,19 @@ exact exact::inverse() const {
       exact conjugate;
       conjugate.fast_value_.den = norm.fast_value_.den;
       conjugate.fast_value_.num = conjugate_numerators(norm.fast_value_.num, generator);
+      if (conjugate.fast_value_.num == norm.fast_value_.num) continue;  // no such generator in it
       cofactor *= conjugate;
       norm *= conjugate;
       stayed_fast = norm.fast_ && cofactor.fast_;
     }
-    if (stayed_fast && norm.is_rational()) return cofactor * exact(cln::cl_RA(1) / norm.rational_value());
+    if (stayed_fast && norm.is_rational()) {
+      // 1 / (p/q) = q/p, still in lowest terms; the sign moves to the numerator.
+      const std::int64_t p = norm.fast_value_.num[0];
+      exact reciprocal;
+      reciprocal.fast_value_.num[0] = p < 0 ? -norm.fast_value_.den : norm.fast_value_.den;
+      reciprocal.fast_value_.den = p < 0 ? -p : p;
+      return cofactor * reciprocal;
+    }
   }
   const term_map terms = this->terms();
   if (terms.size() == 1 && !terms.begin()->first.nested) {

@@ -73,16 +73,29 @@ std::size_t structural_hash::operator()(const exact_matrix& m) const {
 }
 
 std::string to_string(const exact_vector& v) {
-  return "(" + v[0].to_string() + ", " + v[1].to_string() + ", " + v[2].to_string() + ")";
+  std::string out = "(";
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (i > 0) out += ", ";
+    out += v[i].to_string();
+  }
+  return out + ")";
 }
 
 std::string to_string(const exact_matrix& m) {
-  std::string out = "[";
-  for (int i = 0; i < 3; ++i) {
-    if (i > 0) out += ", ";
-    out += "[" + m[i][0].to_string() + ", " + m[i][1].to_string() + ", " + m[i][2].to_string() + "]";
+  // Appended in place: certificates print every grid matrix (13,824 at step 15).
+  std::string out;
+  out.reserve(160);
+  out += '[';
+  for (std::size_t i = 0; i < 3; ++i) {
+    out += i > 0 ? ", [" : "[";
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (j > 0) out += ", ";
+      out += m[i][j].to_string();
+    }
+    out += ']';
   }
-  return out + "]";
+  out += ']';
+  return out;
 }
 
 }  // namespace rotproof
