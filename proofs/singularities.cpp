@@ -6,8 +6,9 @@
 
 #include "rotproof/grid.hpp"
 #include "rotproof/jacobian.hpp"
-#include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
+
+#include <map>
 
 namespace rotproof {
 
@@ -52,12 +53,19 @@ certificate prove_singularities(const proof_input& in) {
   // Only the singular points' matrices are needed: decide singularity first, then evaluate.
   const exact_polynomial det_at(gram_det, in.sym);
   const polynomial_matrix rotation(in.rotation, in.sym);
-  const std::vector<std::array<int, 3>> triples = grid_triples(in.step);
-  std::vector<char> singular(triples.size(), 0);
-  parallel_for(triples.size(), 512, [&](std::size_t i) { singular[i] = det_at.at(triples[i]).is_zero() ? 1 : 0; });
+  // Its value at a point depends only on the angles it contains, so it is evaluated once per
+  // distinct value of those (24 times at step 15 for 8 cos^2(middle), not 13,824); a wrong
+  // determinant that contains more angles is evaluated at more points, never fewer.
+  std::map<std::array<int, 3>, bool> zero_at;
   std::vector<grid_point> singular_points;
-  for (std::size_t i = 0; i < triples.size(); ++i)
-    if (singular[i] != 0) singular_points.push_back({triples[i], rotation.at(triples[i])});
+  for (const auto& triple : grid_triples(in.step)) {
+    std::array<int, 3> key = triple;
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!det_at.depends_on(k)) key[k] = 0;
+    auto it = zero_at.find(key);
+    if (it == zero_at.end()) it = zero_at.emplace(key, det_at.at(triple).is_zero()).first;
+    if (it->second) singular_points.push_back({triple, rotation.at(triple)});
+  }
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;

@@ -210,7 +210,7 @@ std::uint64_t magnitude_bits(const std::array<std::int64_t, 8>& num) {
 // Reduces (num / den), den != 0, to lowest terms with den > 0 in 64 bits; false when it does
 // not fit the fast form.
 bool reduce_narrow(std::array<std::int64_t, 8>& num, std::int64_t den, std::int64_t& out_den) {
-  const std::uint64_t bits = magnitude_bits(num);
+  std::uint64_t bits = magnitude_bits(num);
   if (bits == 0) {
     out_den = 1;
     return true;
@@ -219,11 +219,13 @@ bool reduce_narrow(std::array<std::int64_t, 8>& num, std::int64_t den, std::int6
   if ((den_magnitude & (den_magnitude - 1)) == 0) {
     // Every cosine on the grid has a power-of-two denominator: then the gcd is the lowest set
     // bit of all entries together, and a shift divides (exactly, so an arithmetic shift, as
-    // C++20 and GCC and Clang before it define it, keeps the sign).
+    // C++20 and GCC and Clang before it define it, keeps the sign). Exact shifts shift the
+    // OR of the magnitudes alike, so it needs no second pass.
     const int shift = __builtin_ctzll(bits | den_magnitude);
     if (shift != 0) {
       den >>= shift;
       for (std::int64_t& n : num) n >>= shift;
+      bits >>= shift;
     }
   } else {
     std::uint64_t g = den_magnitude;
@@ -233,14 +235,14 @@ bool reduce_narrow(std::array<std::int64_t, 8>& num, std::int64_t den, std::int6
       const auto d = static_cast<std::int64_t>(g);
       den /= d;
       for (std::int64_t& n : num) n /= d;
+      bits = magnitude_bits(num);
     }
   }
   if (den < 0) {
     den = -den;
     for (std::int64_t& n : num) n = -n;
   }
-  if (den >= fast_limit) return false;
-  if (magnitude_bits(num) >= static_cast<std::uint64_t>(fast_limit)) return false;
+  if (den >= fast_limit || bits >= static_cast<std::uint64_t>(fast_limit)) return false;
   out_den = den;
   return true;
 }
@@ -501,8 +503,7 @@ void append_integer(std::string& out, std::uint64_t n) {
 std::string fast_form_string(const std::array<std::int64_t, 8>& num, std::int64_t den) {
   const auto terms = std::count_if(num.begin(), num.end(), [](std::int64_t n) { return n != 0; });
   if (terms == 0) return "0";
-  std::string out;
-  out.reserve(48);
+  std::string out;  // most values ("0", "1", "sqrt(2)/2") fit the string's own buffer
   const bool grouped = terms > 1 && den != 1;
   if (grouped) out += '(';
   bool first = true;

@@ -44,6 +44,12 @@ exact exact_polynomial::at(const std::array<int, 3>& degrees) const {
   return sum;
 }
 
+bool exact_polynomial::depends_on(std::size_t angle) const {
+  for (const monomial& mono : monomials_)
+    if (mono.powers[angle][0] > 0 || mono.powers[angle][1] > 0) return true;
+  return false;
+}
+
 polynomial_matrix::polynomial_matrix(const GiNaC::matrix& m, const angle_symbols& sym) {
   if (m.rows() != 3 || m.cols() != 3) throw std::invalid_argument("polynomial_matrix(): not 3x3");
   for (unsigned i = 0; i < 3; ++i)

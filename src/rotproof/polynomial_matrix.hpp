@@ -18,6 +18,9 @@ class exact_polynomial {
   exact_polynomial(const GiNaC::ex& e, const angle_symbols& sym);
   /// The value at the given angles (multiples of 15 degrees).
   exact at(const std::array<int, 3>& degrees) const;
+  /// Whether any term has a cosine or sine of this angle (0, 1 or 2): the value cannot change
+  /// with an angle it does not contain.
+  bool depends_on(std::size_t angle) const;
 
   struct monomial {
     exact coefficient;
