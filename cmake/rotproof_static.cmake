@@ -2,14 +2,21 @@
 # loading the 28 shared libraries GiNaC, CLN and cairo pull in costs about 10 ms per start on
 # the reference machine against 1-3 ms for a static binary (tests/bench/README.md), which is
 # most of a step-90 run. The libraries stay static archives either way; only executables
-# change, and the installed CMake package still links GiNaC as its consumers find it.
-option(ROTPROOF_STATIC "Link executables statically (default on; off with sanitizers or fuzzing)" ON)
+# change, and the installed CMake package still links GiNaC as its consumers find it. Static PIE
+# needs the archives built as position-independent code, as Debian builds them; elsewhere a
+# relocation error at link time means configuring with -DROTPROOF_STATIC=OFF.
+option(ROTPROOF_STATIC "Link executables statically (default on; ignored with sanitizers or fuzzing)" ON)
+# What this configuration does, without touching the cached choice: a directory configured once
+# with sanitizers and then without them links statically again.
+set(ROTPROOF_LINK_STATIC ${ROTPROOF_STATIC})
 if(ROTPROOF_SANITIZE OR ROTPROOF_FUZZ)
-  # The sanitizer runtimes need a dynamic executable.
-  set(ROTPROOF_STATIC OFF CACHE BOOL "" FORCE)
+  if(ROTPROOF_STATIC)
+    message(STATUS "ROTPROOF_STATIC ignored: the sanitizer runtimes need a dynamic executable")
+  endif()
+  set(ROTPROOF_LINK_STATIC OFF)
 endif()
 
-if(ROTPROOF_STATIC)
+if(ROTPROOF_LINK_STATIC)
   # Static PIE rather than plain -static: its start files leave exceptions to the .eh_frame_hdr
   # lookup table (which both compilers omit from static links unless asked), whereas plain
   # -static registers every frame entry, and the first exception thrown (CLI11 throws to end
@@ -23,7 +30,7 @@ endif()
 # (from pkg_check_modules(PREFIX ... IMPORTED_TARGET ...)) at the archives `pkg-config --static`
 # names instead of the shared objects, after checking that every archive is installed.
 function(rotproof_use_static_archives prefix)
-  if(NOT ROTPROOF_STATIC)
+  if(NOT ROTPROOF_LINK_STATIC)
     return()
   endif()
   set(missing "")
@@ -49,7 +56,7 @@ endfunction()
 # (libjemalloc-dev) with transparent huge pages (src/cli/jemalloc_options.cpp says why), whole,
 # so that its malloc replaces glibc's; other builds keep the default allocator.
 add_library(rotproof_allocator INTERFACE)
-if(ROTPROOF_STATIC)
+if(ROTPROOF_LINK_STATIC)
   find_library(ROTPROOF_JEMALLOC NAMES libjemalloc_pic.a)
   if(NOT ROTPROOF_JEMALLOC)
     message(FATAL_ERROR "ROTPROOF_STATIC: libjemalloc_pic.a not found; install libjemalloc-dev "
@@ -60,7 +67,7 @@ if(ROTPROOF_STATIC)
 endif()
 
 # fmt ships no static archive on Debian: static builds compile it into each user instead.
-if(ROTPROOF_STATIC)
+if(ROTPROOF_LINK_STATIC)
   set(ROTPROOF_FMT fmt::fmt-header-only)
 else()
   set(ROTPROOF_FMT fmt::fmt)

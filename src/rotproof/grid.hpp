@@ -25,7 +25,8 @@ std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbol
 
 /// evaluate_grid, keeping the last grid asked for: the table and the grid theorem of one run
 /// ask for the same one (13,824 matrices at step 15). Any other matrix, step or symbols (a
-/// refutation test's wrong matrix) is evaluated afresh. Call from one thread (GiNaC).
+/// refutation test's wrong matrix) is evaluated afresh. Main thread only, like all GiNaC work
+/// here: GiNaC's reference counts are not thread-safe (the lock guards the slot, nothing more).
 std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step);
 
 /// Distinct matrices among the points, each with the triples that reach it (sorted), in order

@@ -39,14 +39,18 @@ struct derived_jacobian {
 // The derivation is the costliest GiNaC work of a run (about 8 M instructions) and both the
 // table (to mark singular cells) and the singularities theorem need it for the same matrix:
 // keep it per matrix and symbols. Any other matrix (a refutation test's wrong one) has another
-// key and is derived afresh. Keys compare structurally (symbols are unique per name).
+// key and is derived afresh. Keys compare structurally (symbols are unique per name). At most
+// `kept` entries, so a long-lived user of the library does not grow it without bound. GiNaC's
+// reference counts are not thread-safe, so this is for the main thread only, like all GiNaC
+// work here (the mutex guards the map, not the expressions).
 struct expression_list_less {
   bool operator()(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b) const {
     return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), GiNaC::ex_is_less());
   }
 };
 
-const derived_jacobian& derived(const GiNaC::matrix& r, const angle_symbols& sym) {
+derived_jacobian derived(const GiNaC::matrix& r, const angle_symbols& sym) {
+  constexpr std::size_t kept = 64;
   static std::mutex guard;
   static std::map<std::vector<GiNaC::ex>, derived_jacobian, expression_list_less> seen;
   std::vector<GiNaC::ex> key(sym.cos.begin(), sym.cos.end());
@@ -58,6 +62,7 @@ const derived_jacobian& derived(const GiNaC::matrix& r, const angle_symbols& sym
   if (it == seen.end()) {
     GiNaC::matrix gram = derive_gram(r, sym);
     GiNaC::ex det = reduce_trig(gram.determinant(), sym);
+    if (seen.size() >= kept) seen.clear();
     it = seen.emplace(std::move(key), derived_jacobian{std::move(gram), std::move(det)}).first;
   }
   return it->second;

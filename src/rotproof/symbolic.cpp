@@ -20,7 +20,9 @@ namespace {
 
 // One symbol per name for the whole process: two conventions (or two calls for one) that name
 // an angle alike then build structurally equal expressions, so derived results can be shared
-// (jacobian.cpp keeps the Jacobian of each matrix it has seen).
+// (jacobian.cpp keeps the Jacobian of each matrix it has seen). The symbols are shared by the
+// whole process, so GiNaC work stays on the main thread (their reference counts are not
+// thread-safe; the lock guards the map only).
 GiNaC::ex named_symbol(const std::string& name) {
   static std::mutex guard;
   static std::map<std::string, GiNaC::ex> symbols;
