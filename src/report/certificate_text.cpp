@@ -2,6 +2,8 @@
 /// Plain-text emitter for theorem certificates.
 #include "report/certificate_text.hpp"
 
+#include "rotproof/parallel.hpp"
+
 #include <algorithm>
 
 namespace rotproof {
@@ -56,11 +58,18 @@ std::string summary_line(const std::vector<certificate>& certificates) {
 }
 
 std::string certificates_to_text(const std::vector<certificate>& certificates) {
+  // Each certificate on its own (plain strings, so any thread may): at step 15 the grid and
+  // encodings certificates are megabytes each, and they then print at once.
+  std::vector<std::string> texts(certificates.size());
+  parallel_for(certificates.size(), 1, [&](std::size_t i) {
+    append_certificate_text(texts[i], certificates[i]);
+    texts[i] += '\n';
+  });
+  std::size_t size = 0;
+  for (const std::string& text : texts) size += text.size();
   std::string out;
-  for (const certificate& c : certificates) {
-    append_certificate_text(out, c);
-    out += '\n';
-  }
+  out.reserve(size + 128);
+  for (const std::string& text : texts) out += text;
   return out + summary_line(certificates) + "\n";
 }
 
