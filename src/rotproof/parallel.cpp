@@ -1,10 +1,12 @@
 /// @file
-/// parallel_for on std::thread: one contiguous block per thread, the caller's thread included.
+/// parallel_for on std::thread: chunks taken from a shared counter, the caller's thread included.
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <exception>
+#include <mutex>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -30,30 +32,44 @@ void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;
   }
-  // One slot per block: the exception rethrown is the one of the lowest block, as a serial
-  // run would have met first, whatever the timing.
-  std::vector<std::exception_ptr> failures(threads);
-  auto run_block = [&](std::size_t t) {
-    const std::size_t begin = n * t / threads;
-    const std::size_t end = n * (t + 1) / threads;
-    try {
-      for (std::size_t i = begin; i < end; ++i) body(i);
-    } catch (...) {
-      failures[t] = std::current_exception();
+  // Threads take chunks from a shared counter rather than one fixed block each: the work per
+  // index is uneven (a singular orientation lists dozens of combinations, others two), and
+  // with fixed halves the main thread took 78 % of the samples of `table --step 15` (perf).
+  // Sixteen chunks per thread keep the counter cheap.
+  const std::size_t chunk = std::max<std::size_t>(1, n / (threads * 16));
+  std::atomic<std::size_t> next{0};
+  // The exception rethrown is the one at the lowest index, as a serial run would have met
+  // first, whatever the timing: a chunk stops at its first failure, and every index below the
+  // lowest failing one was run (no chunk is skipped).
+  std::mutex failure_guard;
+  std::size_t failure_index = n;
+  std::exception_ptr failure;
+  auto run_chunks = [&] {
+    for (std::size_t begin = next.fetch_add(chunk); begin < n; begin = next.fetch_add(chunk)) {
+      const std::size_t end = std::min(n, begin + chunk);
+      for (std::size_t i = begin; i < end; ++i) {
+        try {
+          body(i);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(failure_guard);
+          if (i < failure_index) {
+            failure_index = i;
+            failure = std::current_exception();
+          }
+          break;
+        }
+      }
     }
   };
   std::vector<std::thread> workers;
-  std::size_t started = 1;
   try {
-    for (; started < threads; ++started) workers.emplace_back(run_block, started);
+    for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run_chunks);
   } catch (const std::system_error&) {
-    // No thread to be had: the caller's thread does the remaining blocks itself.
+    // No thread to be had: the caller's thread takes the chunks the others would have.
   }
-  run_block(0);
-  for (std::size_t t = started; t < threads; ++t) run_block(t);
+  run_chunks();
   for (std::thread& w : workers) w.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace rotproof

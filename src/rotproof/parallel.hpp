@@ -7,16 +7,16 @@
 
 namespace rotproof {
 
-/// Calls body(i) for every i in [0, n), in contiguous blocks on up to as many threads as the
-/// machine has cores (ROTPROOF_THREADS, when set to a positive number, caps that), each
+/// Calls body(i) for every i in [0, n), in chunks of consecutive indices shared out among up
+/// to as many threads as the machine has cores (ROTPROOF_THREADS, when set to a positive number, caps that), each
 /// thread taking at least min_per_thread items so that small jobs stay on one thread.
 /// body(i) may write only what belongs to index i and must not touch GiNaC objects: their
 /// reference counts are not thread-safe. The same holds for exact values in the general form
 /// (CLN numbers, also reference-counted), so values shared between indices must be in the
 /// fast form (every cosine table and grid matrix is); general values made and used inside one
 /// index are fine. Results never depend on the thread count. When calls throw, the exception
-/// of the lowest-numbered block, the one a serial run meets first, is rethrown once all
-/// threads have finished.
+/// at the lowest index, the one a serial run meets first, is rethrown once all threads have
+/// finished.
 void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function<void(std::size_t)>& body);
 
 }  // namespace rotproof
