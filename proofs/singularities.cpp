@@ -8,8 +8,6 @@
 #include "rotproof/jacobian.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
-#include <map>
-
 namespace rotproof {
 
 certificate prove_singularities(const proof_input& in) {
@@ -51,21 +49,11 @@ certificate prove_singularities(const proof_input& in) {
 
   // On the grid, singular exactly where the determinant is 0 at the exact angles.
   // Only the singular points' matrices are needed: decide singularity first, then evaluate.
-  const exact_polynomial det_at(gram_det, in.sym);
+  vanishing_test det_vanishes(exact_polynomial(gram_det, in.sym));
   const polynomial_matrix rotation(in.rotation, in.sym);
-  // Its value at a point depends only on the angles it contains, so it is evaluated once per
-  // distinct value of those (24 times at step 15 for 8 cos^2(middle), not 13,824); a wrong
-  // determinant that contains more angles is evaluated at more points, never fewer.
-  std::map<std::array<int, 3>, bool> zero_at;
   std::vector<grid_point> singular_points;
-  for (const auto& triple : grid_triples(in.step)) {
-    std::array<int, 3> key = triple;
-    for (std::size_t k = 0; k < 3; ++k)
-      if (!det_at.depends_on(k)) key[k] = 0;
-    auto it = zero_at.find(key);
-    if (it == zero_at.end()) it = zero_at.emplace(key, det_at.at(triple).is_zero()).first;
-    if (it->second) singular_points.push_back({triple, rotation.at(triple)});
-  }
+  for (const auto& triple : grid_triples(in.step))
+    if (det_vanishes(triple)) singular_points.push_back({triple, rotation.at(triple)});
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;

@@ -2,6 +2,7 @@
 /// Plain-text emitter for theorem certificates.
 #include "report/certificate_text.hpp"
 
+#include "report/indented_text.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
@@ -10,18 +11,7 @@ namespace rotproof {
 namespace {
 
 // Continuation lines of a multi-line value line up under its first line, so a step never
-// looks like the start of the next one. Appends in place: step-15 certificates run to
-// megabytes.
-void append_indented(std::string& out, const std::string& text, const std::string& indent) {
-  std::size_t start = 0;
-  for (std::size_t newline = text.find('\n'); newline != std::string::npos; newline = text.find('\n', start)) {
-    out.append(text, start, newline + 1 - start);
-    out += indent;
-    start = newline + 1;
-  }
-  out.append(text, start, std::string::npos);
-}
-
+// looks like the start of the next one.
 void append_line(std::string& out, const std::string& label, const std::string& text) {
   out += label;
   append_indented(out, text, std::string(label.size(), ' '));

@@ -2,6 +2,7 @@
 /// JSON emitter for the orientation table.
 #include "report/table_json.hpp"
 
+#include "report/indented_text.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <nlohmann/json.hpp>
@@ -71,13 +72,7 @@ std::string table_to_json(const orientation_table& table) {
     std::string& out = printed[i];
     out.reserve(text.size() + text.size() / 8);
     out = "    ";
-    std::size_t start = 0;
-    for (std::size_t newline = text.find('\n'); newline != std::string::npos; newline = text.find('\n', start)) {
-      out.append(text, start, newline + 1 - start);
-      out += "    ";
-      start = newline + 1;
-    }
-    out.append(text, start, std::string::npos);
+    append_indented(out, text, "    ");
   });
   std::string orientations = printed.empty() ? "[]" : "[\n";
   for (std::size_t i = 0; i < printed.size(); ++i) orientations += (i > 0 ? ",\n" : "") + printed[i];

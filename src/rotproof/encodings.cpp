@@ -100,14 +100,11 @@ exact_matrix to_matrix(const axis_angle& aa) {
   const exact_vector square{x * x, y * y, z * z};
   exact_matrix r;
   for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = 0; j < 3; ++j) {
-      if (i == j) {
-        r[i][i] = exact(1) - w * (square[(i + 1) % 3] + square[(i + 2) % 3]);
-      } else if (i < j) {
-        const exact wa = w * (a[i] * a[j]);
-        r[i][j] = wa + s_root * k[i][j];
-        r[j][i] = wa + s_root * k[j][i];
-      }
+    r[i][i] = exact(1) - w * (square[(i + 1) % 3] + square[(i + 2) % 3]);
+    for (std::size_t j = i + 1; j < 3; ++j) {
+      const exact wa = w * (a[i] * a[j]);
+      r[i][j] = wa + s_root * k[i][j];
+      r[j][i] = wa + s_root * k[j][i];
     }
   }
   return r;

@@ -35,6 +35,10 @@ inline bool all_zero(const std::array<std::int64_t, 8>& num) {
   return (num[0] | num[1] | num[2] | num[3] | num[4] | num[5] | num[6] | num[7]) == 0;
 }
 
+void negate(std::array<std::int64_t, 8>& num) {
+  for (std::int64_t& n : num) n = -n;
+}
+
 int radicand_index(unsigned long n) {
   for (int i = 0; i < 4; ++i)
     if (radicands[static_cast<std::size_t>(i)] == n) return i;
@@ -240,7 +244,7 @@ bool reduce_narrow(std::array<std::int64_t, 8>& num, std::int64_t den, std::int6
   }
   if (den < 0) {
     den = -den;
-    for (std::int64_t& n : num) n = -n;
+    negate(num);
   }
   if (den >= fast_limit || bits >= static_cast<std::uint64_t>(fast_limit)) return false;
   out_den = den;
@@ -563,7 +567,7 @@ std::string exact::to_string() const {
 exact exact::operator-() const {
   exact result = *this;
   if (fast_) {
-    for (std::int64_t& n : result.fast_value_.num) n = -n;
+    negate(result.fast_value_.num);
   } else {
     term_map negated = *general_;
     for (auto& term : negated) term.second = -term.second;
@@ -582,11 +586,11 @@ bool small_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den
   return true;
 }
 
-}  // namespace
-
-bool exact::unit_integer(const fast_form& f) {
-  return f.den == 1 && (f.num[0] == 1 || f.num[0] == -1) && (f.num[1] | f.num[2] | f.num[3] | f.num[4] | f.num[5] | f.num[6] | f.num[7]) == 0;
+bool unit_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den) {
+  return small_integer_form(num, den) && (num[0] == 1 || num[0] == -1);
 }
+
+}  // namespace
 
 bool exact::small_integer(long& value) const {
   if (!fast_ || !small_integer_form(fast_value_.num, fast_value_.den)) return false;
@@ -681,21 +685,24 @@ exact& exact::operator*=(const exact& other) {
       return *this;
     }
     // Times +-1 (the coefficients of every rotation polynomial): a copy or a sign change.
-    if (unit_integer(other.fast_value_)) {
-      if (other.fast_value_.num[0] < 0)
-        for (std::int64_t& n : fast_value_.num) n = -n;
+    if (unit_integer_form(other.fast_value_.num, other.fast_value_.den)) {
+      if (other.fast_value_.num[0] < 0) negate(fast_value_.num);
       return *this;
     }
-    if (unit_integer(fast_value_)) {
+    if (unit_integer_form(fast_value_.num, fast_value_.den)) {
       const bool negative = fast_value_.num[0] < 0;
       fast_value_ = other.fast_value_;
-      if (negative)
-        for (std::int64_t& n : fast_value_.num) n = -n;
+      if (negative) negate(fast_value_.num);
+      return *this;
+    }
+    const bool small_other = small_integer_form(other.fast_value_.num, other.fast_value_.den);
+    // Integers (every quarter-turn matrix entry): one product, nothing to reduce.
+    if (small_other && small_integer_form(fast_value_.num, fast_value_.den)) {
+      fast_value_.num[0] *= other.fast_value_.num[0];
       return *this;
     }
     // Times a small integer (the 2 of every doubled product): scale, then reduce.
-    if (small_integer_form(other.fast_value_.num, other.fast_value_.den) &&
-        magnitude_bits(fast_value_.num) < (std::uint64_t{1} << 28)) {
+    if (small_other && magnitude_bits(fast_value_.num) < (std::uint64_t{1} << 28)) {
       const std::int64_t k = other.fast_value_.num[0];
       std::array<std::int64_t, 8> scaled = fast_value_.num;
       for (std::int64_t& n : scaled) n *= k;  // below 2^28 * 2^27 = 2^55
@@ -707,11 +714,6 @@ exact& exact::operator*=(const exact& other) {
       }
     }
     fast_form result;
-    // Integers (every quarter-turn matrix entry): one product, nothing to reduce.
-    if (small_integer_form(fast_value_.num, fast_value_.den) && small_integer_form(other.fast_value_.num, other.fast_value_.den)) {
-      fast_value_.num[0] *= other.fast_value_.num[0];
-      return *this;
-    }
     // Below 2^26 each product is below 2^52; times a basis coefficient (at most 12) and summed
     // over at most 64 products it stays below 2^62, so 64 bits hold it (and den below 2^62).
     constexpr std::uint64_t small = std::uint64_t{1} << 26;

@@ -88,7 +88,6 @@ class exact {
     std::int64_t den = 1;
   };
   static bool to_fast(const std::map<radical, cln::cl_RA>& terms, fast_form& out);
-  static bool unit_integer(const fast_form& f);  ///< +1 or -1
   void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can
   void add_term(std::map<radical, cln::cl_RA>& terms, const radical& r, const cln::cl_RA& coefficient) const;
 

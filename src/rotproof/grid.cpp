@@ -38,10 +38,7 @@ std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& 
   static std::vector<GiNaC::ex> last_key;
   static int last_step = 0;
   static std::shared_ptr<const std::vector<grid_point>> last;
-  std::vector<GiNaC::ex> key(sym.cos.begin(), sym.cos.end());
-  key.insert(key.end(), sym.sin.begin(), sym.sin.end());
-  for (unsigned i = 0; i < m.rows(); ++i)
-    for (unsigned j = 0; j < m.cols(); ++j) key.push_back(m(i, j));
+  std::vector<GiNaC::ex> key = expression_key(m, sym);
   const std::lock_guard<std::mutex> lock(guard);
   const bool same = last && last_step == step && key.size() == last_key.size() &&
                     std::equal(key.begin(), key.end(), last_key.begin(),

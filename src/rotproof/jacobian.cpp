@@ -53,10 +53,7 @@ derived_jacobian derived(const GiNaC::matrix& r, const angle_symbols& sym) {
   constexpr std::size_t kept = 64;
   static std::mutex guard;
   static std::map<std::vector<GiNaC::ex>, derived_jacobian, expression_list_less> seen;
-  std::vector<GiNaC::ex> key(sym.cos.begin(), sym.cos.end());
-  key.insert(key.end(), sym.sin.begin(), sym.sin.end());
-  for (unsigned i = 0; i < r.rows(); ++i)
-    for (unsigned j = 0; j < r.cols(); ++j) key.push_back(r(i, j));
+  std::vector<GiNaC::ex> key = expression_key(r, sym);
   const std::lock_guard<std::mutex> lock(guard);
   auto it = seen.find(key);
   if (it == seen.end()) {

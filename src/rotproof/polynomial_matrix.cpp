@@ -50,6 +50,15 @@ bool exact_polynomial::depends_on(std::size_t angle) const {
   return false;
 }
 
+bool vanishing_test::operator()(const std::array<int, 3>& degrees) {
+  std::array<int, 3> key = degrees;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (!p_.depends_on(k)) key[k] = 0;
+  auto it = seen_.find(key);
+  if (it == seen_.end()) it = seen_.emplace(key, p_.at(degrees).is_zero()).first;
+  return it->second;
+}
+
 polynomial_matrix::polynomial_matrix(const GiNaC::matrix& m, const angle_symbols& sym) {
   if (m.rows() != 3 || m.cols() != 3) throw std::invalid_argument("polynomial_matrix(): not 3x3");
   for (unsigned i = 0; i < 3; ++i)

@@ -7,6 +7,8 @@
 #include "rotproof/symbolic.hpp"
 
 #include <array>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace rotproof {
@@ -32,6 +34,20 @@ class exact_polynomial {
 
  private:
   std::vector<monomial> monomials_;
+};
+
+/// Whether a polynomial vanishes at grid angles, deciding each once per distinct value of the
+/// angles it contains (its value cannot change with the others): 24 evaluations at step 15 for
+/// 8 cos^2(middle), not 13,824, while a polynomial in more angles is evaluated at more points.
+/// Keeps its answers, so one thread at a time.
+class vanishing_test {
+ public:
+  explicit vanishing_test(exact_polynomial p) : p_(std::move(p)) {}
+  bool operator()(const std::array<int, 3>& degrees);
+
+ private:
+  exact_polynomial p_;
+  std::map<std::array<int, 3>, bool> seen_;
 };
 
 /// A 3x3 matrix of such polynomials.

@@ -43,6 +43,14 @@ angle_symbols make_angle_symbols(const convention& conv) {
   return sym;
 }
 
+std::vector<GiNaC::ex> expression_key(const GiNaC::matrix& m, const angle_symbols& sym) {
+  std::vector<GiNaC::ex> key(sym.cos.begin(), sym.cos.end());
+  key.insert(key.end(), sym.sin.begin(), sym.sin.end());
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) key.push_back(m(i, j));
+  return key;
+}
+
 GiNaC::matrix elementary_rotation(axis about, const GiNaC::ex& c, const GiNaC::ex& s) {
   switch (about) {
     case axis::x: return GiNaC::matrix{{1, 0, 0}, {0, c, -s}, {0, s, c}};

@@ -24,6 +24,10 @@ struct angle_symbols {
 };
 angle_symbols make_angle_symbols(const convention& conv);
 
+/// The symbols, then m's entries row by row: a key under which results derived from m (its
+/// Jacobian, its grid) can be kept and found again for a structurally equal matrix.
+std::vector<GiNaC::ex> expression_key(const GiNaC::matrix& m, const angle_symbols& sym);
+
 /// Rotation by the angle with cosine c and sine s about one coordinate axis (active,
 /// right-handed: Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]).
 GiNaC::matrix elementary_rotation(axis about, const GiNaC::ex& c, const GiNaC::ex& s);

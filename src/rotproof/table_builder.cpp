@@ -22,34 +22,6 @@ std::array<int, 3> table_key(const std::array<int, 3>& angles) {
   return {turn(angles[2]), turn(angles[1]), turn(angles[0])};
 }
 
-// Singular where det(J^T J) vanishes at the exact angles. The determinant depends only on
-// the middle angle for every convention (the singularities theorem checks that), so the
-// verdict is cached per middle angle when that holds and computed afresh otherwise.
-class singular_test {
- public:
-  singular_test(const GiNaC::matrix& r, const angle_symbols& sym)
-      : det_(jacobian_gram_determinant(r, sym)), det_at_(det_, sym) {
-    only_middle_ = true;
-    for (const int k : {0, 2})
-      if (det_.has(sym.cos[k]) || det_.has(sym.sin[k])) only_middle_ = false;
-  }
-  bool operator()(const std::array<int, 3>& t) {
-    if (only_middle_) {
-      auto it = by_middle_.find(t[1]);
-      if (it != by_middle_.end()) return it->second;
-      return by_middle_[t[1]] = evaluate_at(t);
-    }
-    return evaluate_at(t);
-  }
-
- private:
-  bool evaluate_at(const std::array<int, 3>& t) const { return det_at_.at(t).is_zero(); }
-  GiNaC::ex det_;
-  exact_polynomial det_at_;
-  bool only_middle_ = false;
-  std::map<int, bool> by_middle_;
-};
-
 // The 24 quarter-turn orientations are the rotation group of the cube: label each with its
 // class and tabulate composition and conjugacy (the group theorem checks all of it).
 void add_group_structure(orientation_table& table) {
@@ -76,7 +48,8 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   const GiNaC::matrix r = rotation_matrix(conv, sym);
   const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(r, sym, step);
   const std::vector<grid_point>& points = *grid;
-  singular_test singular(r, sym);
+  // Singular where det(J^T J) vanishes at the exact angles.
+  vanishing_test singular(exact_polynomial(jacobian_gram_determinant(r, sym), sym));
 
   orientation_table table;
   table.convention_name = conv.passive ? conv.name + ", passive" : conv.name;
