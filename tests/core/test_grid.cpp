@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "rotproof/grid.hpp"
+#include "rotproof/polynomial_matrix.hpp"
 
 using namespace rotproof;
 
@@ -69,4 +70,27 @@ TEST_CASE("grid: distinct matrices hash by representation, so equal values built
   REQUIRE(classes.size() == 2);
   CHECK(classes[0].triples == std::vector<std::array<int, 3>>{{0, 0, 0}, {0, 0, 30}});
   CHECK(classes[1].triples == std::vector<std::array<int, 3>>{{0, 0, 15}});
+}
+
+TEST_CASE("grid: a vanishing test agrees with direct evaluation, whatever angles it contains", "[grid]") {
+  const convention& conv = heading_attitude_bank();
+  const angle_symbols sym = make_angle_symbols(conv);
+  // cos^2(attitude) alone, and the same times (1 + sin(heading)), which also vanishes at heading -90.
+  const GiNaC::ex middle_only = GiNaC::pow(sym.cos[1], 2);
+  const GiNaC::ex with_heading = middle_only * (1 + sym.sin[0]);
+  for (const GiNaC::ex& e : {middle_only, with_heading}) {
+    const exact_polynomial p(e, sym);
+    vanishing_test vanishes{exact_polynomial(e, sym)};
+    int zeros = 0;
+    for (const auto& t : grid_triples(45)) {
+      const bool direct = p.at(t).is_zero();
+      REQUIRE(vanishes(t) == direct);
+      zeros += direct ? 1 : 0;
+    }
+    // attitude 90 or 270: 2 * 8 * 8 of the 512; with the heading factor also heading 270 at the
+    // 6 other attitudes and 8 banks.
+    CHECK(zeros == (e.is_equal(middle_only) ? 128 : 128 + 6 * 8));
+  }
+  CHECK_FALSE(exact_polynomial(middle_only, sym).depends_on(0));
+  CHECK(exact_polynomial(with_heading, sym).depends_on(0));
 }
