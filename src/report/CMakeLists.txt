@@ -10,6 +10,7 @@ add_library(rotproof_report
   handout_html.cpp
   handout_tikz.cpp
   indented_text.cpp
+  json_text.cpp
   maxima_script.cpp
   table_csv.cpp
   table_json.cpp

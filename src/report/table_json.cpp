@@ -2,7 +2,7 @@
 /// JSON emitter for the orientation table.
 #include "report/table_json.hpp"
 
-#include "report/indented_text.hpp"
+#include "report/json_text.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <nlohmann/json.hpp>
@@ -18,40 +18,69 @@ using json = nlohmann::ordered_json;
 
 // Strings, not numbers: a JSON number cannot hold sqrt(2)/2 exactly, and consumers (SymPy,
 // Maxima) parse the canonical form directly.
-json exact_row(const std::array<exact, 3>& values) {
-  json row = json::array();
-  for (const exact& v : values) row.push_back(v.to_string());
-  return row;
+void exact_value(json_text& out, const exact& value, std::string& scratch) {
+  scratch.clear();
+  value.append_to(scratch);
+  out.value(scratch);
 }
 
-json orientation_json(const orientation& o, const std::array<std::string, 3>& names, int step) {
-  json angles = json::object();
-  for (std::size_t i = 0; i < 3; ++i) angles[names[i]] = o.angles[i];
-
-  json matrix = json::array();
-  for (const auto& row : o.matrix) matrix.push_back(exact_row(row));
-
-  json combinations = json::array();
-  for (const auto& triple : o.combinations) combinations.push_back(json::array({triple[0], triple[1], triple[2]}));
-
-  json result = json::object();
-  result["index"] = o.index;
-  result["angles"] = std::move(angles);
-  result["matrix"] = std::move(matrix);
-  result["quaternion"] = json{{"w", o.q.w.to_string()},
-                              {"x", o.q.x.to_string()},
-                              {"y", o.q.y.to_string()},
-                              {"z", o.q.z.to_string()}};
-  json axis = json::array();
-  for (int i = 0; i < 3; ++i) axis.push_back(axis_component(o.rotation, i));
-  result["axis"] = std::move(axis);
+// One element of "orientations", two levels deep, in the layout document.dump(2) would give it.
+void write_orientation(std::string& text, const orientation& o, const std::array<std::string, 3>& names, int step) {
+  std::string scratch;
+  json_text out(text, 2);
+  out.begin_object();
+  out.key("index");
+  out.value(static_cast<long>(o.index));
+  out.key("angles");
+  out.begin_object();
+  for (std::size_t i = 0; i < 3; ++i) {
+    out.key(names[i]);
+    out.value(static_cast<long>(o.angles[i]));
+  }
+  out.end_object();
+  out.key("matrix");
+  out.begin_array();
+  for (const auto& row : o.matrix) {
+    out.begin_array();
+    for (const exact& v : row) exact_value(out, v, scratch);
+    out.end_array();
+  }
+  out.end_array();
+  out.key("quaternion");
+  out.begin_object();
+  const std::array<std::pair<const char*, const exact*>, 4> parts{{{"w", &o.q.w}, {"x", &o.q.x}, {"y", &o.q.y}, {"z", &o.q.z}}};
+  for (const auto& [name, value] : parts) {
+    out.key(name);
+    exact_value(out, *value, scratch);
+  }
+  out.end_object();
+  out.key("axis");
+  out.begin_array();
+  for (int i = 0; i < 3; ++i) out.value(axis_component(o.rotation, i));
+  out.end_array();
   // An angle off the 15-degree lattice has no exact number of degrees: null, and its exact
   // cosine beside it (on finer grids only, so the quarter-turn table keeps its documented keys).
-  result["angle"] = o.rotation.angle_known ? json(o.rotation.angle_degrees) : json(nullptr);
-  if (step != 90) result["angle_cos"] = o.rotation.cos_angle.to_string();
-  result["singular"] = o.singular;
-  result["combinations"] = std::move(combinations);
-  return result;
+  out.key("angle");
+  if (o.rotation.angle_known) {
+    out.value(static_cast<long>(o.rotation.angle_degrees));
+  } else {
+    out.null();
+  }
+  if (step != 90) {
+    out.key("angle_cos");
+    exact_value(out, o.rotation.cos_angle, scratch);
+  }
+  out.key("singular");
+  out.value(o.singular);
+  out.key("combinations");
+  out.begin_array();
+  for (const auto& triple : o.combinations) {
+    out.begin_array();
+    for (const int angle : triple) out.value(static_cast<long>(angle));
+    out.end_array();
+  }
+  out.end_array();
+  out.end_object();
 }
 
 }  // namespace
@@ -63,16 +92,14 @@ std::string table_to_json(const orientation_table& table) {
   convention["frame"] = table.frame;
   convention["angles"] = json::array({table.angle_names[0], table.angle_names[1], table.angle_names[2]});
 
-  // Thousands of orientations on the finer grids: each is built and pretty-printed on its own,
-  // spread over the cores, then spliced in where a marker stands. nlohmann prints an element
-  // of "orientations" (depth 2) exactly as its own dump(2) with four more spaces on every line.
+  // Thousands of orientations on the finer grids: each is written on its own, spread over the
+  // cores, then spliced in where a marker stands.
   std::vector<std::string> printed(table.orientations.size());
   parallel_for(printed.size(), 64, [&](std::size_t i) {
-    const std::string text = orientation_json(table.orientations[i], table.angle_names, table.step).dump(2);
     std::string& out = printed[i];
-    out.reserve(text.size() + text.size() / 8);
+    out.reserve(1024);
     out = "    ";
-    append_indented(out, text, "    ");
+    write_orientation(out, table.orientations[i], table.angle_names, table.step);
   });
   std::string orientations = printed.empty() ? "[]" : "[\n";
   for (std::size_t i = 0; i < printed.size(); ++i) orientations += (i > 0 ? ",\n" : "") + printed[i];

@@ -18,6 +18,7 @@
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 namespace rotproof {
@@ -374,17 +375,21 @@ bool representation_less(const exact& a, const exact& b) {
   return a.fast_value_.num < b.fast_value_.num;
 }
 
-std::size_t exact::representation_hash() const {
-  if (!fast_) return std::hash<std::string>()(to_string());  // rare: off the 7.5-degree lattice
+std::size_t exact::fast_form_hash::operator()(const fast_form& f) const {
   // FNV-1a over the nine words: cheap, and grid values differ in many of them.
   std::uint64_t h = 14695981039346656037ULL;
   auto mix = [&h](std::int64_t word) {
     h ^= static_cast<std::uint64_t>(word);
     h *= 1099511628211ULL;
   };
-  for (const std::int64_t n : fast_value_.num) mix(n);
-  mix(fast_value_.den);
+  for (const std::int64_t n : f.num) mix(n);
+  mix(f.den);
   return static_cast<std::size_t>(h);
+}
+
+std::size_t exact::representation_hash() const {
+  if (!fast_) return std::hash<std::string>()(to_string());  // rare: off the 7.5-degree lattice
+  return fast_form_hash()(fast_value_);
 }
 
 bool exact::is_rational() const {
@@ -548,9 +553,27 @@ std::string fast_form_string(const std::array<std::int64_t, 8>& num, std::int64_
 
 }  // namespace
 
+const std::string& exact::printed(const fast_form& f) {
+  // One cache per thread (reports print on every core), so no locking; bounded, because a
+  // long validate run may meet values without end. The reference lives until the next call.
+  thread_local std::unordered_map<fast_form, std::string, fast_form_hash> cache;
+  constexpr std::size_t capacity = 1 << 16;
+  if (const auto found = cache.find(f); found != cache.end()) return found->second;
+  if (cache.size() >= capacity) cache.clear();
+  return cache.emplace(f, fast_form_string(f.num, f.den)).first->second;
+}
+
+void exact::append_to(std::string& out) const {
+  if (fast_) {
+    out += printed(fast_value_);
+  } else {
+    out += to_string();
+  }
+}
+
 std::string exact::to_string() const {
   // Reduced: gcd(all numerators, den) = 1, so den is the common denominator of the terms.
-  if (fast_) return fast_form_string(fast_value_.num, fast_value_.den);
+  if (fast_) return printed(fast_value_);
   const term_map terms = this->terms();
   cln::cl_I denominator = 1;
   for (const auto& term : terms) denominator = cln::lcm(denominator, cln::denominator(term.second));

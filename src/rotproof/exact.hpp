@@ -55,6 +55,9 @@ class exact {
   /// denominator, e.g. "0", "-1", "1/2", "sqrt(2)/2", "-sqrt(3)/3", "(sqrt(2) + sqrt(6))/4",
   /// "sqrt(2 + sqrt(2))/2". SymPy and Maxima both parse it.
   std::string to_string() const;
+  /// Appends to_string() to out; values of the fast form are printed once per thread and then
+  /// copied from a cache (a step-15 report prints the same few hundred values millions of times).
+  void append_to(std::string& out) const;
 
   /// Basis element -> coefficient; {1, false} holds the rational part.
   std::map<radical, cln::cl_RA> terms() const;
@@ -86,7 +89,12 @@ class exact {
   struct fast_form {
     std::array<std::int64_t, 8> num{};
     std::int64_t den = 1;
+    friend bool operator==(const fast_form& a, const fast_form& b) { return a.den == b.den && a.num == b.num; }
   };
+  struct fast_form_hash {
+    std::size_t operator()(const fast_form& f) const;
+  };
+  static const std::string& printed(const fast_form& f);
   static bool to_fast(const std::map<radical, cln::cl_RA>& terms, fast_form& out);
   void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can
   void add_term(std::map<radical, cln::cl_RA>& terms, const radical& r, const cln::cl_RA& coefficient) const;

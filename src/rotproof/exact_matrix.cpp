@@ -76,7 +76,7 @@ std::string to_string(const exact_vector& v) {
   std::string out = "(";
   for (std::size_t i = 0; i < 3; ++i) {
     if (i > 0) out += ", ";
-    out += v[i].to_string();
+    v[i].append_to(out);
   }
   return out + ")";
 }
@@ -90,7 +90,7 @@ std::string to_string(const exact_matrix& m) {
     out += i > 0 ? ", [" : "[";
     for (std::size_t j = 0; j < 3; ++j) {
       if (j > 0) out += ", ";
-      out += m[i][j].to_string();
+      m[i][j].append_to(out);
     }
     out += ']';
   }

@@ -2,12 +2,14 @@
 /// table_to_json: shape, key order and exact strings, on the real and a hand-made table.
 #include "json_keys.hpp"
 #include "report/table_json.hpp"
+#include "rotproof/convention.hpp"
 #include "sample_tables.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 using rotproof::table_to_json;
@@ -101,4 +103,18 @@ TEST_CASE("table_to_json: angle names become keys, sums of radicals print canoni
 
 TEST_CASE("table_to_json: output is the same on every call", "[report][json]") {
   CHECK(table_to_json(real_table()) == table_to_json(rotproof::build_orientation_table(rotproof::heading_attitude_bank())));
+}
+
+TEST_CASE("table_to_json: finer grids print exactly as nlohmann's dump(2)", "[report][json]") {
+  // The orientations are written without a DOM (json_text); parsing and dumping again must give
+  // the same bytes, for conventions of both kinds, passive, and two steps.
+  for (const auto& [name, passive, step] : {std::tuple{"heading-attitude-bank", false, 30},
+                                            std::tuple{"extrinsic-zyz", true, 30},
+                                            std::tuple{"XYX", false, 45}}) {
+    const std::string text = table_to_json(rotproof::build_orientation_table(rotproof::find_convention(name, passive), step));
+    INFO(name << " step " << step);
+    const ojson doc = ojson::parse(text);
+    CHECK(doc["orientations"].size() == doc["distinct"]);
+    CHECK(doc.dump(2) + "\n" == text);
+  }
 }
