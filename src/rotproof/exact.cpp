@@ -275,36 +275,6 @@ bool reduce_fast(const std::array<wide, 8>& num, wide den, std::array<std::int64
   return true;
 }
 
-// The product of basis elements i and j (index r + 4 n for sqrt(radicands[r]) t^n) as up to
-// two terms coefficient * basis: sqrt(a) sqrt(b) = g sqrt(a b / g^2), and t^2 = 2 + sqrt(2).
-struct basis_product {
-  int index[2];
-  std::int64_t coefficient[2];  // 0 when the term is absent
-};
-constexpr int radicand_slot(unsigned long n) { return n == 1 ? 0 : n == 2 ? 1 : n == 3 ? 2 : 3; }
-constexpr unsigned long gcd_constexpr(unsigned long a, unsigned long b) { return b == 0 ? a : gcd_constexpr(b, a % b); }
-constexpr std::array<std::array<basis_product, 8>, 8> make_basis_products() {
-  std::array<std::array<basis_product, 8>, 8> table{};
-  for (int i = 0; i < 8; ++i) {
-    for (int j = 0; j < 8; ++j) {
-      const unsigned long a = radicands[static_cast<std::size_t>(i % 4)];
-      const unsigned long b = radicands[static_cast<std::size_t>(j % 4)];
-      const unsigned long g = gcd_constexpr(a, b);
-      const unsigned long m = (a / g) * (b / g);
-      const auto c = static_cast<std::int64_t>(g);
-      basis_product& p = table[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
-      if (i >= 4 && j >= 4) {
-        // c sqrt(m) t^2 = 2 c sqrt(m) + c sqrt(m) sqrt(2)
-        const unsigned long h = gcd_constexpr(m, 2);
-        p = {{radicand_slot(m), radicand_slot((m / h) * (2 / h))}, {2 * c, c * static_cast<std::int64_t>(h)}};
-      } else {
-        p = {{radicand_slot(m) + ((i >= 4 || j >= 4) ? 4 : 0), 0}, {c, 0}};
-      }
-    }
-  }
-  return table;
-}
-constexpr auto basis_products = make_basis_products();
 
 }  // namespace
 
@@ -667,35 +637,45 @@ namespace {
 
 bool no_nested_part(const std::array<std::int64_t, 8>& num) { return (num[4] | num[5] | num[6] | num[7]) == 0; }
 
-// num += x * y over the basis, accumulated in Acc (64 bits when the operands are small enough
-// that no sum can overflow, 128 bits otherwise).
+// The product of two elements of Q(sqrt(2), sqrt(3)) on the basis (1, sqrt(2), sqrt(3), sqrt(6)),
+// written out: sqrt(2) sqrt(3) = sqrt(6), sqrt(2) sqrt(6) = 2 sqrt(3), sqrt(3) sqrt(6) = 3 sqrt(2).
+template <typename Acc>
+std::array<Acc, 4> multiply_plain(const std::int64_t* a, const std::int64_t* b) {
+  const Acc a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+  const Acc b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+  return {a0 * b0 + 2 * a1 * b1 + 3 * a2 * b2 + 6 * a3 * b3, a0 * b1 + a1 * b0 + 3 * (a2 * b3 + a3 * b2),
+          a0 * b2 + a2 * b0 + 2 * (a1 * b3 + a3 * b1), a0 * b3 + a3 * b0 + a1 * b2 + a2 * b1};
+}
+
+// x * y over the basis, accumulated in Acc (64 bits when the operands are small enough that no
+// sum can overflow, 128 bits otherwise). With x = p + q t and y = r + s t (p, q, r, s plain):
+// x y = p r + q s (2 + sqrt(2)) + (p s + q r) t. Each output coefficient sums at most 52
+// products of an x and a y coefficient (counted with their integer weights).
 template <typename Acc>
 std::array<Acc, 8> multiply_numerators(const std::array<std::int64_t, 8>& a, const std::array<std::int64_t, 8>& b) {
-  if (no_nested_part(a) && no_nested_part(b)) {
-    // Q(sqrt(2), sqrt(3)) alone, as every value on a 15-degree grid: the product written out
-    // (sqrt(2) sqrt(3) = sqrt(6), sqrt(2) sqrt(6) = 2 sqrt(3), sqrt(3) sqrt(6) = 3 sqrt(2)),
-    // 16 multiplications instead of the table walk. Coefficients at most 12, as below.
-    const Acc a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-    const Acc b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-    return {a0 * b0 + 2 * a1 * b1 + 3 * a2 * b2 + 6 * a3 * b3, a0 * b1 + a1 * b0 + 3 * (a2 * b3 + a3 * b2),
-            a0 * b2 + a2 * b0 + 2 * (a1 * b3 + a3 * b1), a0 * b3 + a3 * b0 + a1 * b2 + a2 * b1, 0, 0, 0, 0};
+  const bool a_plain = no_nested_part(a);
+  const bool b_plain = no_nested_part(b);
+  const std::array<Acc, 4> pr = multiply_plain<Acc>(a.data(), b.data());
+  if (a_plain && b_plain) return {pr[0], pr[1], pr[2], pr[3], 0, 0, 0, 0};  // every 15-degree grid value
+  std::array<Acc, 8> num{pr[0], pr[1], pr[2], pr[3], 0, 0, 0, 0};
+  if (!a_plain && !b_plain) {
+    // times 2 + sqrt(2): sqrt(2) (h0, h1, h2, h3) = (2 h1, h0, 2 h3, h2)
+    const std::array<Acc, 4> h = multiply_plain<Acc>(a.data() + 4, b.data() + 4);
+    num[0] += 2 * h[0] + 2 * h[1];
+    num[1] += 2 * h[1] + h[0];
+    num[2] += 2 * h[2] + 2 * h[3];
+    num[3] += 2 * h[3] + h[2];
   }
-  std::array<Acc, 8> num{};
-  for (std::size_t i = 0; i < 8; ++i) {
-    const std::int64_t x = a[i];
-    if (x == 0) continue;
-    for (std::size_t j = 0; j < 8; ++j) {
-      const std::int64_t y = b[j];
-      if (y == 0) continue;
-      const basis_product& p = basis_products[i][j];
-      const Acc xy = static_cast<Acc>(x) * y;
-      num[static_cast<std::size_t>(p.index[0])] += xy * p.coefficient[0];
-      if (p.coefficient[1] != 0) num[static_cast<std::size_t>(p.index[1])] += xy * p.coefficient[1];
-    }
+  if (!b_plain) {
+    const std::array<Acc, 4> ps = multiply_plain<Acc>(a.data(), b.data() + 4);
+    for (std::size_t k = 0; k < 4; ++k) num[k + 4] += ps[k];
+  }
+  if (!a_plain) {
+    const std::array<Acc, 4> qr = multiply_plain<Acc>(a.data() + 4, b.data());
+    for (std::size_t k = 0; k < 4; ++k) num[k + 4] += qr[k];
   }
   return num;
 }
-
 
 }  // namespace
 

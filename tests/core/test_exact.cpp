@@ -6,6 +6,7 @@
 #include <cln/integer.h>
 #include <cln/rational.h>
 
+#include <array>
 #include <cmath>
 
 using rotproof::exact;
@@ -93,4 +94,35 @@ TEST_CASE("exact: one representation near the fast form's bound, however the val
   const cln::cl_I two57 = cln::expt_pos(cln::cl_I(2), 57);
   CHECK(exact(1L << 56) * exact(2) == exact(cln::cl_RA(two57)));
   CHECK((exact(1L << 56) * exact(2)).to_string() == "144115188075855872");
+}
+
+TEST_CASE("exact: products with the nested root agree with doubles and with the field's laws", "[exact]") {
+  // Random elements of Q(sqrt 2, sqrt 3, t) with small coefficients and denominators: the
+  // written-out product must match the product of the doubles (a wrong weight in any basis
+  // product shows up far above rounding), be associative, distribute, and invert.
+  const exact t = exact::nested_root();
+  const std::array<exact, 8> basis{1, exact::sqrt_of(2), exact::sqrt_of(3), exact::sqrt_of(6),
+                                   t, exact::sqrt_of(2) * t, exact::sqrt_of(3) * t, exact::sqrt_of(6) * t};
+  unsigned state = 12345;
+  auto next = [&state](int range) {
+    state = state * 1103515245U + 12345U;
+    return static_cast<int>((state >> 16) % static_cast<unsigned>(range));
+  };
+  auto random_value = [&]() {
+    exact v = 0;
+    for (const exact& b : basis)
+      if (next(3) != 0) v += b * rational(next(19) - 9, 1 + next(8));
+    return v;
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    const exact a = random_value(), b = random_value(), c = random_value();
+    INFO("trial " << trial << ": a = " << a.to_string() << ", b = " << b.to_string());
+    const double product = a.to_double() * b.to_double();
+    CHECK((a * b).to_double() == Approx(product).margin(1e-9));
+    CHECK((a * b) * c == a * (b * c));
+    CHECK(a * (b + c) == a * b + a * c);
+    if (!a.is_zero()) CHECK(a * a.inverse() == exact(1));
+  }
+  // And a product that is wrong by one basis weight is caught: t * t is not 2 + 2 sqrt(2).
+  CHECK_FALSE(t * t == exact(2) + exact(2) * exact::sqrt_of(2));
 }
