@@ -4,7 +4,9 @@
 
 #include "rotproof/angles.hpp"
 
+#include <array>
 #include <optional>
+#include <string>
 #include <stdexcept>
 
 namespace rotproof {
@@ -85,6 +87,8 @@ exact_matrix to_matrix(const axis_angle& aa) {
   exact s_root;
   if (aa.cos_angle == exact(-1)) {
     s_root = 0;
+  } else if (aa.root == exact(1) && aa.angle_known) {
+    s_root = sin_degrees(aa.angle_degrees);  // >= 0 on [0, 180]
   } else if (aa.root == exact(1)) {
     const exact s2 = exact(1) - aa.cos_angle * aa.cos_angle;
     if (!s2.is_rational()) throw std::invalid_argument("to_matrix(axis_angle): sin^2 is irrational but root is 1");
@@ -117,6 +121,19 @@ bool fold_root(const exact& d, exact& root_value) {
   if (!d.is_rational()) return false;
   root_value = exact::sqrt_of(d.rational_value());
   return true;
+}
+
+// 1 / (2 sin(degrees)) for a multiple of 15 degrees strictly between 0 and 180, from a table
+// made once (an inverse costs a few field products; the step-15 table needs one per orientation).
+const exact& half_inverse_sine(int degrees) {
+  static const std::array<exact, 13> table = [] {
+    std::array<exact, 13> t{};
+    for (int k = 1; k < 12; ++k) t[static_cast<std::size_t>(k)] = (exact(2) * sin_degrees(15 * k)).inverse();
+    return t;
+  }();
+  if (degrees <= 0 || degrees >= 180 || degrees % 15 != 0)
+    throw std::invalid_argument("half_inverse_sine(): " + std::to_string(degrees) + " is not strictly between 0 and 180");
+  return table[static_cast<std::size_t>(degrees / 15)];
 }
 
 void make_first_nonzero_positive(exact_vector& v) {
@@ -161,9 +178,16 @@ axis_angle to_axis_angle(const exact_matrix& m) {
   }
   // The antisymmetric part of R is sin(angle) K: v = 2 sin(angle) n.
   const exact_vector v{m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]};
+  exact scale;
+  if (aa.angle_known) {
+    // sin(angle) is exact in the field for every multiple of 15 degrees, so the unit axis is
+    // too (even where sin^2 is irrational, as at 15 and 75 degrees).
+    scale = half_inverse_sine(aa.angle_degrees);
+    aa.axis = {v[0] * scale, v[1] * scale, v[2] * scale};
+    return aa;
+  }
   const exact s2 = exact(1) - aa.cos_angle * aa.cos_angle;
   exact s;
-  exact scale;
   if (fold_root(s2, s)) {
     scale = (exact(2) * s).inverse();
   } else {

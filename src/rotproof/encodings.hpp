@@ -18,14 +18,14 @@ struct quaternion {
   }
 };
 
-/// Rotation by an angle in [0, 180] about a unit axis. On the quarter-turn grid everything is
-/// exact in the field (root = 1, angle_known). Off it the unit axis may need one more square
-/// root: the axis is then axis * sqrt(root), and the angle is known by its exact cosine only
-/// when it is not a multiple of 15 degrees.
+/// Rotation by an angle in [0, 180] about a unit axis. When the angle is a multiple of 15
+/// degrees (angle_known) the unit axis is exact in the field (root = 1), except for some half
+/// turns. Otherwise the unit axis may need one more square root: it is then axis * sqrt(root),
+/// and the angle is known by its exact cosine.
 struct axis_angle {
   exact_vector axis;       ///< the unit axis when root = 1; else its coefficients of sqrt(root)
   int angle_degrees = 0;   ///< valid when angle_known
-  exact root = 1;          ///< sin^2(angle) (or the half-turn's largest axis component squared)
+  exact root = 1;          ///< 1, or sin^2(angle) off the lattice, or the half turn's largest axis component squared
   exact cos_angle = 1;     ///< cos(angle), always exact
   bool angle_known = true; ///< the angle is a multiple of 15 degrees
 };

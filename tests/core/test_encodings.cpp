@@ -5,6 +5,8 @@
 #include "rotproof/grid.hpp"
 #include "rotproof/symbolic.hpp"
 
+#include <cstdlib>
+
 using namespace rotproof;
 
 TEST_CASE("encodings: canonical quaternion sign", "[encodings]") {
@@ -80,4 +82,26 @@ TEST_CASE("encodings: off the lattice the axis may need one more square root", "
   const axis_angle half = to_axis_angle(rx * rx * rx * rx * rx * rx * ry * ry * ry * ry * ry * ry);  // Rx(180) Ry(180)
   CHECK(half.angle_degrees == 180);
   CHECK(to_matrix(half) == rx * rx * rx * rx * rx * rx * ry * ry * ry * ry * ry * ry);
+}
+
+TEST_CASE("encodings: on the lattice the unit axis is exact even where sin^2 is irrational", "[encodings]") {
+  // sin^2(15k degrees) is irrational for k = 1, 5, 7, 11, yet sin itself is in the field: the
+  // axis of a turn about y by such an angle is (0, 1, 0), printed so, with nothing left under
+  // a root.
+  for (const int degrees : {15, 75, 105, 165, -15, -75}) {
+    const exact c = cos_degrees(degrees), s = sin_degrees(degrees);
+    const exact_matrix ry{{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+    const axis_angle aa = to_axis_angle(ry);
+    INFO(degrees << " degrees");
+    CHECK(aa.angle_known);
+    CHECK(aa.angle_degrees == std::abs(degrees));
+    CHECK(aa.root == exact(1));
+    CHECK(to_string(aa.axis) == (degrees > 0 ? "(0, 1, 0)" : "(0, -1, 0)"));
+    CHECK(axis_component(aa, 1) == (degrees > 0 ? "1" : "-1"));
+    CHECK(to_matrix(aa) == ry);
+    // A wrong axis is refuted by the matrix it rebuilds.
+    axis_angle wrong = aa;
+    wrong.axis = {0, 0, 1};
+    CHECK_FALSE(to_matrix(wrong) == ry);
+  }
 }
