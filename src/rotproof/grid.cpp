@@ -5,6 +5,7 @@
 #include "rotproof/polynomial_matrix.hpp"
 
 #include <algorithm>
+#include <list>
 #include <mutex>
 #include <unordered_map>
 #include <stdexcept>
@@ -34,21 +35,31 @@ std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbol
 }
 
 std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step) {
+  struct entry {
+    std::vector<GiNaC::ex> key;
+    int step;
+    std::shared_ptr<const std::vector<grid_point>> grid;
+  };
+  // Two slots, most recent first: `prove` asks for its own step and for the quarter-turn grid
+  // (the group theorems), then for its own step again (the grid theorem).
+  constexpr std::size_t slots = 2;
   static std::mutex guard;
-  static std::vector<GiNaC::ex> last_key;
-  static int last_step = 0;
-  static std::shared_ptr<const std::vector<grid_point>> last;
+  static std::list<entry> recent;  // splicing moves no entry
   std::vector<GiNaC::ex> key = expression_key(m, sym);
   const std::lock_guard<std::mutex> lock(guard);
-  const bool same = last && last_step == step && key.size() == last_key.size() &&
-                    std::equal(key.begin(), key.end(), last_key.begin(),
-                               [](const GiNaC::ex& a, const GiNaC::ex& b) { return a.is_equal(b); });
-  if (!same) {
-    last = std::make_shared<const std::vector<grid_point>>(evaluate_grid(m, sym, step));
-    last_key = std::move(key);
-    last_step = step;
+  const auto same = [&](const entry& e) {
+    return e.step == step && e.key.size() == key.size() &&
+           std::equal(key.begin(), key.end(), e.key.begin(), [](const GiNaC::ex& a, const GiNaC::ex& b) { return a.is_equal(b); });
+  };
+  const auto found = std::find_if(recent.begin(), recent.end(), same);
+  if (found != recent.end()) {
+    recent.splice(recent.begin(), recent, found);
+    return found->grid;
   }
-  return last;
+  auto grid = std::make_shared<const std::vector<grid_point>>(evaluate_grid(m, sym, step));
+  if (recent.size() == slots) recent.pop_back();
+  recent.push_front(entry{std::move(key), step, grid});
+  return grid;
 }
 
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points) {

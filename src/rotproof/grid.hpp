@@ -23,9 +23,10 @@ std::vector<std::array<int, 3>> grid_triples(int step);
 /// The matrix m evaluated exactly at every grid triple.
 std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step);
 
-/// evaluate_grid, keeping the last grid asked for: the table and the grid theorem of one run
-/// ask for the same one (13,824 matrices at step 15). Any other matrix, step or symbols (a
-/// refutation test's wrong matrix) is evaluated afresh. Main thread only, like all GiNaC work
+/// evaluate_grid, keeping the last two grids asked for: the table and the grid theorem of one
+/// run ask for the same one (13,824 matrices at step 15), with the quarter-turn grid asked for
+/// in between. Any other matrix, step or symbols (a refutation test's wrong matrix) is
+/// evaluated afresh. Main thread only, like all GiNaC work
 /// here: GiNaC's reference counts are not thread-safe (the lock guards the slot, nothing more).
 std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step);
 

@@ -55,6 +55,27 @@ TEST_CASE("grid: the shared grid is kept for the same matrix and evaluated afres
   CHECK(shared_grid(r, sym, 45) != shared_grid(wrong, sym, 45));
 }
 
+TEST_CASE("grid: the shared grid survives one other grid asked for in between", "[grid]") {
+  // prove's order: its own step, the quarter-turn grid, its own step again.
+  const convention& conv = heading_attitude_bank();
+  const angle_symbols sym = make_angle_symbols(conv);
+  const GiNaC::matrix r = rotation_matrix(conv, sym);
+  const auto fine = shared_grid(r, sym, 45);
+  const auto coarse = shared_grid(r, sym, 90);
+  CHECK(coarse != fine);
+  CHECK(coarse->size() == 64);
+  CHECK(shared_grid(r, sym, 45) == fine);
+  CHECK(shared_grid(r, sym, 90) == coarse);
+  // Two slots, not more: a third grid pushes out the least recent one.
+  GiNaC::matrix wrong = r;
+  wrong(0, 1) = -wrong(0, 1);
+  const auto other = shared_grid(wrong, sym, 90);
+  CHECK(other != coarse);
+  CHECK(shared_grid(r, sym, 90) == coarse);
+  CHECK(shared_grid(r, sym, 45) != fine);
+  CHECK(shared_grid(r, sym, 45)->size() == fine->size());
+}
+
 TEST_CASE("grid: distinct matrices hash by representation, so equal values built apart meet", "[grid]") {
   // The same two matrices, one written with sqrt(6) and one as sqrt(2)*sqrt(3): one class.
   const exact root6 = exact::sqrt_of(6);
