@@ -640,7 +640,7 @@ bool no_nested_part(const std::array<std::int64_t, 8>& num) { return (num[4] | n
 // The product of two elements of Q(sqrt(2), sqrt(3)) on the basis (1, sqrt(2), sqrt(3), sqrt(6)),
 // written out: sqrt(2) sqrt(3) = sqrt(6), sqrt(2) sqrt(6) = 2 sqrt(3), sqrt(3) sqrt(6) = 3 sqrt(2).
 template <typename Acc>
-std::array<Acc, 4> multiply_plain(const std::int64_t* a, const std::int64_t* b) {
+inline __attribute__((always_inline)) std::array<Acc, 4> multiply_plain(const std::int64_t* a, const std::int64_t* b) {
   const Acc a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
   const Acc b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
   return {a0 * b0 + 2 * a1 * b1 + 3 * a2 * b2 + 6 * a3 * b3, a0 * b1 + a1 * b0 + 3 * (a2 * b3 + a3 * b2),
