@@ -19,6 +19,9 @@ std::string grid_failure(const exact_matrix& m, bool integer) {
       }
     }
   }
+  // Every 15-degree grid matrix is decided on machine words; exact arithmetic decides any other
+  // and spells out every failure.
+  if (rotation_on_words(m) == true) return "";
   // R^T R is symmetric whatever R is, so its upper triangle decides R^T R = I; the full
   // product is formed only to report a failure.
   for (std::size_t i = 0; i < 3; ++i) {

@@ -585,6 +585,15 @@ bool unit_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den)
 
 }  // namespace
 
+bool exact::dyadic_plain(std::array<std::int64_t, 4>& num, int& exponent) const {
+  if (!fast_ || (fast_value_.num[4] | fast_value_.num[5] | fast_value_.num[6] | fast_value_.num[7]) != 0) return false;
+  const std::int64_t den = fast_value_.den;  // > 0
+  if ((den & (den - 1)) != 0) return false;
+  exponent = __builtin_ctzll(static_cast<unsigned long long>(den));
+  for (std::size_t k = 0; k < 4; ++k) num[k] = fast_value_.num[k];
+  return true;
+}
+
 bool exact::small_integer(long& value) const {
   if (!fast_ || !small_integer_form(fast_value_.num, fast_value_.den)) return false;
   value = static_cast<long>(fast_value_.num[0]);

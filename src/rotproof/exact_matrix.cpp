@@ -2,6 +2,9 @@
 /// Exact 3x3 matrix arithmetic.
 #include "rotproof/exact_matrix.hpp"
 
+#include <algorithm>
+#include <cstdint>
+
 namespace rotproof {
 exact_matrix identity_matrix() {
   exact_matrix m;
@@ -53,6 +56,56 @@ exact determinant(const exact_matrix& m) {
 }
 
 bool is_identity(const exact_matrix& m) { return m == identity_matrix(); }
+
+namespace {
+
+using plain = std::array<std::int64_t, 4>;  // a + b sqrt(2) + c sqrt(3) + d sqrt(6)
+
+plain times(const plain& a, const plain& b) {
+  return {a[0] * b[0] + 2 * a[1] * b[1] + 3 * a[2] * b[2] + 6 * a[3] * b[3], a[0] * b[1] + a[1] * b[0] + 3 * (a[2] * b[3] + a[3] * b[2]),
+          a[0] * b[2] + a[2] * b[0] + 2 * (a[1] * b[3] + a[3] * b[1]), a[0] * b[3] + a[3] * b[0] + a[1] * b[2] + a[2] * b[1]};
+}
+
+plain plus(const plain& a, const plain& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]}; }
+plain minus(const plain& a, const plain& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]}; }
+
+}  // namespace
+
+std::optional<bool> rotation_on_words(const exact_matrix& m) {
+  // Every entry as n / 2^k over one common k (the largest of the entries' own exponents).
+  std::array<std::array<plain, 3>, 3> n{};
+  std::array<std::array<int, 3>, 3> exponent{};
+  int k = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (!m[i][j].dyadic_plain(n[i][j], exponent[i][j])) return std::nullopt;
+      k = std::max(k, exponent[i][j]);
+    }
+  if (k > 14) return std::nullopt;
+  // Scaled numerators below 2^14: a Gram entry sums 3 products of weight at most 12 (below
+  // 2^34); a determinant term multiplies a difference of two such products (below 2^33) by one
+  // more entry (below 12 * 2^33 * 2^14 < 2^51), three of them below 2^53; and 2^(3k) <= 2^42.
+  // Nothing overflows 64 bits.
+  constexpr std::int64_t limit = std::int64_t{1} << 14;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      for (std::int64_t& c : n[i][j]) {
+        c *= std::int64_t{1} << (k - exponent[i][j]);
+        if (c >= limit || c <= -limit) return std::nullopt;
+      }
+  // (R^T R)_ij = sum_r n_ri n_rj / 2^(2k): the upper triangle decides (R^T R is symmetric).
+  const plain one{std::int64_t{1} << (2 * k), 0, 0, 0};
+  const plain zero{0, 0, 0, 0};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i; j < 3; ++j) {
+      const plain dot = plus(plus(times(n[0][i], n[0][j]), times(n[1][i], n[1][j])), times(n[2][i], n[2][j]));
+      if (dot != (i == j ? one : zero)) return false;
+    }
+  const plain det = plus(minus(times(n[0][0], minus(times(n[1][1], n[2][2]), times(n[1][2], n[2][1]))),
+                               times(n[0][1], minus(times(n[1][0], n[2][2]), times(n[1][2], n[2][0])))),
+                         times(n[0][2], minus(times(n[1][0], n[2][1]), times(n[1][1], n[2][0]))));
+  return det == plain{std::int64_t{1} << (3 * k), 0, 0, 0};
+}
 
 bool structural_less::operator()(const exact_matrix& a, const exact_matrix& b) const {
   for (std::size_t i = 0; i < 3; ++i) {

@@ -5,6 +5,7 @@
 #include "rotproof/exact.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 
 namespace rotproof {
@@ -17,6 +18,11 @@ exact_matrix transpose(const exact_matrix& m);
 exact_matrix operator*(const exact_matrix& a, const exact_matrix& b);
 exact determinant(const exact_matrix& m);
 bool is_identity(const exact_matrix& m);
+
+/// Whether R^T R = I and det R = 1, decided on machine words when every entry is in
+/// Q(sqrt(2), sqrt(3)) over a power of two with small numerators (every matrix of the
+/// 15-degree grid); nullopt for any other matrix, which then needs exact arithmetic.
+std::optional<bool> rotation_on_words(const exact_matrix& m);
 
 /// Orders matrices by representation, entry by entry: a key order for maps, not mathematics.
 struct structural_less {

@@ -2,7 +2,11 @@
 #include <catch2/catch.hpp>
 
 #include "rotproof/grid.hpp"
+#include "rotproof/convention.hpp"
 #include "rotproof/polynomial_matrix.hpp"
+
+#include <optional>
+#include <utility>
 
 using namespace rotproof;
 
@@ -114,4 +118,46 @@ TEST_CASE("grid: a vanishing test agrees with direct evaluation, whatever angles
   }
   CHECK_FALSE(exact_polynomial(middle_only, sym).depends_on(0));
   CHECK(exact_polynomial(with_heading, sym).depends_on(0));
+}
+
+TEST_CASE("grid: rotation_on_words agrees with exact arithmetic and refutes wrong matrices", "[grid]") {
+  const convention& conv = find_convention("XYX");
+  const angle_symbols sym = make_angle_symbols(conv);
+  const std::vector<grid_point> points = evaluate_grid(rotation_matrix(conv, sym), sym, 45);
+  const exact_matrix identity = identity_matrix();
+  auto exact_verdict = [&](const exact_matrix& m) { return transpose(m) * m == identity && determinant(m) == exact(1); };
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < points.size(); i += 7) {
+    const exact_matrix& m = points[i].matrix;
+    INFO(to_string(m));
+    REQUIRE(rotation_on_words(m).has_value());
+    CHECK(*rotation_on_words(m));
+    // Each kind of wrong matrix, refuted on words exactly as exact arithmetic refutes it.
+    exact_matrix flipped = m;
+    flipped[0][1] = -flipped[0][1];
+    exact_matrix reflected = m;
+    for (exact& e : reflected[2]) e = -e;
+    exact_matrix scaled = m;
+    for (auto& row : scaled)
+      for (exact& e : row) e = e * rational(1, 2);
+    exact_matrix swapped = m;
+    std::swap(swapped[0], swapped[1]);  // orthogonal, det -1
+    for (const exact_matrix* wrong : {&flipped, &reflected, &scaled, &swapped}) {
+      const std::optional<bool> on_words = rotation_on_words(*wrong);
+      REQUIRE(on_words.has_value());
+      CHECK(*on_words == exact_verdict(*wrong));
+    }
+    CHECK_FALSE(*rotation_on_words(reflected));
+    CHECK_FALSE(*rotation_on_words(swapped));
+    ++checked;
+  }
+  CHECK(checked > 50);
+  // Entries off Q(sqrt 2, sqrt 3) over a power of two are left to exact arithmetic.
+  exact_matrix third = identity;
+  third[0][0] = rational(1, 3);
+  CHECK_FALSE(rotation_on_words(third).has_value());
+  exact_matrix nested = identity;
+  nested[1][1] = exact::nested_root();
+  CHECK_FALSE(rotation_on_words(nested).has_value());
+  CHECK(rotation_on_words(identity) == std::optional<bool>(true));
 }
