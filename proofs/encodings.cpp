@@ -4,6 +4,7 @@
 #include "proof_support.hpp"
 
 #include "rotproof/euler.hpp"
+#include "rotproof/grid.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
 namespace rotproof {
@@ -31,8 +32,27 @@ std::string angle_string(const axis_angle& aa) {
   return aa.angle_known ? std::to_string(aa.angle_degrees) : "acos(" + aa.cos_angle.to_string() + ")";
 }
 
+// The symbolic matrix at these angles: read from the evaluated grid when they lie on it (the
+// grid is that substitution, made once for all triples), else substituted here.
+exact_matrix substituted(const std::array<int, 3>& angles, const std::vector<grid_point>& grid, int step,
+                         const polynomial_matrix& rotation) {
+  const int n = 360 / step;
+  std::size_t index = 0;
+  for (const int angle : angles) {
+    const int turn = ((angle % 360) + 360) % 360;
+    if (turn % step != 0) return rotation.at(angles);
+    index = index * static_cast<std::size_t>(n) + static_cast<std::size_t>(turn / step);
+  }
+  if (index >= grid.size()) return rotation.at(angles);
+  const grid_point& p = grid[index];
+  for (std::size_t i = 0; i < 3; ++i)
+    if (p.degrees[i] != ((angles[i] % 360) + 360) % 360) return rotation.at(angles);
+  return p.matrix;
+}
+
 // The first failed check for one orientation, or "".
-std::string check_orientation(const orientation& o, const proof_input& in, const polynomial_matrix& rotation) {
+std::string check_orientation(const orientation& o, const proof_input& in, const polynomial_matrix& rotation,
+                              const std::vector<grid_point>& grid) {
   const exact_matrix& m = o.matrix;
   if (!in_canonical_ranges(in.conv, o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
   if (!(canonical_sign(o.q) == o.q)) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
@@ -58,7 +78,7 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
     return "axis-angle " + axis_string(aa) + ", " + angle_string(aa) + " gives " + to_string(to_matrix(aa)) + ", not " +
            to_string(m);
   }
-  const exact_matrix rebuilt = rotation.at(o.angles);
+  const exact_matrix rebuilt = substituted(o.angles, grid, in.table.step, rotation);
   if (rebuilt != m) {
     return "angles " + describe_angles(in.conv, o.angles) + " give " + to_string(rebuilt) + ", not " + to_string(m);
   }
@@ -80,9 +100,10 @@ certificate prove_encodings(const proof_input& in) {
              "substitution of the canonical angles into the symbolic matrix";
   c.outcome = verdict::proven;
   const polynomial_matrix rotation(in.rotation, in.sym);
+  const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(in.rotation, in.sym, in.table.step);
   const std::vector<orientation>& all = in.table.orientations;
   check_each(
-      c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation); },
+      c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation, *grid); },
       [&](std::size_t i, const std::string& failure) {
         const orientation& o = all[i];
         return proof_step{"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles),

@@ -3,6 +3,8 @@
 
 #include "corruptions.hpp"
 
+#include <utility>
+
 using namespace rotproof;
 using namespace rotproof::test;
 
@@ -120,6 +122,18 @@ TEST_CASE("refute encodings: a wrong quaternion, axis, angles or matrix", "[refu
   in = genuine();
   in.table.orientations[13].matrix = transpose(in.table.orientations[13].matrix);
   require_refuted(prove_encodings(in), "orientation 14");
+}
+
+TEST_CASE("refute encodings: canonical angles of another orientation, on a finer grid", "[refute]") {
+  // Not heading-attitude-bank, so the quaternion is judged by its matrix and the angles reach
+  // their own check: read from the evaluated grid, they rebuild another matrix.
+  const proof_input genuine_zyx = make_proof_input(find_convention("extrinsic-ZYX"), 45);
+  REQUIRE(prove_encodings(genuine_zyx).outcome == verdict::proven);
+  proof_input in = genuine_zyx;
+  std::swap(in.table.orientations[2].angles, in.table.orientations[3].angles);
+  const certificate refuted = prove_encodings(in);
+  require_refuted(refuted, "orientation 3: angles");
+  CHECK(refuted.counterexample.find(" give ") != std::string::npos);
 }
 
 TEST_CASE("refute group: a member replaced, a wrong label, a wrong composition entry", "[refute]") {
