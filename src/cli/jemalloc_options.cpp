@@ -1,11 +1,14 @@
 /// @file
-/// jemalloc's options, read at its start-up: transparent huge pages, one arena.
+/// jemalloc's options, read at its start-up: transparent huge pages, one arena, no oversize arena.
 // Why: on the reference machine a page fault costs microseconds (a paravirtualised guest), and
 // a step-15 run touches about 90 MB; 2 MB pages cut its faults from 24,000 to 2,000 and its
 // time by half or more (tests/bench/README.md). Linked only into the static executables
 // (cmake/rotproof_static.cmake); the sanitizer builds keep their own allocator. One arena,
 // because jemalloc's default of several per core made multi-threaded validate slower than
 // glibc (243 MB: 0.59 s against 0.42 s; one arena: 0.37 s) and gained prove and table nothing.
+// No oversize arena (oversize_threshold:0): by default blocks of 8 MB and more (the step-15
+// grid, table and output text) come from an arena of their own whose pages were faulted in
+// 4 KB at a time; `perf stat -e page-faults` on prove --step 15: 1,160 -> 720.
 // jemalloc declares it `const char *malloc_conf` (weak, empty by default) and looks it up by name.
 extern "C" const char* malloc_conf;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
-const char* malloc_conf = "thp:always,metadata_thp:always,narenas:1";
+const char* malloc_conf = "thp:always,metadata_thp:always,narenas:1,oversize_threshold:0";

@@ -60,7 +60,9 @@ std::string certificates_to_text(const std::vector<certificate>& certificates) {
   std::string out;
   out.reserve(size + 128);
   for (const std::string& text : texts) out += text;
-  return out + summary_line(certificates) + "\n";
+  out += summary_line(certificates);  // in place: `out + ...` would copy megabytes
+  out += '\n';
+  return out;
 }
 
 }  // namespace rotproof

@@ -101,9 +101,6 @@ std::string table_to_json(const orientation_table& table) {
     out = "    ";
     write_orientation(out, table.orientations[i], table.angle_names, table.step);
   });
-  std::string orientations = printed.empty() ? "[]" : "[\n";
-  for (std::size_t i = 0; i < printed.size(); ++i) orientations += (i > 0 ? ",\n" : "") + printed[i];
-  if (!printed.empty()) orientations += "\n  ]";
   // A string no table can contain (NUL is escaped in JSON output, so "\u0000" never comes from
   // data printed raw): dump() writes it as "\"\\u0000rotproof-orientations\"".
   const std::string marker = std::string(1, '\0') + "rotproof-orientations";
@@ -122,13 +119,30 @@ std::string table_to_json(const orientation_table& table) {
     document["classes"] = std::move(classes);
   }
   if (!table.composition.empty()) document["composition"] = table.composition;
-  std::string text = document.dump(2);
+  const std::string text = document.dump(2);
   const std::string quoted_marker = "\"\\u0000rotproof-orientations\"";
   const std::size_t at = text.find(quoted_marker);
   if (at == std::string::npos || text.find(quoted_marker, at + 1) != std::string::npos)
     throw std::logic_error("table_to_json(): the orientations marker is not where it belongs");
-  text.replace(at, quoted_marker.size(), orientations);
-  return text + "\n";
+  // One string of the final size, written once (the table runs to megabytes at step 15).
+  std::size_t size = text.size() + 16;
+  for (const std::string& p : printed) size += p.size() + 2;
+  std::string out;
+  out.reserve(size);
+  out.append(text, 0, at);
+  if (printed.empty()) {
+    out += "[]";
+  } else {
+    out += "[\n";
+    for (std::size_t i = 0; i < printed.size(); ++i) {
+      if (i > 0) out += ",\n";
+      out += printed[i];
+    }
+    out += "\n  ]";
+  }
+  out.append(text, at + quoted_marker.size(), std::string::npos);
+  out += '\n';
+  return out;
 }
 
 }  // namespace rotproof

@@ -70,6 +70,9 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
   const auto equal = [&points](std::size_t i, std::size_t j) { return points[i].matrix == points[j].matrix; };
   std::unordered_map<std::size_t, std::size_t, decltype(hash), decltype(equal)> seen(points.size(), hash, equal);
   std::vector<matrix_class> classes;
+  // Off the singular set every orientation is reached twice ((a, b, c) and its mirror triple),
+  // so about half the points are distinct: room for them at once, not by doubling.
+  classes.reserve(points.size() / 2);
   for (std::size_t i = 0; i < points.size(); ++i) {
     auto [it, inserted] = seen.emplace(i, classes.size());
     if (inserted) classes.push_back({points[i].matrix, {}});
