@@ -3,6 +3,8 @@
 /// Q(sqrt 2, sqrt 3, t) with small integers, and a general term map for everything else.
 #include "rotproof/exact.hpp"
 
+#include "rotproof/basis_product.hpp"
+
 #include <cln/float.h>
 #include <cln/integer.h>
 #include <cln/integer_io.h>
@@ -585,12 +587,10 @@ bool unit_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den)
 
 }  // namespace
 
-bool exact::dyadic_plain(std::array<std::int64_t, 4>& num, int& exponent) const {
-  if (!fast_ || (fast_value_.num[4] | fast_value_.num[5] | fast_value_.num[6] | fast_value_.num[7]) != 0) return false;
-  const std::int64_t den = fast_value_.den;  // > 0
-  if ((den & (den - 1)) != 0) return false;
-  exponent = __builtin_ctzll(static_cast<unsigned long long>(den));
-  for (std::size_t k = 0; k < 4; ++k) num[k] = fast_value_.num[k];
+bool exact::fast_parts(std::array<std::int64_t, 8>& num, std::int64_t& den) const {
+  if (!fast_) return false;
+  num = fast_value_.num;
+  den = fast_value_.den;
   return true;
 }
 
@@ -642,52 +642,6 @@ exact& exact::operator+=(const exact& other) {
 
 exact& exact::operator-=(const exact& other) { return *this += -other; }
 
-namespace {
-
-bool no_nested_part(const std::array<std::int64_t, 8>& num) { return (num[4] | num[5] | num[6] | num[7]) == 0; }
-
-// The product of two elements of Q(sqrt(2), sqrt(3)) on the basis (1, sqrt(2), sqrt(3), sqrt(6)),
-// written out: sqrt(2) sqrt(3) = sqrt(6), sqrt(2) sqrt(6) = 2 sqrt(3), sqrt(3) sqrt(6) = 3 sqrt(2).
-template <typename Acc>
-inline __attribute__((always_inline)) std::array<Acc, 4> multiply_plain(const std::int64_t* a, const std::int64_t* b) {
-  const Acc a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-  const Acc b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-  return {a0 * b0 + 2 * a1 * b1 + 3 * a2 * b2 + 6 * a3 * b3, a0 * b1 + a1 * b0 + 3 * (a2 * b3 + a3 * b2),
-          a0 * b2 + a2 * b0 + 2 * (a1 * b3 + a3 * b1), a0 * b3 + a3 * b0 + a1 * b2 + a2 * b1};
-}
-
-// x * y over the basis, accumulated in Acc (64 bits when the operands are small enough that no
-// sum can overflow, 128 bits otherwise). With x = p + q t and y = r + s t (p, q, r, s plain):
-// x y = p r + q s (2 + sqrt(2)) + (p s + q r) t. Each output coefficient sums at most 52
-// products of an x and a y coefficient (counted with their integer weights).
-template <typename Acc>
-std::array<Acc, 8> multiply_numerators(const std::array<std::int64_t, 8>& a, const std::array<std::int64_t, 8>& b) {
-  const bool a_plain = no_nested_part(a);
-  const bool b_plain = no_nested_part(b);
-  const std::array<Acc, 4> pr = multiply_plain<Acc>(a.data(), b.data());
-  if (a_plain && b_plain) return {pr[0], pr[1], pr[2], pr[3], 0, 0, 0, 0};  // every 15-degree grid value
-  std::array<Acc, 8> num{pr[0], pr[1], pr[2], pr[3], 0, 0, 0, 0};
-  if (!a_plain && !b_plain) {
-    // times 2 + sqrt(2): sqrt(2) (h0, h1, h2, h3) = (2 h1, h0, 2 h3, h2)
-    const std::array<Acc, 4> h = multiply_plain<Acc>(a.data() + 4, b.data() + 4);
-    num[0] += 2 * h[0] + 2 * h[1];
-    num[1] += 2 * h[1] + h[0];
-    num[2] += 2 * h[2] + 2 * h[3];
-    num[3] += 2 * h[3] + h[2];
-  }
-  if (!b_plain) {
-    const std::array<Acc, 4> ps = multiply_plain<Acc>(a.data(), b.data() + 4);
-    for (std::size_t k = 0; k < 4; ++k) num[k + 4] += ps[k];
-  }
-  if (!a_plain) {
-    const std::array<Acc, 4> qr = multiply_plain<Acc>(a.data() + 4, b.data());
-    for (std::size_t k = 0; k < 4; ++k) num[k + 4] += qr[k];
-  }
-  return num;
-}
-
-}  // namespace
-
 exact& exact::operator*=(const exact& other) {
   if (fast_ && other.fast_) {
     // Zeros fill most matrices (every quarter-turn one, the skew matrices of Rodrigues).
@@ -732,12 +686,12 @@ exact& exact::operator*=(const exact& other) {
     constexpr std::int64_t small_den = std::int64_t{1} << 31;
     if ((magnitude_bits(fast_value_.num) | magnitude_bits(other.fast_value_.num)) < small &&
         fast_value_.den < small_den && other.fast_value_.den < small_den) {
-      result.num = multiply_numerators<std::int64_t>(fast_value_.num, other.fast_value_.num);
+      result.num = basis::multiply_nested<std::int64_t>(fast_value_.num, other.fast_value_.num);
       if (reduce_narrow(result.num, fast_value_.den * other.fast_value_.den, result.den)) {
         fast_value_ = result;
         return *this;
       }
-    } else if (reduce_fast(multiply_numerators<wide>(fast_value_.num, other.fast_value_.num),
+    } else if (reduce_fast(basis::multiply_nested<wide>(fast_value_.num, other.fast_value_.num),
                            static_cast<wide>(fast_value_.den) * other.fast_value_.den, result.num, result.den)) {
       fast_value_ = result;
       return *this;

@@ -47,10 +47,10 @@ class exact {
   /// True, with the value in `value`, when it is an integer below 2^27 in magnitude, so that
   /// integer-only work (the quarter-turn matrices) can run on machine words.
   bool small_integer(long& value) const;
-  /// True, with value = (num[0] + num[1] sqrt(2) + num[2] sqrt(3) + num[3] sqrt(6)) / 2^exponent,
-  /// when the value lies in Q(sqrt(2), sqrt(3)) with a power-of-two denominator (every cosine on
-  /// the 15-degree grid and every product of them), so that checks can run on machine words.
-  bool dyadic_plain(std::array<std::int64_t, 4>& num, int& exponent) const;
+  /// True, with value = (num[0] + num[1] sqrt(2) + num[2] sqrt(3) + num[3] sqrt(6) + t (num[4]
+  /// + ... + num[7] sqrt(6))) / den, reduced, when the value is held in the fast form, so that
+  /// checks can run on machine words (rotation_on_words).
+  bool fast_parts(std::array<std::int64_t, 8>& num, std::int64_t& den) const;
   /// -1, 0 or +1, decided exactly (the value is known to be non-zero before any rounding).
   int sign() const;
   double to_double() const;

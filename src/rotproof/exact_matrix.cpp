@@ -2,6 +2,8 @@
 /// Exact 3x3 matrix arithmetic.
 #include "rotproof/exact_matrix.hpp"
 
+#include "rotproof/basis_product.hpp"
+
 #include <algorithm>
 #include <cstdint>
 
@@ -61,9 +63,16 @@ namespace {
 
 using plain = std::array<std::int64_t, 4>;  // a + b sqrt(2) + c sqrt(3) + d sqrt(6)
 
-plain times(const plain& a, const plain& b) {
-  return {a[0] * b[0] + 2 * a[1] * b[1] + 3 * a[2] * b[2] + 6 * a[3] * b[3], a[0] * b[1] + a[1] * b[0] + 3 * (a[2] * b[3] + a[3] * b[2]),
-          a[0] * b[2] + a[2] * b[0] + 2 * (a[1] * b[3] + a[3] * b[1]), a[0] * b[3] + a[3] * b[0] + a[1] * b[2] + a[2] * b[1]};
+plain times(const plain& a, const plain& b) { return basis::multiply_plain<std::int64_t>(a.data(), b.data()); }
+
+// The value as n / 2^exponent when it lies in Q(sqrt(2), sqrt(3)) over a power of two.
+bool dyadic_plain(const exact& value, plain& n, int& exponent) {
+  std::array<std::int64_t, 8> num{};
+  std::int64_t den = 1;
+  if (!value.fast_parts(num, den) || !basis::no_nested_part(num) || (den & (den - 1)) != 0) return false;
+  exponent = __builtin_ctzll(static_cast<unsigned long long>(den));
+  n = {num[0], num[1], num[2], num[3]};
+  return true;
 }
 
 plain plus(const plain& a, const plain& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]}; }
@@ -78,7 +87,7 @@ std::optional<bool> rotation_on_words(const exact_matrix& m) {
   int k = 0;
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) {
-      if (!m[i][j].dyadic_plain(n[i][j], exponent[i][j])) return std::nullopt;
+      if (!dyadic_plain(m[i][j], n[i][j], exponent[i][j])) return std::nullopt;
       k = std::max(k, exponent[i][j]);
     }
   if (k > 14) return std::nullopt;
