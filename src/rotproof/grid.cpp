@@ -2,6 +2,7 @@
 /// Grid enumeration, exact evaluation, and grouping of equal matrices.
 #include "rotproof/grid.hpp"
 
+#include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
 #include <algorithm>
@@ -66,7 +67,10 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
   // Equal exact values have equal representations, so hashing and comparing representations
   // identifies them. The set holds indices into points (no matrix copies); the classes come out
   // in order of first appearance, whatever the hash.
-  const auto hash = [&points](std::size_t i) { return structural_hash()(points[i].matrix); };
+  // Hashing is most of the work and independent per point: done over the cores first.
+  std::vector<std::size_t> hashes(points.size());
+  parallel_for(points.size(), 512, [&](std::size_t i) { hashes[i] = structural_hash()(points[i].matrix); });
+  const auto hash = [&hashes](std::size_t i) { return hashes[i]; };
   const auto equal = [&points](std::size_t i, std::size_t j) { return points[i].matrix == points[j].matrix; };
   std::unordered_map<std::size_t, std::size_t, decltype(hash), decltype(equal)> seen(points.size(), hash, equal);
   std::vector<matrix_class> classes;

@@ -61,30 +61,31 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   table.step = step;
   table.combinations = static_cast<int>(points.size());
   std::vector<matrix_class> classes = distinct_matrices(points);
+  // Canonical angles first: they fix the table order, so every orientation is then built in
+  // its final place (orientations are large; building and then sorting them moved each again).
+  std::vector<std::array<int, 3>> angles(classes.size());
+  parallel_for(classes.size(), 64, [&](std::size_t i) { angles[i] = to_canonical_angles(classes[i].matrix, conv); });
+  std::vector<std::pair<std::array<int, 3>, std::size_t>> order;
+  order.reserve(classes.size());
+  for (std::size_t i = 0; i < classes.size(); ++i) order.emplace_back(table_key(angles[i]), i);
+  std::sort(order.begin(), order.end());
   table.orientations.resize(classes.size());
   // The encodings are exact arithmetic only, one orientation each: spread over the cores.
-  parallel_for(classes.size(), 64, [&](std::size_t i) {
-    orientation& o = table.orientations[i];
-    o.angles = to_canonical_angles(classes[i].matrix, conv);
-    o.matrix = classes[i].matrix;
+  parallel_for(classes.size(), 64, [&](std::size_t rank) {
+    const std::size_t i = order[rank].second;
+    orientation& o = table.orientations[rank];
+    o.index = static_cast<int>(rank + 1);
+    o.angles = angles[i];
     o.q = canonical_sign(from_euler(conv, o.angles));
     o.rotation = to_axis_angle(classes[i].matrix);
+    o.matrix = std::move(classes[i].matrix);
   });
-  for (std::size_t i = 0; i < classes.size(); ++i) {
-    orientation& o = table.orientations[i];
-    o.singular = singular(classes[i].triples.front());  // caches, so on this thread only
-    o.combinations = std::move(classes[i].triples);
+  for (std::size_t rank = 0; rank < classes.size(); ++rank) {
+    std::vector<std::array<int, 3>>& triples = classes[order[rank].second].triples;
+    orientation& o = table.orientations[rank];
+    o.singular = singular(triples.front());  // caches, so on this thread only
+    o.combinations = std::move(triples);
   }
-  // Sort by key, then move each orientation once (they are large: sorting them directly
-  // moves each many times).
-  std::vector<std::pair<std::array<int, 3>, std::size_t>> order;
-  for (std::size_t i = 0; i < table.orientations.size(); ++i) order.emplace_back(table_key(table.orientations[i].angles), i);
-  std::sort(order.begin(), order.end());
-  std::vector<orientation> sorted;
-  sorted.reserve(order.size());
-  for (const auto& entry : order) sorted.push_back(std::move(table.orientations[entry.second]));
-  table.orientations = std::move(sorted);
-  for (std::size_t i = 0; i < table.orientations.size(); ++i) table.orientations[i].index = static_cast<int>(i + 1);
   if (step == 90) add_group_structure(table);
   return table;
 }
