@@ -4,9 +4,40 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <charconv>
 
 namespace rotproof {
+
+namespace {
+
+// A newline and the indent of a depth, appended from one constant buffer (appending n spaces
+// one by one was a tenth of the step-15 table's time).
+void newline_and_indent(std::string& out, int depth) {
+  static const std::string spaces = "\n" + std::string(256, ' ');
+  const std::size_t width = 2 * static_cast<std::size_t>(depth);
+  if (width + 1 <= spaces.size()) {
+    out.append(spaces, 0, width + 1);
+  } else {
+    out += '\n';
+    out.append(width, ' ');
+  }
+}
+
+// Whether JSON must escape a byte of text (quotes, backslashes, control characters) or
+// nlohmann must check it (bytes beyond ASCII): one table look-up per byte.
+bool needs_escaping(std::string_view text) {
+  static const std::array<bool, 256> special = [] {
+    std::array<bool, 256> table{};
+    for (std::size_t b = 0; b < table.size(); ++b) table[b] = b < 0x20 || b >= 0x7f || b == '"' || b == '\\';
+    return table;
+  }();
+  for (const char c : text)
+    if (special[static_cast<unsigned char>(c)]) return true;
+  return false;
+}
+
+}  // namespace
 
 void json_text::element() {
   if (after_key_) {
@@ -14,9 +45,9 @@ void json_text::element() {
     return;
   }
   if (empty_.empty()) return;  // the top-level value
-  out_ += empty_.back() ? "\n" : ",\n";
+  if (!empty_.back()) out_ += ',';
   empty_.back() = false;
-  out_.append(2 * static_cast<std::size_t>(depth_), ' ');
+  newline_and_indent(out_, depth_);
 }
 
 void json_text::open(char bracket) {
@@ -28,10 +59,7 @@ void json_text::open(char bracket) {
 
 void json_text::close(char bracket) {
   --depth_;
-  if (!empty_.back()) {
-    out_ += '\n';
-    out_.append(2 * static_cast<std::size_t>(depth_), ' ');
-  }
+  if (!empty_.back()) newline_and_indent(out_, depth_);
   empty_.pop_back();
   out_ += bracket;
 }
@@ -39,12 +67,9 @@ void json_text::close(char bracket) {
 void json_text::quoted(std::string_view text) {
   // Exact values and names are plain ASCII: copied as they are. Anything JSON escapes (quotes,
   // backslashes, control characters, bytes beyond ASCII) is left to nlohmann.
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte >= 0x7f || c == '"' || c == '\\') {
-      out_ += nlohmann::ordered_json(std::string(text)).dump();
-      return;
-    }
+  if (needs_escaping(text)) {
+    out_ += nlohmann::ordered_json(std::string(text)).dump();
+    return;
   }
   out_ += '"';
   out_ += text;

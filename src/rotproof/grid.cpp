@@ -14,11 +14,15 @@
 
 namespace rotproof {
 
-std::vector<std::array<int, 3>> grid_triples(int step) {
+void require_grid_step(int step) {
   if (step <= 0 || step % 15 != 0 || 360 % step != 0) {
     throw std::invalid_argument("grid_triples(): step " + std::to_string(step) +
                                 " must be a multiple of 15 that divides 360");
   }
+}
+
+std::vector<std::array<int, 3>> grid_triples(int step) {
+  require_grid_step(step);
   std::vector<std::array<int, 3>> triples;
   for (int a = 0; a < 360; a += step)
     for (int b = 0; b < 360; b += step)
@@ -28,10 +32,11 @@ std::vector<std::array<int, 3>> grid_triples(int step) {
 
 std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step) {
   const std::vector<std::array<int, 3>> triples = grid_triples(step);
-  std::vector<exact_matrix> matrices = polynomial_matrix(m, sym).on_grid(step);
-  std::vector<grid_point> points;
-  points.reserve(triples.size());
-  for (std::size_t i = 0; i < triples.size(); ++i) points.push_back({triples[i], std::move(matrices[i])});
+  std::vector<grid_point> points(triples.size());
+  for (std::size_t i = 0; i < triples.size(); ++i) points[i].degrees = triples[i];
+  // Written in place: at step 15 a second vector to move 13,824 matrices out of cost more
+  // (fresh pages, on one thread) than evaluating them.
+  polynomial_matrix(m, sym).on_grid(step, [&points](std::size_t i) -> exact_matrix& { return points[i].matrix; });
   return points;
 }
 

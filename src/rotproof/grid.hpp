@@ -16,6 +16,9 @@ struct grid_point {
   exact_matrix matrix;
 };
 
+/// Throws std::invalid_argument unless step is a positive multiple of 15 dividing 360.
+void require_grid_step(int step);
+
 /// Every triple of multiples of step in [0, 360), in lexicographic order.
 /// Precondition: step is a positive multiple of 15 dividing 360 (else std::invalid_argument).
 std::vector<std::array<int, 3>> grid_triples(int step);

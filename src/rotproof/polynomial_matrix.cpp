@@ -72,7 +72,13 @@ exact_matrix polynomial_matrix::at(const std::array<int, 3>& degrees) const {
 }
 
 std::vector<exact_matrix> polynomial_matrix::on_grid(int step) const {
-  const std::vector<std::array<int, 3>> triples = grid_triples(step);  // validates step
+  std::vector<exact_matrix> out(grid_triples(step).size());  // validates step
+  on_grid(step, [&out](std::size_t i) -> exact_matrix& { return out[i]; });
+  return out;
+}
+
+void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std::size_t)>& slot) const {
+  require_grid_step(step);
   const int n = 360 / step;
   // Factors of the third angle, per entry, monomial and grid value.
   std::vector<std::vector<std::vector<exact>>> third(9);
@@ -83,7 +89,6 @@ std::vector<exact_matrix> polynomial_matrix::on_grid(int step) const {
       third[e].push_back(std::move(values));
     }
   }
-  std::vector<exact_matrix> out(triples.size());
   // Each (a, b) fills its own n matrices: independent work, spread over the cores.
   parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
     const int a = static_cast<int>(ab) / n;
@@ -97,14 +102,13 @@ std::vector<exact_matrix> polynomial_matrix::on_grid(int step) const {
       }
     }
     for (int c = 0; c < n; ++c) {
-      exact_matrix& m = out[ab * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
+      exact_matrix& m = slot(ab * static_cast<std::size_t>(n) + static_cast<std::size_t>(c));
       for (std::size_t e = 0; e < 9; ++e) {
         exact& entry = m[e / 3][e % 3];
         for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][static_cast<std::size_t>(c)];
       }
     }
   });
-  return out;
 }
 
 }  // namespace rotproof

@@ -7,6 +7,7 @@
 #include "rotproof/symbolic.hpp"
 
 #include <array>
+#include <functional>
 #include <map>
 #include <utility>
 #include <vector>
@@ -61,6 +62,9 @@ class polynomial_matrix {
   /// The matrix at every grid triple, in grid_triples(step) order; the product of the first
   /// two angles' factors is shared by all triples that agree on them.
   std::vector<exact_matrix> on_grid(int step) const;
+  /// The same, written where slot(i) says for the i-th triple (called from several threads,
+  /// for distinct i): the grid is written once, in place, with no vector to move it out of.
+  void on_grid(int step, const std::function<exact_matrix&(std::size_t)>& slot) const;
 
  private:
   std::vector<exact_polynomial> entries_;  ///< row-major
