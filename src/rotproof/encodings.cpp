@@ -29,23 +29,43 @@ quaternion operator*(const quaternion& a, const quaternion& b) {
 }
 
 namespace {
-quaternion elementary_quaternion(axis about, int degrees) {
-  const exact c = cos_half_degrees(degrees);
-  const exact s = sin_half_degrees(degrees);
+
+// q times the elementary quaternion (c, s e) about one axis, written out: the product of
+// (w, v) and (c, s e) is (c w - s v.e, c v + s w e + s v x e), so 8 products instead of the
+// 16 of a general product (which would multiply by the two zero components too).
+quaternion times_elementary(const quaternion& q, axis about, const exact& c, const exact& s) {
+  const exact cw = c * q.w, cx = c * q.x, cy = c * q.y, cz = c * q.z;
+  const exact sw = s * q.w, sx = s * q.x, sy = s * q.y, sz = s * q.z;
+  switch (about) {
+    case axis::x: return quaternion{cw - sx, cx + sw, cy + sz, cz - sy};  // v x e_x = (0, z, -y)
+    case axis::y: return quaternion{cw - sy, cx - sz, cy + sw, cz + sx};  // v x e_y = (-z, 0, x)
+    case axis::z: return quaternion{cw - sz, cx + sy, cy - sx, cz + sw};  // v x e_z = (y, -x, 0)
+  }
+  throw std::invalid_argument("times_elementary(): unknown axis");
+}
+
+// The elementary quaternion about one axis on its own.
+quaternion elementary_quaternion(axis about, const exact& c, const exact& s) {
   quaternion q{c, 0, 0, 0};
   if (about == axis::x) q.x = s;
   if (about == axis::y) q.y = s;
   if (about == axis::z) q.z = s;
   return q;
 }
+
 }  // namespace
 
 quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees) {
-  const quaternion q1 = elementary_quaternion(conv.sequence[0], degrees[0]);
-  const quaternion q2 = elementary_quaternion(conv.sequence[1], degrees[1]);
-  const quaternion q3 = elementary_quaternion(conv.sequence[2], degrees[2]);
-  // Same composition order as the matrices (see rotation_matrix).
-  const quaternion active = conv.kind == frame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  // Same composition order as the matrices (see rotation_matrix): intrinsic q1 q2 q3,
+  // extrinsic q3 q2 q1, each q the half-angle quaternion of one elementary rotation.
+  const std::array<std::size_t, 3> order = conv.kind == frame::intrinsic ? std::array<std::size_t, 3>{0, 1, 2}
+                                                                         : std::array<std::size_t, 3>{2, 1, 0};
+  quaternion active = elementary_quaternion(conv.sequence[order[0]], cos_half_degrees(degrees[order[0]]),
+                                            sin_half_degrees(degrees[order[0]]));
+  for (std::size_t k = 1; k < 3; ++k) {
+    const std::size_t i = order[k];
+    active = times_elementary(active, conv.sequence[i], cos_half_degrees(degrees[i]), sin_half_degrees(degrees[i]));
+  }
   // Passive: the inverse rotation, i.e. the conjugate.
   return conv.passive ? quaternion{active.w, -active.x, -active.y, -active.z} : active;
 }
