@@ -20,16 +20,53 @@ quaternion half_angle_quaternion(const std::array<int, 3>& angles) {
                     c1 * s2 * c3 - s1 * c2 * s3};
 }
 
+// The certificate prints all of these for every orientation (6,384 at step 15): appended in
+// place rather than concatenated.
+void append_quaternion(std::string& out, const quaternion& q) {
+  out += '(';
+  q.w.append_to(out);
+  for (const exact* c : {&q.x, &q.y, &q.z}) {
+    out += ", ";
+    c->append_to(out);
+  }
+  out += ')';
+}
+
+void append_axis(std::string& out, const axis_angle& aa) {
+  out += '(';
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) out += ", ";
+    append_axis_component(out, aa, i);
+  }
+  out += ')';
+}
+
+void append_angle(std::string& out, const axis_angle& aa) {
+  if (aa.angle_known) {
+    out += std::to_string(aa.angle_degrees);
+    return;
+  }
+  out += "acos(";
+  aa.cos_angle.append_to(out);
+  out += ')';
+}
+
 std::string quaternion_string(const quaternion& q) {
-  return "(" + q.w.to_string() + ", " + q.x.to_string() + ", " + q.y.to_string() + ", " + q.z.to_string() + ")";
+  std::string out;
+  append_quaternion(out, q);
+  return out;
 }
 
 std::string axis_string(const axis_angle& aa) {
-  return "(" + axis_component(aa, 0) + ", " + axis_component(aa, 1) + ", " + axis_component(aa, 2) + ")";
+  std::string out;
+  append_axis(out, aa);
+  return out;
 }
 
 std::string angle_string(const axis_angle& aa) {
-  return aa.angle_known ? std::to_string(aa.angle_degrees) : "acos(" + aa.cos_angle.to_string() + ")";
+  std::string out;
+  append_angle(out, aa);
+  return out;
 }
 
 // The symbolic matrix at these angles: read from the evaluated grid when they lie on it (the
@@ -106,9 +143,22 @@ certificate prove_encodings(const proof_input& in) {
       c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation, *grid); },
       [&](std::size_t i, const std::string& failure) {
         const orientation& o = all[i];
-        return proof_step{"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles),
-                          "q = " + quaternion_string(o.q) + ", axis " + axis_string(o.rotation) + " angle " +
-                              angle_string(o.rotation) + ": " + (failure.empty() ? "all rebuild " + to_string(o.matrix) : failure)};
+        std::string result;
+        result.reserve(512);
+        result += "q = ";
+        append_quaternion(result, o.q);
+        result += ", axis ";
+        append_axis(result, o.rotation);
+        result += " angle ";
+        append_angle(result, o.rotation);
+        result += ": ";
+        if (failure.empty()) {
+          result += "all rebuild ";
+          append_to(result, o.matrix);
+        } else {
+          result += failure;
+        }
+        return proof_step{"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles), std::move(result)};
       },
       [&](std::size_t i, const std::string& failure) { return "orientation " + std::to_string(all[i].index) + ": " + failure; });
   if (in.table.orientations.empty()) {

@@ -54,8 +54,12 @@ certificate prove_grid(const proof_input& in) {
   check_each(
       c, points.size(), 256, [&](std::size_t i) { return grid_failure(points[i].matrix, integer); },
       [&](std::size_t i, const std::string& failure) {
-        return proof_step{describe_angles(in.conv, points[i].degrees),
-                          to_string(points[i].matrix) + (failure.empty() ? ": orthogonal, det 1" : ": " + failure)};
+        std::string result;
+        result.reserve(192);
+        append_to(result, points[i].matrix);
+        result += ": ";
+        result += failure.empty() ? "orthogonal, det 1" : failure;
+        return proof_step{describe_angles(in.conv, points[i].degrees), std::move(result)};
       },
       [&](std::size_t i, const std::string& failure) {
         return describe_angles(in.conv, points[i].degrees) + ": R = " + to_string(points[i].matrix) + ", " + failure;

@@ -56,7 +56,11 @@ void write_orientation(std::string& text, const orientation& o, const std::array
   out.end_object();
   out.key("axis");
   out.begin_array();
-  for (int i = 0; i < 3; ++i) out.value(axis_component(o.rotation, i));
+  for (int i = 0; i < 3; ++i) {
+    scratch.clear();
+    append_axis_component(scratch, o.rotation, i);
+    out.value(scratch);
+  }
   out.end_array();
   // An angle off the 15-degree lattice has no exact number of degrees: null, and its exact
   // cosine beside it (on finer grids only, so the quarter-turn table keeps its documented keys).

@@ -89,10 +89,23 @@ exact_matrix to_matrix(const quaternion& q) {
   return m;
 }
 
-std::string axis_component(const axis_angle& aa, int i) {
+void append_axis_component(std::string& out, const axis_angle& aa, int i) {
   const exact& c = aa.axis[static_cast<std::size_t>(i)];
-  if (aa.root == exact(1) || c.is_zero()) return c.to_string();
-  return "(" + c.to_string() + ")*sqrt(" + aa.root.to_string() + ")";
+  if (aa.root == exact(1) || c.is_zero()) {
+    c.append_to(out);
+    return;
+  }
+  out += '(';
+  c.append_to(out);
+  out += ")*sqrt(";
+  aa.root.append_to(out);
+  out += ')';
+}
+
+std::string axis_component(const axis_angle& aa, int i) {
+  std::string out;
+  append_axis_component(out, aa, i);
+  return out;
 }
 
 exact_matrix to_matrix(const axis_angle& aa) {

@@ -32,6 +32,8 @@ struct axis_angle {
 
 /// The i-th axis component as a canonical string: "sqrt(2)/2", or "(c)*sqrt(root)".
 std::string axis_component(const axis_angle& aa, int i);
+/// Appends axis_component(aa, i) to out, in place.
+void append_axis_component(std::string& out, const axis_angle& aa, int i);
 
 /// q or -q, whichever has its first non-zero component of (w, x, y, z) positive.
 quaternion canonical_sign(const quaternion& q);

@@ -143,10 +143,8 @@ std::string to_string(const exact_vector& v) {
   return out + ")";
 }
 
-std::string to_string(const exact_matrix& m) {
-  // Appended in place: certificates print every grid matrix (13,824 at step 15).
-  std::string out;
-  out.reserve(160);
+void append_to(std::string& out, const exact_matrix& m) {
+  // In place: certificates print every grid matrix (13,824 at step 15).
   out += '[';
   for (std::size_t i = 0; i < 3; ++i) {
     out += i > 0 ? ", [" : "[";
@@ -157,6 +155,12 @@ std::string to_string(const exact_matrix& m) {
     out += ']';
   }
   out += ']';
+}
+
+std::string to_string(const exact_matrix& m) {
+  std::string out;
+  out.reserve(160);
+  append_to(out, m);
   return out;
 }
 

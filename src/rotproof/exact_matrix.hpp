@@ -36,6 +36,8 @@ struct structural_hash {
 
 /// "[[a, b, c], [d, e, f], [g, h, i]]" with canonical entries.
 std::string to_string(const exact_matrix& m);
+/// Appends to_string(m) to out, in place.
+void append_to(std::string& out, const exact_matrix& m);
 /// "(a, b, c)" with canonical entries.
 std::string to_string(const exact_vector& v);
 
