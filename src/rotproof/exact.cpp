@@ -302,7 +302,18 @@ exact exact::nested_root() {
   return t;
 }
 
-exact rational(long p, long q) { return exact(cln::cl_RA(p) / cln::cl_RA(q)); }
+exact rational(long p, long q) {
+  // Small fractions (the 1/2 of every half-angle formula) straight into the fast form; CLN
+  // for the rest, and for q = 0 (its division error).
+  if (q != 0 && std::labs(p) < fast_limit && std::labs(q) < fast_limit) {
+    const auto g = static_cast<long>(gcd_ul(static_cast<unsigned long>(std::labs(p)), static_cast<unsigned long>(std::labs(q))));
+    exact result;
+    result.fast_value_.num[0] = (q < 0 ? -p : p) / g;
+    result.fast_value_.den = std::labs(q) / g;
+    return result;
+  }
+  return exact(cln::cl_RA(p) / cln::cl_RA(q));
+}
 
 exact exact::sqrt_of(const cln::cl_RA& r) {
   if (cln::minusp(r)) throw std::domain_error("exact::sqrt_of(): negative argument");
@@ -624,8 +635,23 @@ exact& exact::operator+=(const exact& other) {
     } else {
       // a/d1 + b/d2 = (a (d2/g) + b (d1/g)) / (d1 d2 / g)
       const auto g = static_cast<std::int64_t>(gcd_u64(static_cast<std::uint64_t>(d1), static_cast<std::uint64_t>(d2)));
-      const wide f1 = d2 / g;
-      const wide f2 = d1 / g;
+      // On machine words when every scaled numerator stays below 2^61 (then their sums below
+      // 2^62) and the common denominator below 2^62: grid values, over powers of two, always do.
+      const auto bit_length = [](std::uint64_t bits) { return bits == 0 ? 0 : 64 - __builtin_clzll(bits); };
+      const std::int64_t g1 = d2 / g;
+      const std::int64_t g2 = d1 / g;
+      const int f1_bits = bit_length(static_cast<std::uint64_t>(g1));
+      const int f2_bits = bit_length(static_cast<std::uint64_t>(g2));
+      if (bit_length(magnitude_bits(fast_value_.num)) + f1_bits <= 61 &&
+          bit_length(magnitude_bits(other.fast_value_.num)) + f2_bits <= 61 && bit_length(static_cast<std::uint64_t>(d1)) + f1_bits <= 62) {
+        for (std::size_t k = 0; k < 8; ++k) result.num[k] = fast_value_.num[k] * g1 + other.fast_value_.num[k] * g2;
+        if (reduce_narrow(result.num, d1 * g1, result.den)) {
+          fast_value_ = result;
+          return *this;
+        }
+      }
+      const wide f1 = g1;
+      const wide f2 = g2;
       std::array<wide, 8> num{};
       for (std::size_t k = 0; k < 8; ++k) num[k] = fast_value_.num[k] * f1 + other.fast_value_.num[k] * f2;
       if (reduce_fast(num, static_cast<wide>(d1) * f1, result.num, result.den)) {

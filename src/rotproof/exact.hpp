@@ -100,6 +100,7 @@ class exact {
   };
   static const std::string& printed(const fast_form& f);
   static bool to_fast(const std::map<radical, cln::cl_RA>& terms, fast_form& out);
+  friend exact rational(long p, long q);
   void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can
   void add_term(std::map<radical, cln::cl_RA>& terms, const radical& r, const cln::cl_RA& coefficient) const;
 
