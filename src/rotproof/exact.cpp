@@ -605,6 +605,25 @@ bool exact::fast_parts(std::array<std::int64_t, 8>& num, std::int64_t& den) cons
   return true;
 }
 
+exact exact::from_parts(std::array<std::int64_t, 8> num, std::int64_t den) {
+  if (den == 0) throw std::domain_error("exact::from_parts(): zero denominator");
+  exact result;
+  std::int64_t reduced_den = 1;
+  const std::array<std::int64_t, 8> original = num;
+  if (reduce_narrow(num, den, reduced_den)) {
+    result.fast_value_.num = num;
+    result.fast_value_.den = reduced_den;
+    return result;
+  }
+  term_map terms;
+  for (std::size_t k = 0; k < 8; ++k)
+    if (original[k] != 0)
+      add_into(terms, radical{radicands[k % 4], k >= 4},
+               cln::cl_RA(static_cast<long>(original[k])) / cln::cl_RA(static_cast<long>(den)));
+  result.set_terms(std::move(terms));
+  return result;
+}
+
 bool exact::small_integer(long& value) const {
   if (!fast_ || !small_integer_form(fast_value_.num, fast_value_.den)) return false;
   value = static_cast<long>(fast_value_.num[0]);

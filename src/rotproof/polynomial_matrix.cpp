@@ -2,12 +2,59 @@
 /// Polynomials and polynomial matrices: reading from GiNaC once, evaluating exactly many times.
 #include "rotproof/polynomial_matrix.hpp"
 
+#include "rotproof/basis_product.hpp"
 #include "rotproof/grid.hpp"
 #include "rotproof/parallel.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 namespace rotproof {
+namespace {
+
+// A value of Q(sqrt 2, sqrt 3) over a power of two with small numerators, on machine words:
+// every cosine and sine of a multiple of 15 degrees, and their products with the small
+// coefficients of a rotation polynomial. on_grid sums products of these without exact's
+// normalisation after each step, and makes one exact value per entry.
+struct plain_word {
+  std::array<std::int64_t, 4> num;  ///< on (1, sqrt 2, sqrt 3, sqrt 6)
+  int exponent;                     ///< the value is num / 2^exponent
+};
+
+constexpr std::int64_t word_limit = std::int64_t{1} << 20;
+
+std::optional<plain_word> plain_word_of(const exact& x) {
+  std::array<std::int64_t, 8> num{};
+  std::int64_t den = 1;
+  if (!x.fast_parts(num, den) || !basis::no_nested_part(num) || (den & (den - 1)) != 0) return std::nullopt;
+  for (std::size_t k = 0; k < 4; ++k)
+    if (num[k] >= word_limit || num[k] <= -word_limit) return std::nullopt;
+  return plain_word{{num[0], num[1], num[2], num[3]}, __builtin_ctzll(static_cast<unsigned long long>(den))};
+}
+
+// sum_k p_k t_k, or nullopt when a factor lacks the form or the terms are too many or too far
+// apart in scale to sum on words. Factors below 2^20 give products below 12 * 2^40 < 2^44;
+// shifted by at most 8 bits and summed over at most 16 terms they stay below 2^56.
+std::optional<exact> sum_on_words(const std::vector<std::optional<plain_word>>& p,
+                                  const std::vector<const std::optional<plain_word>*>& t) {
+  if (p.size() > 16) return std::nullopt;
+  int top = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (!p[k] || !*t[k]) return std::nullopt;
+    top = std::max(top, p[k]->exponent + (*t[k])->exponent);
+  }
+  std::array<std::int64_t, 8> sum{};
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const int shift = top - p[k]->exponent - (*t[k])->exponent;
+    if (shift > 8) return std::nullopt;
+    const std::array<std::int64_t, 4> product = basis::multiply_plain<std::int64_t>(p[k]->num.data(), (*t[k])->num.data());
+    for (std::size_t i = 0; i < 4; ++i) sum[i] += product[i] * (std::int64_t{1} << shift);
+  }
+  return exact::from_parts(sum, std::int64_t{1} << top);
+}
+
+}  // namespace
 
 exact_polynomial::exact_polynomial(const GiNaC::ex& e, const angle_symbols& sym) {
   GiNaC::exmap ones;
@@ -89,23 +136,40 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
       third[e].push_back(std::move(values));
     }
   }
+  std::vector<std::vector<std::vector<std::optional<plain_word>>>> third_words(9);
+  for (std::size_t e = 0; e < 9; ++e)
+    for (const std::vector<exact>& values : third[e]) {
+      std::vector<std::optional<plain_word>> words;
+      for (const exact& v : values) words.push_back(plain_word_of(v));
+      third_words[e].push_back(std::move(words));
+    }
   // Each (a, b) fills its own n matrices: independent work, spread over the cores.
   parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
     const int a = static_cast<int>(ab) / n;
     const int b = static_cast<int>(ab) % n;
     // coefficient * f0(a) * f1(b), shared by the n triples (a, b, *).
     std::array<std::vector<exact>, 9> prefix;
+    std::array<std::vector<std::optional<plain_word>>, 9> prefix_words;
     for (std::size_t e = 0; e < 9; ++e) {
       for (const auto& mono : entries_[e].monomials()) {
         prefix[e].push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
                             exact_polynomial::factor(mono.powers[1], b * step));
+        prefix_words[e].push_back(plain_word_of(prefix[e].back()));
       }
     }
+    std::vector<const std::optional<plain_word>*> factors;
     for (int c = 0; c < n; ++c) {
-      exact_matrix& m = slot(ab * static_cast<std::size_t>(n) + static_cast<std::size_t>(c));
+      const auto column = static_cast<std::size_t>(c);
+      exact_matrix& m = slot(ab * static_cast<std::size_t>(n) + column);
       for (std::size_t e = 0; e < 9; ++e) {
+        factors.clear();
+        for (std::size_t k = 0; k < prefix[e].size(); ++k) factors.push_back(&third_words[e][k][column]);
         exact& entry = m[e / 3][e % 3];
-        for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][static_cast<std::size_t>(c)];
+        if (std::optional<exact> on_words = sum_on_words(prefix_words[e], factors)) {
+          entry = std::move(*on_words);
+          continue;
+        }
+        for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][column];
       }
     }
   });

@@ -161,3 +161,30 @@ TEST_CASE("grid: rotation_on_words agrees with exact arithmetic and refutes wron
   CHECK_FALSE(rotation_on_words(nested).has_value());
   CHECK(rotation_on_words(identity) == std::optional<bool>(true));
 }
+
+TEST_CASE("grid: on_grid (machine words where it can) agrees with exact evaluation at each triple", "[grid]") {
+  // Every convention's matrix takes the machine-word path; a matrix with a coefficient of 1/3
+  // and one with a coefficient of 2^40 cannot, and must still agree with exact evaluation.
+  const convention& conv = find_convention("extrinsic-XYX");
+  const angle_symbols sym = make_angle_symbols(conv);
+  const GiNaC::matrix r = rotation_matrix(conv, sym);
+  GiNaC::matrix third = r;
+  third(1, 2) = r(1, 2) * GiNaC::numeric(1, 3);
+  GiNaC::matrix large = r;
+  large(2, 0) = r(2, 0) * GiNaC::numeric(1L << 40) + r(0, 0);
+  const std::vector<std::array<int, 3>> triples = grid_triples(30);
+  for (const GiNaC::matrix* m : std::array<const GiNaC::matrix*, 3>{&r, &third, &large}) {
+    const polynomial_matrix p(*m, sym);
+    const std::vector<exact_matrix> grid = p.on_grid(30);
+    REQUIRE(grid.size() == triples.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < triples.size(); ++i)
+      if (grid[i] != p.at(triples[i])) ++differ;
+    CHECK(differ == 0);
+  }
+  CHECK(polynomial_matrix(third, sym).on_grid(30)[5] != polynomial_matrix(r, sym).on_grid(30)[5]);
+  // from_parts reduces, and keeps a value too large for the fast form exactly.
+  CHECK(exact::from_parts({6, 0, 2, 0, 0, 0, 0, 0}, 4) == rational(3, 2) + exact::sqrt_of(3) * rational(1, 2));
+  CHECK(exact::from_parts({1L << 60, 0, 0, 0, 0, 0, 0, 0}, 1) == exact(1L << 30) * exact(1L << 30));
+  CHECK_THROWS_AS(exact::from_parts({1, 0, 0, 0, 0, 0, 0, 0}, 0), std::domain_error);
+}
