@@ -100,10 +100,14 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
   if (!(o.q == formula)) {
     return "quaternion " + quaternion_string(o.q) + " differs from the half-angle formula " + quaternion_string(formula);
   }
-  const exact norm = o.q.w * o.q.w + o.q.x * o.q.x + o.q.y * o.q.y + o.q.z * o.q.z;
-  if (norm != exact(1)) return "quaternion " + quaternion_string(o.q) + " has norm^2 " + norm.to_string();
-  if (to_matrix(o.q) != m) {
-    return "quaternion " + quaternion_string(o.q) + " gives " + to_string(to_matrix(o.q)) + ", not " + to_string(m);
+  // On machine words for every lattice quaternion; exact arithmetic decides the rest and
+  // spells out every failure.
+  if (unit_and_rebuilds_on_words(o.q, m) != true) {
+    const exact norm = o.q.w * o.q.w + o.q.x * o.q.x + o.q.y * o.q.y + o.q.z * o.q.z;
+    if (norm != exact(1)) return "quaternion " + quaternion_string(o.q) + " has norm^2 " + norm.to_string();
+    if (to_matrix(o.q) != m) {
+      return "quaternion " + quaternion_string(o.q) + " gives " + to_string(to_matrix(o.q)) + ", not " + to_string(m);
+    }
   }
   const axis_angle& aa = o.rotation;
   const exact_vector& n = aa.axis;

@@ -3,8 +3,11 @@
 #include "rotproof/encodings.hpp"
 
 #include "rotproof/angles.hpp"
+#include "rotproof/basis_product.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <stdexcept>
@@ -100,6 +103,78 @@ void append_axis_component(std::string& out, const axis_angle& aa, int i) {
   out += ")*sqrt(";
   aa.root.append_to(out);
   out += ')';
+}
+
+namespace {
+
+using words = std::array<std::int64_t, 8>;  // on (1, sqrt 2, sqrt 3, sqrt 6) x (1, t)
+
+constexpr std::int64_t word_limit = std::int64_t{1} << 20;
+
+// x = num / 2^exponent with every numerator below 2^20, or false.
+bool small_dyadic(const exact& x, words& num, int& exponent) {
+  std::int64_t den = 1;
+  if (!x.fast_parts(num, den) || (den & (den - 1)) != 0) return false;
+  for (const std::int64_t n : num)
+    if (n >= word_limit || n <= -word_limit) return false;
+  exponent = __builtin_ctzll(static_cast<unsigned long long>(den));
+  return true;
+}
+
+words plus(const words& a, const words& b) {
+  words s{};
+  for (std::size_t k = 0; k < 8; ++k) s[k] = a[k] + b[k];
+  return s;
+}
+
+words scaled(const words& a, std::int64_t factor) {
+  words s{};
+  for (std::size_t k = 0; k < 8; ++k) s[k] = a[k] * factor;
+  return s;
+}
+
+}  // namespace
+
+std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m) {
+  // The components over one denominator 2^e: then every product is over 2^(2e).
+  std::array<words, 4> c{};
+  std::array<int, 4> exponents{};
+  int e = 0;
+  const std::array<const exact*, 4> parts{&q.w, &q.x, &q.y, &q.z};
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!small_dyadic(*parts[i], c[i], exponents[i])) return std::nullopt;
+    e = std::max(e, exponents[i]);
+  }
+  if (e > 16) return std::nullopt;
+  for (std::size_t i = 0; i < 4; ++i) c[i] = scaled(c[i], std::int64_t{1} << (e - exponents[i]));  // below 2^36
+  // Numerators below 2^36 would overflow a product; the lattice's are below 2^10.
+  for (const words& w : c)
+    for (const std::int64_t n : w)
+      if (n >= word_limit || n <= -word_limit) return std::nullopt;
+  const auto product = [&c](std::size_t i, std::size_t j) { return basis::multiply_nested<std::int64_t>(c[i], c[j]); };
+  // Products below 52 * 2^40 < 2^46; the sums and doublings below stay under 2^49.
+  const words one{std::int64_t{1} << (2 * e), 0, 0, 0, 0, 0, 0, 0};
+  const words ww = product(0, 0), xx = product(1, 1), yy = product(2, 2), zz = product(3, 3);
+  if (plus(plus(ww, xx), plus(yy, zz)) != one) return false;
+  const words xy = product(1, 2), xz = product(1, 3), yz = product(2, 3);
+  const words wx = product(0, 1), wy = product(0, 2), wz = product(0, 3);
+  // to_matrix(q) times 2^(2e), entry by entry (the formula of to_matrix(quaternion)).
+  const std::array<std::array<words, 3>, 3> r{{{plus(one, scaled(plus(yy, zz), -2)), scaled(plus(xy, scaled(wz, -1)), 2),
+                                                scaled(plus(xz, wy), 2)},
+                                               {scaled(plus(xy, wz), 2), plus(one, scaled(plus(xx, zz), -2)),
+                                                scaled(plus(yz, scaled(wx, -1)), 2)},
+                                               {scaled(plus(xz, scaled(wy, -1)), 2), scaled(plus(yz, wx), 2),
+                                                plus(one, scaled(plus(xx, yy), -2))}}};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      words n{};
+      int f = 0;
+      if (!small_dyadic(m[i][j], n, f)) return std::nullopt;
+      // r / 2^(2e) == n / 2^f, compared over the larger denominator (shifts below 2^33).
+      const int g = std::max(2 * e, f);
+      if (scaled(r[i][j], std::int64_t{1} << (g - 2 * e)) != scaled(n, std::int64_t{1} << (g - f))) return false;
+    }
+  return true;
 }
 
 std::string axis_component(const axis_angle& aa, int i) {

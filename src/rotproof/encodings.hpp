@@ -7,6 +7,7 @@
 #include "rotproof/exact_matrix.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 
 namespace rotproof {
@@ -49,6 +50,12 @@ quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees)
 
 /// The active rotation matrix of a unit quaternion.
 exact_matrix to_matrix(const quaternion& q);
+
+/// Whether |q|^2 = 1 and to_matrix(q) = m, decided on machine words when q's components lie
+/// in Q(sqrt 2, sqrt 3, t) over powers of two with small numerators, and m's entries in
+/// Q(sqrt 2, sqrt 3) likewise (every half-angle quaternion and matrix of the 7.5-degree
+/// lattice); nullopt otherwise, and then exact arithmetic decides.
+std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m);
 
 /// Rodrigues: R = I + sin(t) K + (1 - cos(t)) K^2, K the cross-product matrix of the axis.
 exact_matrix to_matrix(const axis_angle& aa);

@@ -4,6 +4,7 @@
 #include "rotproof/encodings.hpp"
 #include "rotproof/grid.hpp"
 #include "rotproof/symbolic.hpp"
+#include "rotproof/table_builder.hpp"
 
 #include <cstdlib>
 
@@ -104,4 +105,32 @@ TEST_CASE("encodings: on the lattice the unit axis is exact even where sin^2 is 
     wrong.axis = {0, 0, 1};
     CHECK_FALSE(to_matrix(wrong) == ry);
   }
+}
+
+TEST_CASE("encodings: the quaternion check on machine words agrees with exact arithmetic", "[encodings]") {
+  // Every orientation of a 45-degree table, and wrong quaternions made from each: a sign
+  // flipped, the components swapped, a quaternion not of unit length.
+  const orientation_table table = build_orientation_table(find_convention("extrinsic-ZXZ", true), 45);
+  auto exact_verdict = [](const quaternion& q, const exact_matrix& m) {
+    return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z == exact(1) && to_matrix(q) == m;
+  };
+  std::size_t wrong_refuted = 0;
+  for (const orientation& o : table.orientations) {
+    INFO("orientation " << o.index);
+    REQUIRE(unit_and_rebuilds_on_words(o.q, o.matrix).has_value());
+    CHECK(*unit_and_rebuilds_on_words(o.q, o.matrix));
+    const quaternion flipped{o.q.w, -o.q.x, o.q.y, o.q.z};
+    const quaternion swapped{o.q.x, o.q.w, o.q.z, o.q.y};
+    const quaternion longer{o.q.w * exact(2), o.q.x * exact(2), o.q.y * exact(2), o.q.z * exact(2)};
+    for (const quaternion* wrong : {&flipped, &swapped, &longer}) {
+      const std::optional<bool> on_words = unit_and_rebuilds_on_words(*wrong, o.matrix);
+      REQUIRE(on_words.has_value());
+      CHECK(*on_words == exact_verdict(*wrong, o.matrix));
+      if (!*on_words) ++wrong_refuted;
+    }
+  }
+  CHECK(wrong_refuted >= 2 * table.orientations.size());  // the longer one always, most others too
+  // Off the form (a component of 1/3): left to exact arithmetic.
+  const quaternion third{rational(1, 3), 0, 0, 0};
+  CHECK_FALSE(unit_and_rebuilds_on_words(third, identity_matrix()).has_value());
 }
