@@ -133,7 +133,89 @@ words scaled(const words& a, std::int64_t factor) {
   return s;
 }
 
+// num / 2^exponent on machine words; `fits` turns false when an operation could overflow, and
+// stays false in everything made from it.
+struct word_value {
+  words num{};
+  int exponent = 0;
+  bool fits = true;
+};
+
+int bit_length(const words& num) {
+  std::uint64_t bits = 0;
+  for (const std::int64_t n : num) bits |= n < 0 ? 0 - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n);
+  return bits == 0 ? 0 : 64 - __builtin_clzll(bits);
+}
+
+word_value word_of(const exact& x) {
+  word_value v;
+  v.fits = small_dyadic(x, v.num, v.exponent);
+  return v;
+}
+
+word_value operator*(const word_value& a, const word_value& b) {
+  word_value p;
+  // Each output coefficient sums products of weight at most 52 < 2^6 (basis_product.hpp).
+  p.fits = a.fits && b.fits && bit_length(a.num) + bit_length(b.num) + 6 <= 62 && a.exponent + b.exponent <= 60;
+  if (!p.fits) return p;
+  p.num = basis::multiply_nested<std::int64_t>(a.num, b.num);
+  p.exponent = a.exponent + b.exponent;
+  return p;
+}
+
+word_value operator-(const word_value& a, const word_value& b) {
+  word_value d;
+  const int top = std::max(a.exponent, b.exponent);
+  const int shift_a = top - a.exponent;
+  const int shift_b = top - b.exponent;
+  d.fits = a.fits && b.fits && bit_length(a.num) + shift_a <= 61 && bit_length(b.num) + shift_b <= 61;
+  if (!d.fits) return d;
+  for (std::size_t k = 0; k < 8; ++k) d.num[k] = a.num[k] * (std::int64_t{1} << shift_a) - b.num[k] * (std::int64_t{1} << shift_b);
+  d.exponent = top;
+  return d;
+}
+
+word_value operator+(const word_value& a, const word_value& b) {
+  word_value negated = b;
+  for (std::int64_t& n : negated.num) n = -n;  // magnitudes below 2^62: no overflow
+  return a - negated;
+}
+
+// a == b as values, or nullopt when either did not fit.
+std::optional<bool> same_value(const word_value& a, const word_value& b) {
+  const word_value d = a - b;
+  if (!d.fits) return std::nullopt;
+  return bit_length(d.num) == 0;
+}
+
 }  // namespace
+
+std::optional<bool> rebuilds_on_words(const axis_angle& aa, const exact_matrix& m) {
+  if (aa.root == exact(1) || aa.root.is_zero() || aa.cos_angle == exact(-1)) return std::nullopt;
+  const word_value r = word_of(aa.root);
+  const word_value one_minus_c = word_of(exact(1) - aa.cos_angle);
+  const word_value one = word_of(exact(1));
+  // b = r a: the products that meet the odd denominators, in exact arithmetic, once.
+  const std::array<word_value, 3> b{word_of(aa.root * aa.axis[0]), word_of(aa.root * aa.axis[1]),
+                                    word_of(aa.root * aa.axis[2])};
+  const word_value zero;
+  const std::array<std::array<word_value, 3>, 3> k{{{zero, zero - b[2], b[1]}, {b[2], zero, zero - b[0]}, {zero - b[1], b[0], zero}}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const word_value entry = word_of(m[i][j]);
+      std::optional<bool> same;
+      if (i == j) {
+        const std::size_t p = (i + 1) % 3, q = (i + 2) % 3;
+        same = same_value(r * (entry - one), zero - one_minus_c * (b[p] * b[p] + b[q] * b[q]));
+      } else {
+        same = same_value(r * (entry - k[i][j]), one_minus_c * (b[i] * b[j]));
+      }
+      if (!same) return std::nullopt;
+      if (!*same) return false;
+    }
+  }
+  return true;
+}
 
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m) {
   // The components over one denominator 2^e: then every product is over 2^(2e).

@@ -134,3 +134,36 @@ TEST_CASE("encodings: the quaternion check on machine words agrees with exact ar
   const quaternion third{rational(1, 3), 0, 0, 0};
   CHECK_FALSE(unit_and_rebuilds_on_words(third, identity_matrix()).has_value());
 }
+
+TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigues in exact arithmetic", "[encodings]") {
+  // Step 15 reaches angles off the lattice, whose axes carry a root: every such orientation of
+  // the table, and wrong pairs made from each (an axis component negated, another root, another
+  // cosine), judged alike on words and by to_matrix.
+  const orientation_table table = build_orientation_table(find_convention("YXY"), 15);
+  std::size_t on_words = 0;
+  std::size_t wrong_refuted = 0;
+  for (std::size_t n = 0; n < table.orientations.size(); n += 5) {
+    const orientation& o = table.orientations[n];
+    const std::optional<bool> verdict = rebuilds_on_words(o.rotation, o.matrix);
+    if (!verdict) continue;
+    INFO("orientation " << o.index);
+    ++on_words;
+    CHECK(*verdict);
+    axis_angle flipped = o.rotation;
+    flipped.axis[1] = -flipped.axis[1];
+    axis_angle other_root = o.rotation;
+    other_root.root = other_root.root * rational(4, 3);
+    axis_angle other_cos = o.rotation;
+    other_cos.cos_angle = other_cos.cos_angle * rational(1, 2);
+    for (const axis_angle* wrong : {&flipped, &other_root, &other_cos}) {
+      const std::optional<bool> wrong_verdict = rebuilds_on_words(*wrong, o.matrix);
+      if (!wrong_verdict) continue;
+      CHECK(*wrong_verdict == (to_matrix(*wrong) == o.matrix));
+      if (!*wrong_verdict) ++wrong_refuted;
+    }
+  }
+  CHECK(on_words > 500);
+  CHECK(wrong_refuted > 2 * on_words);
+  // The lattice's pairs (root 1) are left to to_matrix.
+  CHECK_FALSE(rebuilds_on_words(to_axis_angle(identity_matrix()), identity_matrix()).has_value());
+}
