@@ -110,15 +110,17 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
     }
   }
   const axis_angle& aa = o.rotation;
+  // Off the lattice on machine words (the axis' large denominators met once); exact
+  // arithmetic decides every other case and spells out every failure.
+  const bool axis_on_words = unit_and_rebuilds_on_words(aa, m) == true;
   const exact_vector& n = aa.axis;
-  const exact length = aa.root * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (length != exact(1)) return "axis " + axis_string(aa) + " has length^2 " + length.to_string();
+  if (!axis_on_words) {
+    const exact length = aa.root * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (length != exact(1)) return "axis " + axis_string(aa) + " has length^2 " + length.to_string();
+  }
   if (aa.angle_known && (aa.angle_degrees < 0 || aa.angle_degrees > 180 || cos_degrees(aa.angle_degrees) != aa.cos_angle))
     return "axis-angle angle " + std::to_string(aa.angle_degrees) + " is outside [0, 180] or disagrees with its cosine";
-  // Off the lattice on machine words (the axis' large denominators met once); to_matrix
-  // decides every other case and spells out every failure.
-  const std::optional<bool> axis_on_words = rebuilds_on_words(aa, m);
-  if (axis_on_words != true && (axis_on_words.has_value() || to_matrix(aa) != m)) {
+  if (!axis_on_words && to_matrix(aa) != m) {
     return "axis-angle " + axis_string(aa) + ", " + angle_string(aa) + " gives " + to_string(to_matrix(aa)) + ", not " +
            to_string(m);
   }

@@ -190,7 +190,7 @@ std::optional<bool> same_value(const word_value& a, const word_value& b) {
 
 }  // namespace
 
-std::optional<bool> rebuilds_on_words(const axis_angle& aa, const exact_matrix& m) {
+std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact_matrix& m) {
   if (aa.root == exact(1) || aa.root.is_zero() || aa.cos_angle == exact(-1)) return std::nullopt;
   const word_value r = word_of(aa.root);
   const word_value one_minus_c = word_of(exact(1) - aa.cos_angle);
@@ -199,6 +199,10 @@ std::optional<bool> rebuilds_on_words(const axis_angle& aa, const exact_matrix& 
   const std::array<word_value, 3> b{word_of(aa.root * aa.axis[0]), word_of(aa.root * aa.axis[1]),
                                     word_of(aa.root * aa.axis[2])};
   const word_value zero;
+  // r |a|^2 = 1 exactly when |b|^2 = r^2 |a|^2 = r (r is not 0).
+  const std::optional<bool> unit = same_value(b[0] * b[0] + b[1] * b[1] + b[2] * b[2], r);
+  if (!unit) return std::nullopt;
+  if (!*unit) return false;
   const std::array<std::array<word_value, 3>, 3> k{{{zero, zero - b[2], b[1]}, {b[2], zero, zero - b[0]}, {zero - b[1], b[0], zero}}};
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) {

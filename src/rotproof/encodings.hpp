@@ -57,12 +57,13 @@ exact_matrix to_matrix(const quaternion& q);
 /// lattice); nullopt otherwise, and then exact arithmetic decides.
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m);
 
-/// Whether to_matrix(aa) = m, decided on machine words for an axis that carries a root (off the
-/// lattice its coefficients have large odd denominators): with b = r a, Rodrigues' entries are
+/// Whether r |a|^2 = 1 and to_matrix(aa) = m, decided on machine words for an axis that
+/// carries a root (off the lattice its coefficients have large odd denominators): with
+/// b = r a, the length is |b|^2 = r, and Rodrigues' entries are
 /// m_ij = (1 - c)/r b_i b_j + K(b)_ij and m_ii = 1 - (1 - c)/r (b_j^2 + b_k^2), so
 /// r (m_ij - K(b)_ij) = (1 - c) b_i b_j and r (m_ii - 1) = -(1 - c)(b_j^2 + b_k^2) decide it,
-/// in small numbers. nullopt for any other pair (then to_matrix decides).
-std::optional<bool> rebuilds_on_words(const axis_angle& aa, const exact_matrix& m);
+/// in small numbers. nullopt for any other pair (then exact arithmetic decides).
+std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact_matrix& m);
 
 /// Rodrigues: R = I + sin(t) K + (1 - cos(t)) K^2, K the cross-product matrix of the axis.
 exact_matrix to_matrix(const axis_angle& aa);

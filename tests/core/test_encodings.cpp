@@ -138,13 +138,13 @@ TEST_CASE("encodings: the quaternion check on machine words agrees with exact ar
 TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigues in exact arithmetic", "[encodings]") {
   // Step 15 reaches angles off the lattice, whose axes carry a root: every such orientation of
   // the table, and wrong pairs made from each (an axis component negated, another root, another
-  // cosine), judged alike on words and by to_matrix.
+  // cosine, a longer axis), judged alike on words and by the exact length and to_matrix.
   const orientation_table table = build_orientation_table(find_convention("YXY"), 15);
   std::size_t on_words = 0;
   std::size_t wrong_refuted = 0;
   for (std::size_t n = 0; n < table.orientations.size(); n += 5) {
     const orientation& o = table.orientations[n];
-    const std::optional<bool> verdict = rebuilds_on_words(o.rotation, o.matrix);
+    const std::optional<bool> verdict = unit_and_rebuilds_on_words(o.rotation, o.matrix);
     if (!verdict) continue;
     INFO("orientation " << o.index);
     ++on_words;
@@ -155,15 +155,22 @@ TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigue
     other_root.root = other_root.root * rational(4, 3);
     axis_angle other_cos = o.rotation;
     other_cos.cos_angle = other_cos.cos_angle * rational(1, 2);
-    for (const axis_angle* wrong : {&flipped, &other_root, &other_cos}) {
-      const std::optional<bool> wrong_verdict = rebuilds_on_words(*wrong, o.matrix);
+    axis_angle longer = o.rotation;
+    for (exact& a : longer.axis) a = a * rational(3, 2);
+    // The matrix a longer axis rebuilds passes Rodrigues with it: only the length refutes.
+    const std::optional<bool> long_pair = unit_and_rebuilds_on_words(longer, to_matrix(longer));
+    if (long_pair) CHECK_FALSE(*long_pair);
+    for (const axis_angle* wrong : {&flipped, &other_root, &other_cos, &longer}) {
+      const std::optional<bool> wrong_verdict = unit_and_rebuilds_on_words(*wrong, o.matrix);
       if (!wrong_verdict) continue;
-      CHECK(*wrong_verdict == (to_matrix(*wrong) == o.matrix));
+      const exact length = wrong->root * (wrong->axis[0] * wrong->axis[0] + wrong->axis[1] * wrong->axis[1] +
+                                          wrong->axis[2] * wrong->axis[2]);
+      CHECK(*wrong_verdict == (length == exact(1) && to_matrix(*wrong) == o.matrix));
       if (!*wrong_verdict) ++wrong_refuted;
     }
   }
   CHECK(on_words > 500);
   CHECK(wrong_refuted > 2 * on_words);
   // The lattice's pairs (root 1) are left to to_matrix.
-  CHECK_FALSE(rebuilds_on_words(to_axis_angle(identity_matrix()), identity_matrix()).has_value());
+  CHECK_FALSE(unit_and_rebuilds_on_words(to_axis_angle(identity_matrix()), identity_matrix()).has_value());
 }
