@@ -256,8 +256,10 @@ std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_
       words n{};
       int f = 0;
       if (!small_dyadic(m[i][j], n, f)) return std::nullopt;
-      // r / 2^(2e) == n / 2^f, compared over the larger denominator (shifts below 2^33).
+      // r / 2^(2e) == n / 2^f, compared over the larger denominator: r (below 2^49) shifted by
+      // at most 12 bits, n (below 2^20) by at most 40.
       const int g = std::max(2 * e, f);
+      if (g - 2 * e > 12 || g - f > 40) return std::nullopt;
       if (scaled(r[i][j], std::int64_t{1} << (g - 2 * e)) != scaled(n, std::int64_t{1} << (g - f))) return false;
     }
   return true;

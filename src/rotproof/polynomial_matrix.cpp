@@ -44,6 +44,7 @@ std::optional<exact> sum_on_words(const std::vector<std::optional<plain_word>>& 
     if (!p[k] || !*t[k]) return std::nullopt;
     top = std::max(top, p[k]->exponent + (*t[k])->exponent);
   }
+  if (top > 56) return std::nullopt;  // the denominator 2^top must fit a word
   std::array<std::int64_t, 8> sum{};
   for (std::size_t k = 0; k < p.size(); ++k) {
     const int shift = top - p[k]->exponent - (*t[k])->exponent;
