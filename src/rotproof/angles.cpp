@@ -37,6 +37,11 @@ std::optional<int> atan2_degrees(const exact& y, const exact& x) {
 }
 
 std::optional<int> asin_degrees(const exact& s) {
+  // The decoder asks this of lattice sines: the nearest lattice angle to the rounded asin is
+  // tried first (decided exactly), and the full search runs only when it fails.
+  const double x = std::fmax(-1.0, std::fmin(1.0, s.to_double()));
+  const int nearest = static_cast<int>(std::lround(std::asin(x) * 180.0 / 3.14159265358979323846 / 15.0)) * 15;
+  if (nearest >= -90 && nearest <= 90 && sin_degrees(nearest) == s) return nearest;
   for (int d = -90; d <= 90; d += 15)
     if (sin_degrees(d) == s) return d;
   return std::nullopt;
