@@ -305,7 +305,7 @@ exact exact::nested_root() {
 exact rational(long p, long q) {
   // Small fractions (the 1/2 of every half-angle formula) straight into the fast form; CLN
   // for the rest, and for q = 0 (its division error).
-  if (q != 0 && std::labs(p) < fast_limit && std::labs(q) < fast_limit) {
+  if (q != 0 && p > -fast_limit && p < fast_limit && q > -fast_limit && q < fast_limit) {
     const auto g = static_cast<long>(gcd_ul(static_cast<unsigned long>(std::labs(p)), static_cast<unsigned long>(std::labs(q))));
     exact result;
     result.fast_value_.num[0] = (q < 0 ? -p : p) / g;
@@ -606,7 +606,7 @@ bool exact::fast_parts(std::array<std::int64_t, 8>& num, std::int64_t& den) cons
 }
 
 exact exact::from_parts(std::array<std::int64_t, 8> num, std::int64_t den) {
-  if (den == 0) throw std::domain_error("exact::from_parts(): zero denominator");
+  if (den <= 0) throw std::domain_error("exact::from_parts(): the denominator must be positive");
   exact result;
   std::int64_t reduced_den = 1;
   const std::array<std::int64_t, 8> original = num;

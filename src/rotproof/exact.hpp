@@ -51,7 +51,8 @@ class exact {
   /// + ... + num[7] sqrt(6))) / den, reduced, when the value is held in the fast form, so that
   /// checks can run on machine words (rotation_on_words).
   bool fast_parts(std::array<std::int64_t, 8>& num, std::int64_t& den) const;
-  /// The value num / den on that basis (den != 0; reduced here, held in whichever form fits).
+  /// The value num / den on that basis (den > 0, else std::domain_error; reduced here, held in
+  /// whichever form fits).
   static exact from_parts(std::array<std::int64_t, 8> num, std::int64_t den);
   /// -1, 0 or +1, decided exactly (the value is known to be non-zero before any rounding).
   int sign() const;

@@ -99,8 +99,10 @@ std::optional<bool> rotation_on_words(const exact_matrix& m) {
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j)
       for (std::int64_t& c : n[i][j]) {
+        // Bounded before the shift, so that the shift itself cannot overflow.
+        const std::int64_t bound = limit >> (k - exponent[i][j]);
+        if (c >= bound || c <= -bound) return std::nullopt;
         c *= std::int64_t{1} << (k - exponent[i][j]);
-        if (c >= limit || c <= -limit) return std::nullopt;
       }
   // (R^T R)_ij = sum_r n_ri n_rj / 2^(2k): the upper triangle decides (R^T R is symmetric).
   const plain one{std::int64_t{1} << (2 * k), 0, 0, 0};

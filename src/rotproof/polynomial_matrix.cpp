@@ -170,6 +170,7 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
           entry = std::move(*on_words);
           continue;
         }
+        entry = exact();
         for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][column];
       }
     }

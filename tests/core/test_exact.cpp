@@ -126,3 +126,26 @@ TEST_CASE("exact: products with the nested root agree with doubles and with the 
   // And a product that is wrong by one basis weight is caught: t * t is not 2 + 2 sqrt(2).
   CHECK_FALSE(t * t == exact(2) + exact(2) * exact::sqrt_of(2));
 }
+
+TEST_CASE("exact: sums over different denominators agree with CLN, also near the word bounds", "[exact]") {
+  // Numerators up to 2^54 over powers of two and odd denominators: the machine-word path (scaled
+  // numerators below 2^61), the 128-bit path and the general form must all give CLN's sum.
+  unsigned long long state = 987654321ULL;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 11;  // 53 bits
+  };
+  const exact root2 = exact::sqrt_of(2);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const long p1 = static_cast<long>(next() >> (next() % 40)) * ((trial & 1) != 0 ? -1 : 1);
+    const long p2 = static_cast<long>(next() >> (next() % 40));
+    const long q1 = trial % 3 == 0 ? 1L << (next() % 30) : static_cast<long>(next() % 100000) | 1;
+    const long q2 = trial % 5 == 0 ? 1L << (next() % 30) : static_cast<long>(next() % 1000) + 1;
+    const cln::cl_RA a = cln::cl_RA(p1) / cln::cl_RA(q1);
+    const cln::cl_RA b = cln::cl_RA(p2) / cln::cl_RA(q2);
+    INFO("trial " << trial);
+    CHECK(exact(a) + exact(b) == exact(a + b));
+    CHECK(exact(a) * root2 + exact(b) * root2 == exact(a + b) * root2);
+    CHECK(exact(a) - exact(b) == exact(a - b));
+  }
+}

@@ -187,4 +187,58 @@ TEST_CASE("grid: on_grid (machine words where it can) agrees with exact evaluati
   CHECK(exact::from_parts({6, 0, 2, 0, 0, 0, 0, 0}, 4) == rational(3, 2) + exact::sqrt_of(3) * rational(1, 2));
   CHECK(exact::from_parts({1L << 60, 0, 0, 0, 0, 0, 0, 0}, 1) == exact(1L << 30) * exact(1L << 30));
   CHECK_THROWS_AS(exact::from_parts({1, 0, 0, 0, 0, 0, 0, 0}, 0), std::domain_error);
+  CHECK_THROWS_AS(exact::from_parts({1, 0, 0, 0, 0, 0, 0, 0}, -2), std::domain_error);
+}
+
+TEST_CASE("grid: on_grid's machine-word sums fall back when scales differ or denominators grow", "[grid]") {
+  // A term over 2^50 (the common denominator would pass 2^56) and a term over 2^9 beside terms
+  // over small powers of two (a shift of more than 8 bits): both leave the word path, and the
+  // grid still equals exact evaluation.
+  const convention& conv = heading_attitude_bank();
+  const angle_symbols sym = make_angle_symbols(conv);
+  const GiNaC::matrix r = rotation_matrix(conv, sym);
+  GiNaC::matrix tiny = r;
+  tiny(0, 0) = r(0, 0) * GiNaC::numeric(1, 1L << 50);
+  GiNaC::matrix spread = r;
+  spread(1, 1) = r(1, 1) + sym.cos[0] * sym.sin[2] * GiNaC::numeric(1, 512);
+  const std::vector<std::array<int, 3>> triples = grid_triples(45);
+  for (const GiNaC::matrix* m : std::array<const GiNaC::matrix*, 2>{&tiny, &spread}) {
+    const polynomial_matrix p(*m, sym);
+    const std::vector<exact_matrix> grid = p.on_grid(45);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < triples.size(); ++i)
+      if (grid[i] != p.at(triples[i])) ++differ;
+    CHECK(differ == 0);
+  }
+}
+
+TEST_CASE("grid: on_grid agrees with exact evaluation for every convention", "[grid]") {
+  // The grid is what the table and the encodings theorem read as "the symbolic matrix at these
+  // angles": checked against direct exact evaluation for all 24 conventions at step 30.
+  const std::vector<std::array<int, 3>> triples = grid_triples(30);
+  std::size_t conventions = 0;
+  for (const convention& conv : all_conventions()) {
+    const angle_symbols sym = make_angle_symbols(conv);
+    const polynomial_matrix p(rotation_matrix(conv, sym), sym);
+    const std::vector<exact_matrix> grid = p.on_grid(30);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < triples.size(); ++i)
+      if (grid[i] != p.at(triples[i])) ++differ;
+    INFO(conv.full_id());
+    CHECK(differ == 0);
+    ++conventions;
+  }
+  CHECK(conventions == 24);
+}
+
+TEST_CASE("grid: rotation_on_words leaves large numerators to exact arithmetic", "[grid]") {
+  // An entry with a numerator near 2^55 beside one over 2^9: scaling to one denominator would
+  // overflow a word, so the words path must decline (and exact arithmetic refutes the matrix).
+  exact_matrix m = identity_matrix();
+  m[0][0] = rational(511, 512);
+  m[0][1] = exact(1L << 55);
+  CHECK_FALSE(rotation_on_words(m).has_value());
+  exact_matrix near_limit = identity_matrix();
+  near_limit[0][0] = rational(1, 1L << 13);  // the 1s scale to 2^13, just inside the words
+  CHECK(rotation_on_words(near_limit) == std::optional<bool>(false));
 }
