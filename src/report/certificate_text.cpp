@@ -2,13 +2,24 @@
 /// Plain-text emitter for theorem certificates.
 #include "report/certificate_text.hpp"
 
-#include "report/indented_text.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
 
 namespace rotproof {
 namespace {
+
+// Appends text with indent after every newline in it (not before its first line), in place:
+// step-15 certificates run to megabytes.
+void append_indented(std::string& out, const std::string& text, const std::string& indent) {
+  std::size_t start = 0;
+  for (std::size_t newline = text.find('\n'); newline != std::string::npos; newline = text.find('\n', start)) {
+    out.append(text, start, newline + 1 - start);
+    out += indent;
+    start = newline + 1;
+  }
+  out.append(text, start, std::string::npos);
+}
 
 // Continuation lines of a multi-line value line up under its first line, so a step never
 // looks like the start of the next one.

@@ -1,7 +1,7 @@
 /// @file
 /// Products of numerators on the fixed basis of Q(sqrt 2, sqrt 3, t), t = sqrt(2 + sqrt 2),
-/// written out once for every machine-word arithmetic here (exact's fast form, dyadic, the
-/// word-sized matrix checks).
+/// written out once for every machine-word arithmetic here (exact's fast form, the grid sums,
+/// the word-sized checks of matrices, quaternions and axis-angle pairs).
 #pragma once
 
 #include <array>

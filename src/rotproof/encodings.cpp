@@ -23,14 +23,6 @@ quaternion canonical_sign(const quaternion& q) {
   return q;
 }
 
-quaternion operator*(const quaternion& a, const quaternion& b) {
-  // (w1, v1)(w2, v2) = (w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2)
-  return quaternion{a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-                    a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-                    a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-                    a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
-
 namespace {
 
 // q times the elementary quaternion (c, s e) about one axis, written out: the product of
@@ -109,30 +101,6 @@ namespace {
 
 using words = std::array<std::int64_t, 8>;  // on (1, sqrt 2, sqrt 3, sqrt 6) x (1, t)
 
-constexpr std::int64_t word_limit = std::int64_t{1} << 20;
-
-// x = num / 2^exponent with every numerator below 2^20, or false.
-bool small_dyadic(const exact& x, words& num, int& exponent) {
-  std::int64_t den = 1;
-  if (!x.fast_parts(num, den) || (den & (den - 1)) != 0) return false;
-  for (const std::int64_t n : num)
-    if (n >= word_limit || n <= -word_limit) return false;
-  exponent = __builtin_ctzll(static_cast<unsigned long long>(den));
-  return true;
-}
-
-words plus(const words& a, const words& b) {
-  words s{};
-  for (std::size_t k = 0; k < 8; ++k) s[k] = a[k] + b[k];
-  return s;
-}
-
-words scaled(const words& a, std::int64_t factor) {
-  words s{};
-  for (std::size_t k = 0; k < 8; ++k) s[k] = a[k] * factor;
-  return s;
-}
-
 // num / 2^exponent on machine words; `fits` turns false when an operation could overflow, and
 // stays false in everything made from it.
 struct word_value {
@@ -147,9 +115,10 @@ int bit_length(const words& num) {
   return bits == 0 ? 0 : 64 - __builtin_clzll(bits);
 }
 
+// x on machine words when it lies in Q(sqrt 2, sqrt 3, t) over a power of two.
 word_value word_of(const exact& x) {
   word_value v;
-  v.fits = small_dyadic(x, v.num, v.exponent);
+  v.fits = x.dyadic_parts(v.num, v.exponent);
   return v;
 }
 
@@ -222,45 +191,23 @@ std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact
 }
 
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m) {
-  // The components over one denominator 2^e: then every product is over 2^(2e).
-  std::array<words, 4> c{};
-  std::array<int, 4> exponents{};
-  int e = 0;
-  const std::array<const exact*, 4> parts{&q.w, &q.x, &q.y, &q.z};
-  for (std::size_t i = 0; i < 4; ++i) {
-    if (!small_dyadic(*parts[i], c[i], exponents[i])) return std::nullopt;
-    e = std::max(e, exponents[i]);
-  }
-  if (e > 16) return std::nullopt;
-  for (std::size_t i = 0; i < 4; ++i) c[i] = scaled(c[i], std::int64_t{1} << (e - exponents[i]));  // below 2^36
-  // Numerators below 2^36 would overflow a product; the lattice's are below 2^10.
-  for (const words& w : c)
-    for (const std::int64_t n : w)
-      if (n >= word_limit || n <= -word_limit) return std::nullopt;
-  const auto product = [&c](std::size_t i, std::size_t j) { return basis::multiply_nested<std::int64_t>(c[i], c[j]); };
-  // Products below 52 * 2^40 < 2^46; the sums and doublings below stay under 2^49.
-  const words one{std::int64_t{1} << (2 * e), 0, 0, 0, 0, 0, 0, 0};
-  const words ww = product(0, 0), xx = product(1, 1), yy = product(2, 2), zz = product(3, 3);
-  if (plus(plus(ww, xx), plus(yy, zz)) != one) return false;
-  const words xy = product(1, 2), xz = product(1, 3), yz = product(2, 3);
-  const words wx = product(0, 1), wy = product(0, 2), wz = product(0, 3);
-  // to_matrix(q) times 2^(2e), entry by entry (the formula of to_matrix(quaternion)).
-  const std::array<std::array<words, 3>, 3> r{{{plus(one, scaled(plus(yy, zz), -2)), scaled(plus(xy, scaled(wz, -1)), 2),
-                                                scaled(plus(xz, wy), 2)},
-                                               {scaled(plus(xy, wz), 2), plus(one, scaled(plus(xx, zz), -2)),
-                                                scaled(plus(yz, scaled(wx, -1)), 2)},
-                                               {scaled(plus(xz, scaled(wy, -1)), 2), scaled(plus(yz, wx), 2),
-                                                plus(one, scaled(plus(xx, yy), -2))}}};
+  const word_value w = word_of(q.w), x = word_of(q.x), y = word_of(q.y), z = word_of(q.z);
+  const word_value one = word_of(exact(1));
+  const word_value two = word_of(exact(2));
+  const std::optional<bool> unit = same_value(w * w + x * x + y * y + z * z, one);
+  if (!unit) return std::nullopt;
+  if (!*unit) return false;
+  // The entries of to_matrix(quaternion), in the same formula.
+  const word_value xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z;
+  const word_value wx = w * x, wy = w * y, wz = w * z;
+  const std::array<std::array<word_value, 3>, 3> r{{{one - two * (yy + zz), two * (xy - wz), two * (xz + wy)},
+                                                    {two * (xy + wz), one - two * (xx + zz), two * (yz - wx)},
+                                                    {two * (xz - wy), two * (yz + wx), one - two * (xx + yy)}}};
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) {
-      words n{};
-      int f = 0;
-      if (!small_dyadic(m[i][j], n, f)) return std::nullopt;
-      // r / 2^(2e) == n / 2^f, compared over the larger denominator: r (below 2^49) shifted by
-      // at most 12 bits, n (below 2^20) by at most 40.
-      const int g = std::max(2 * e, f);
-      if (g - 2 * e > 12 || g - f > 40) return std::nullopt;
-      if (scaled(r[i][j], std::int64_t{1} << (g - 2 * e)) != scaled(n, std::int64_t{1} << (g - f))) return false;
+      const std::optional<bool> same = same_value(r[i][j], word_of(m[i][j]));
+      if (!same) return std::nullopt;
+      if (!*same) return false;
     }
   return true;
 }

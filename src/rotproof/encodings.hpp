@@ -39,9 +39,6 @@ void append_axis_component(std::string& out, const axis_angle& aa, int i);
 /// q or -q, whichever has its first non-zero component of (w, x, y, z) positive.
 quaternion canonical_sign(const quaternion& q);
 
-/// Hamilton product a * b.
-quaternion operator*(const quaternion& a, const quaternion& b);
-
 /// The half-angle quaternion of an Euler triple: the product of the elementary quaternions
 /// (cos(t/2), sin(t/2) * axis) in the order the convention composes matrices. For
 /// heading-attitude-bank this expands to w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3,
@@ -51,10 +48,10 @@ quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees)
 /// The active rotation matrix of a unit quaternion.
 exact_matrix to_matrix(const quaternion& q);
 
-/// Whether |q|^2 = 1 and to_matrix(q) = m, decided on machine words when q's components lie
-/// in Q(sqrt 2, sqrt 3, t) over powers of two with small numerators, and m's entries in
-/// Q(sqrt 2, sqrt 3) likewise (every half-angle quaternion and matrix of the 7.5-degree
-/// lattice); nullopt otherwise, and then exact arithmetic decides.
+/// Whether |q|^2 = 1 and to_matrix(q) = m, decided on machine words when q's components and
+/// m's entries lie in Q(sqrt 2, sqrt 3, t) over powers of two and every step fits a word (every
+/// half-angle quaternion and matrix of the 7.5-degree lattice); nullopt otherwise, and then
+/// exact arithmetic decides.
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m);
 
 /// Whether r |a|^2 = 1 and to_matrix(aa) = m, decided on machine words for an axis that

@@ -598,10 +598,12 @@ bool unit_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den)
 
 }  // namespace
 
-bool exact::fast_parts(std::array<std::int64_t, 8>& num, std::int64_t& den) const {
+bool exact::dyadic_parts(std::array<std::int64_t, 8>& num, int& exponent) const {
   if (!fast_) return false;
+  const std::int64_t den = fast_value_.den;  // > 0 in the fast form
+  if ((den & (den - 1)) != 0) return false;
   num = fast_value_.num;
-  den = fast_value_.den;
+  exponent = __builtin_ctzll(static_cast<unsigned long long>(den));
   return true;
 }
 

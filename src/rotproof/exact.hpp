@@ -48,9 +48,10 @@ class exact {
   /// integer-only work (the quarter-turn matrices) can run on machine words.
   bool small_integer(long& value) const;
   /// True, with value = (num[0] + num[1] sqrt(2) + num[2] sqrt(3) + num[3] sqrt(6) + t (num[4]
-  /// + ... + num[7] sqrt(6))) / den, reduced, when the value is held in the fast form, so that
-  /// checks can run on machine words (rotation_on_words).
-  bool fast_parts(std::array<std::int64_t, 8>& num, std::int64_t& den) const;
+  /// + ... + num[7] sqrt(6))) / 2^exponent, reduced, when the value is held in the fast form
+  /// over a power of two (every cosine of the lattice and their products), so that checks and
+  /// sums can run on machine words.
+  bool dyadic_parts(std::array<std::int64_t, 8>& num, int& exponent) const;
   /// The value num / den on that basis (den > 0, else std::domain_error; reduced here, held in
   /// whichever form fits).
   static exact from_parts(std::array<std::int64_t, 8> num, std::int64_t den);

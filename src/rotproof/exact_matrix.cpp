@@ -68,9 +68,7 @@ plain times(const plain& a, const plain& b) { return basis::multiply_plain<std::
 // The value as n / 2^exponent when it lies in Q(sqrt(2), sqrt(3)) over a power of two.
 bool dyadic_plain(const exact& value, plain& n, int& exponent) {
   std::array<std::int64_t, 8> num{};
-  std::int64_t den = 1;
-  if (!value.fast_parts(num, den) || !basis::no_nested_part(num) || (den & (den - 1)) != 0) return false;
-  exponent = __builtin_ctzll(static_cast<unsigned long long>(den));
+  if (!value.dyadic_parts(num, exponent) || !basis::no_nested_part(num)) return false;
   n = {num[0], num[1], num[2], num[3]};
   return true;
 }

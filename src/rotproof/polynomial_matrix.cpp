@@ -26,11 +26,11 @@ constexpr std::int64_t word_limit = std::int64_t{1} << 20;
 
 std::optional<plain_word> plain_word_of(const exact& x) {
   std::array<std::int64_t, 8> num{};
-  std::int64_t den = 1;
-  if (!x.fast_parts(num, den) || !basis::no_nested_part(num) || (den & (den - 1)) != 0) return std::nullopt;
+  int exponent = 0;
+  if (!x.dyadic_parts(num, exponent) || !basis::no_nested_part(num)) return std::nullopt;
   for (std::size_t k = 0; k < 4; ++k)
     if (num[k] >= word_limit || num[k] <= -word_limit) return std::nullopt;
-  return plain_word{{num[0], num[1], num[2], num[3]}, __builtin_ctzll(static_cast<unsigned long long>(den))};
+  return plain_word{{num[0], num[1], num[2], num[3]}, exponent};
 }
 
 // sum_k p_k t_k, or nullopt when a factor lacks the form or the terms are too many or too far
