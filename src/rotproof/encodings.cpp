@@ -4,10 +4,12 @@
 
 #include "rotproof/angles.hpp"
 #include "rotproof/basis_product.hpp"
+#include "rotproof/parallel.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <stdexcept>
@@ -48,21 +50,52 @@ quaternion elementary_quaternion(axis about, const exact& c, const exact& s) {
   return q;
 }
 
+// Same composition order as the matrices (see rotation_matrix): intrinsic q1 q2 q3,
+// extrinsic q3 q2 q1, each q the half-angle quaternion of one elementary rotation.
+std::array<std::size_t, 3> composition_order(const convention& conv) {
+  return conv.kind == frame::intrinsic ? std::array<std::size_t, 3>{0, 1, 2} : std::array<std::size_t, 3>{2, 1, 0};
+}
+
+// The product of the first two elementary quaternions in composition order.
+quaternion first_two(const convention& conv, const std::array<int, 3>& degrees) {
+  const std::array<std::size_t, 3> order = composition_order(conv);
+  const quaternion first = elementary_quaternion(conv.sequence[order[0]], cos_half_degrees(degrees[order[0]]),
+                                                 sin_half_degrees(degrees[order[0]]));
+  return times_elementary(first, conv.sequence[order[1]], cos_half_degrees(degrees[order[1]]),
+                          sin_half_degrees(degrees[order[1]]));
+}
+
+// first_two(conv, degrees) times the last elementary quaternion; conjugated when passive
+// (the inverse rotation).
+quaternion finish(const convention& conv, const quaternion& first_two, const std::array<int, 3>& degrees) {
+  const std::size_t last = composition_order(conv)[2];
+  const quaternion active = times_elementary(first_two, conv.sequence[last], cos_half_degrees(degrees[last]),
+                                             sin_half_degrees(degrees[last]));
+  return conv.passive ? quaternion{active.w, -active.x, -active.y, -active.z} : active;
+}
+
 }  // namespace
 
 quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees) {
-  // Same composition order as the matrices (see rotation_matrix): intrinsic q1 q2 q3,
-  // extrinsic q3 q2 q1, each q the half-angle quaternion of one elementary rotation.
-  const std::array<std::size_t, 3> order = conv.kind == frame::intrinsic ? std::array<std::size_t, 3>{0, 1, 2}
-                                                                         : std::array<std::size_t, 3>{2, 1, 0};
-  quaternion active = elementary_quaternion(conv.sequence[order[0]], cos_half_degrees(degrees[order[0]]),
-                                            sin_half_degrees(degrees[order[0]]));
-  for (std::size_t k = 1; k < 3; ++k) {
-    const std::size_t i = order[k];
-    active = times_elementary(active, conv.sequence[i], cos_half_degrees(degrees[i]), sin_half_degrees(degrees[i]));
+  return finish(conv, first_two(conv, degrees), degrees);
+}
+
+std::vector<quaternion> from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples) {
+  const std::array<std::size_t, 3> order = composition_order(conv);
+  // One representative triple per pair of first-composed angles, and each triple's pair.
+  std::map<std::array<int, 2>, std::size_t> pair_index;
+  std::vector<std::size_t> representative;
+  std::vector<std::size_t> pair_of(triples.size());
+  for (std::size_t i = 0; i < triples.size(); ++i) {
+    const auto [it, inserted] = pair_index.emplace(std::array<int, 2>{triples[i][order[0]], triples[i][order[1]]}, representative.size());
+    if (inserted) representative.push_back(i);
+    pair_of[i] = it->second;
   }
-  // Passive: the inverse rotation, i.e. the conjugate.
-  return conv.passive ? quaternion{active.w, -active.x, -active.y, -active.z} : active;
+  std::vector<quaternion> prefix(representative.size());
+  parallel_for(prefix.size(), 16, [&](std::size_t p) { prefix[p] = first_two(conv, triples[representative[p]]); });
+  std::vector<quaternion> out(triples.size());
+  parallel_for(out.size(), 64, [&](std::size_t i) { out[i] = finish(conv, prefix[pair_of[i]], triples[i]); });
+  return out;
 }
 
 exact_matrix to_matrix(const quaternion& q) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rotproof {
 
@@ -44,6 +45,11 @@ quaternion canonical_sign(const quaternion& q);
 /// heading-attitude-bank this expands to w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3,
 /// y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3. Precondition: angles are multiples of 15 degrees.
 quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees);
+
+/// from_euler of each triple, in order, computed over the cores: triples that share the two
+/// angles composed first share their product (the step-15 table has about 6,400 triples and
+/// about 300 such pairs), so most cost one elementary product instead of two.
+std::vector<quaternion> from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples);
 
 /// The active rotation matrix of a unit quaternion.
 exact_matrix to_matrix(const quaternion& q);

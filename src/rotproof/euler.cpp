@@ -75,4 +75,15 @@ std::array<int, 3> to_canonical_angles(const exact_matrix& active_or_passive, co
   return {wrap_degrees(-transposed.angles[0]), middle, 0};
 }
 
+std::optional<std::array<int, 3>> canonical_among(const std::vector<std::array<int, 3>>& triples, const convention& conv) {
+  std::optional<std::array<int, 3>> found;
+  for (const std::array<int, 3>& t : triples) {
+    const std::array<int, 3> wrapped{wrap_degrees(t[0]), wrap_degrees(t[1]), wrap_degrees(t[2])};
+    if (!in_canonical_ranges(conv, wrapped)) continue;
+    if (found) return std::nullopt;  // canonical angles are unique: two means a wrong input
+    found = wrapped;
+  }
+  return found;
+}
+
 }  // namespace rotproof

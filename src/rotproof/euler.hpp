@@ -7,6 +7,8 @@
 #include "rotproof/exact_matrix.hpp"
 
 #include <array>
+#include <optional>
+#include <vector>
 
 namespace rotproof {
 
@@ -24,5 +26,12 @@ bool in_canonical_ranges(const convention& conv, const std::array<int, 3>& degre
 /// angle is the zero one); passive ones decode the transpose.
 /// Throws std::invalid_argument when an angle is not a multiple of 15 degrees.
 std::array<int, 3> to_canonical_angles(const exact_matrix& m, const convention& conv);
+
+/// The canonical angles among the triples that reach one matrix (degrees, any turn): the one
+/// triple that lies in the canonical ranges once each angle is taken in (-180, 180]; nullopt
+/// when none or several do. On a grid whose step divides 180 the canonical triple of every
+/// grid matrix is itself on the grid (the mirror triple of a regular one, and (a +- c, b, 0)
+/// of a singular one, are), so the table picks it by integer work instead of decoding.
+std::optional<std::array<int, 3>> canonical_among(const std::vector<std::array<int, 3>>& triples, const convention& conv);
 
 }  // namespace rotproof

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace rotproof {
@@ -63,20 +64,29 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   std::vector<matrix_class> classes = distinct_matrices(points);
   // Canonical angles first: they fix the table order, so every orientation is then built in
   // its final place (orientations are large; building and then sorting them moved each again).
+  // Picked among the triples that reach each matrix (integers only; the encodings theorem
+  // checks that they rebuild it); decoded from the matrix when the grid lacks them.
   std::vector<std::array<int, 3>> angles(classes.size());
-  parallel_for(classes.size(), 64, [&](std::size_t i) { angles[i] = to_canonical_angles(classes[i].matrix, conv); });
+  parallel_for(classes.size(), 64, [&](std::size_t i) {
+    const std::optional<std::array<int, 3>> picked = canonical_among(classes[i].triples, conv);
+    angles[i] = picked ? *picked : to_canonical_angles(classes[i].matrix, conv);
+  });
   std::vector<std::pair<std::array<int, 3>, std::size_t>> order;
   order.reserve(classes.size());
   for (std::size_t i = 0; i < classes.size(); ++i) order.emplace_back(table_key(angles[i]), i);
   std::sort(order.begin(), order.end());
   table.orientations.resize(classes.size());
+  std::vector<std::array<int, 3>> ranked_angles;
+  ranked_angles.reserve(classes.size());
+  for (const auto& entry : order) ranked_angles.push_back(angles[entry.second]);
+  const std::vector<quaternion> quaternions = from_euler_each(conv, ranked_angles);
   // The encodings are exact arithmetic only, one orientation each: spread over the cores.
   parallel_for(classes.size(), 64, [&](std::size_t rank) {
     const std::size_t i = order[rank].second;
     orientation& o = table.orientations[rank];
     o.index = static_cast<int>(rank + 1);
     o.angles = angles[i];
-    o.q = canonical_sign(from_euler(conv, o.angles));
+    o.q = canonical_sign(quaternions[rank]);
     o.rotation = to_axis_angle(classes[i].matrix);
     o.matrix = std::move(classes[i].matrix);
   });

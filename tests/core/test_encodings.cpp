@@ -43,6 +43,29 @@ TEST_CASE("encodings: quaternion, axis-angle and matrix agree on every grid poin
   }
 }
 
+TEST_CASE("encodings: from_euler_each rebuilds every step-45 grid matrix, all 48 conventions", "[encodings]") {
+  // Triples in grid order share their first-composed pairs in runs; reversed and with repeats,
+  // the sharing must still give each triple its own quaternion.
+  for (const convention& base : all_conventions()) {
+    for (const bool passive : {false, true}) {
+      const convention conv = find_convention(base.id, passive);
+      const angle_symbols sym = make_angle_symbols(conv);
+      const std::vector<grid_point> grid = evaluate_grid(rotation_matrix(conv, sym), sym, 45);
+      std::vector<std::array<int, 3>> triples;
+      for (auto p = grid.rbegin(); p != grid.rend(); ++p) triples.push_back(p->degrees);
+      triples.push_back(grid.front().degrees);
+      const std::vector<quaternion> each = from_euler_each(conv, triples);
+      REQUIRE(each.size() == triples.size());
+      for (std::size_t i = 0; i < grid.size(); ++i) {
+        const grid_point& p = grid[grid.size() - 1 - i];
+        if (to_matrix(each[i]) != p.matrix || !(each[i] == from_euler(conv, p.degrees)))
+          FAIL(conv.full_id() << " at " << p.degrees[0] << " " << p.degrees[1] << " " << p.degrees[2]);
+      }
+      CHECK(to_matrix(each.back()) == grid.front().matrix);
+    }
+  }
+}
+
 TEST_CASE("encodings: axis-angle special cases", "[encodings]") {
   const axis_angle identity = to_axis_angle(identity_matrix());
   CHECK(identity.angle_degrees == 0);

@@ -70,3 +70,43 @@ TEST_CASE("euler: a matrix off the lattice is rejected with a reason", "[euler]"
   const exact_matrix m{{{rational(3, 5), 0, rational(4, 5)}, {0, 1, 0}, {rational(-4, 5), 0, rational(3, 5)}}};
   CHECK_THROWS_WITH(to_canonical_angles(m, heading_attitude_bank()), Catch::Contains("multiple of 15"));
 }
+
+TEST_CASE("euler: picking canonical angles among a class's triples agrees with decoding, all 48, steps 15 and 120", "[euler]") {
+  // The table picks canonical angles among the triples that reach a matrix; the decoder reads
+  // them from the matrix. Two methods, one answer: on the step-15 grid every class has its
+  // canonical triple, on the step-120 grid (no mirror triples) some classes lack it and the
+  // table decodes those.
+  for (const int step : {15, 120}) {
+    std::size_t picked = 0;
+    std::size_t lacking = 0;
+    for (const convention& conv : every_convention()) {
+      const angle_symbols sym = make_angle_symbols(conv);
+      for (const matrix_class& c : distinct_matrices(evaluate_grid(rotation_matrix(conv, sym), sym, step))) {
+        const std::optional<std::array<int, 3>> among = canonical_among(c.triples, conv);
+        if (!among) {
+          ++lacking;
+          continue;
+        }
+        ++picked;
+        if (*among != to_canonical_angles(c.matrix, conv)) FAIL(conv.full_id() << " step " << step << ": " << to_string(c.matrix));
+      }
+    }
+    INFO("step " << step);
+    CHECK(picked > 0);
+    if (step == 15) CHECK(lacking == 0);
+    if (step == 120) CHECK(lacking > 0);
+  }
+}
+
+TEST_CASE("euler: picking canonical angles refuses none and several", "[euler]") {
+  const convention& tb = heading_attitude_bank();
+  // (0, 120, 0) is outside [-90, 90] whichever turn; (30, 60, 90) and (30, 60, -270) are one
+  // triple; two different in-range triples cannot reach one matrix.
+  CHECK_FALSE(canonical_among({{0, 120, 0}}, tb).has_value());
+  CHECK_FALSE(canonical_among({}, tb).has_value());
+  CHECK(canonical_among({{0, 120, 0}, {390, 60, 90}}, tb) == std::array<int, 3>{30, 60, 90});
+  CHECK(canonical_among({{180, 300, 270}}, tb) == std::array<int, 3>{180, -60, -90});
+  CHECK_FALSE(canonical_among({{30, 60, 90}, {30, 60, 60}}, tb).has_value());
+  // At a singular middle angle only the triple with third angle 0 is canonical.
+  CHECK(canonical_among({{60, 90, 30}, {90, 90, 0}}, tb) == std::array<int, 3>{90, 90, 0});
+}
