@@ -9,7 +9,6 @@ add_library(rotproof_report
   handout_geometry.cpp
   handout_html.cpp
   handout_tikz.cpp
-  json_text.cpp
   maxima_script.cpp
   table_csv.cpp
   table_json.cpp

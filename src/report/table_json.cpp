@@ -2,11 +2,12 @@
 /// JSON emitter for the orientation table.
 #include "report/table_json.hpp"
 
-#include "report/json_text.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <charconv>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,75 +17,89 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// Strings, not numbers: a JSON number cannot hold sqrt(2)/2 exactly, and consumers (SymPy,
-// Maxima) parse the canonical form directly.
-void exact_value(json_text& out, const exact& value, std::string& scratch) {
-  scratch.clear();
-  value.append_to(scratch);
-  out.value(scratch);
+// Appends a number of at most a few digits.
+void append_number(std::string& out, long number) {
+  char digits[24];
+  const auto end = std::to_chars(digits, digits + sizeof digits, number).ptr;
+  out.append(digits, end);
 }
 
-// One element of "orientations", two levels deep, in the layout document.dump(2) would give it.
-void write_orientation(std::string& text, const orientation& o, const std::array<std::string, 3>& names, int step) {
-  std::string scratch;
-  json_text out(text, 2);
-  out.begin_object();
-  out.key("index");
-  out.value(static_cast<long>(o.index));
-  out.key("angles");
-  out.begin_object();
+// Strings, not numbers: a JSON number cannot hold sqrt(2)/2 exactly, and consumers (SymPy,
+// Maxima) parse the canonical form directly. Exact values print as digits, letters, spaces,
+// parentheses and + - * /, none of which JSON escapes, so they are quoted as they are.
+void append_quoted(std::string& out, const exact& value) {
+  out += '"';
+  value.append_to(out);
+  out += '"';
+}
+
+// One element of "orientations", written straight in the layout of nlohmann's dump(2) of the
+// whole document (the object two levels deep, its members six spaces in): the layout is fixed,
+// only the values change, and a generic writer spent ten times as long deciding separators and
+// indents as copying values (the step-15 table has 6,384 of these). The test of table_to_json
+// compares every byte with nlohmann's dump of the parsed document. `keys` holds the quoted
+// angle names, each followed by ": ".
+void write_orientation(std::string& out, const orientation& o, const std::array<std::string, 3>& keys, int step) {
+  out += "    {\n      \"index\": ";
+  append_number(out, o.index);
+  out += ",\n      \"angles\": {";
   for (std::size_t i = 0; i < 3; ++i) {
-    out.key(names[i]);
-    out.value(static_cast<long>(o.angles[i]));
+    out += i == 0 ? "\n        " : ",\n        ";
+    out += keys[i];
+    append_number(out, o.angles[i]);
   }
-  out.end_object();
-  out.key("matrix");
-  out.begin_array();
-  for (const auto& row : o.matrix) {
-    out.begin_array();
-    for (const exact& v : row) exact_value(out, v, scratch);
-    out.end_array();
+  out += "\n      },\n      \"matrix\": [";
+  for (std::size_t i = 0; i < 3; ++i) {
+    out += i == 0 ? "\n        [" : ",\n        [";
+    for (std::size_t j = 0; j < 3; ++j) {
+      out += j == 0 ? "\n          " : ",\n          ";
+      append_quoted(out, o.matrix[i][j]);
+    }
+    out += "\n        ]";
   }
-  out.end_array();
-  out.key("quaternion");
-  out.begin_object();
-  const std::array<std::pair<const char*, const exact*>, 4> parts{{{"w", &o.q.w}, {"x", &o.q.x}, {"y", &o.q.y}, {"z", &o.q.z}}};
-  for (const auto& [name, value] : parts) {
-    out.key(name);
-    exact_value(out, *value, scratch);
-  }
-  out.end_object();
-  out.key("axis");
-  out.begin_array();
+  out += "\n      ],\n      \"quaternion\": {\n        \"w\": ";
+  append_quoted(out, o.q.w);
+  out += ",\n        \"x\": ";
+  append_quoted(out, o.q.x);
+  out += ",\n        \"y\": ";
+  append_quoted(out, o.q.y);
+  out += ",\n        \"z\": ";
+  append_quoted(out, o.q.z);
+  out += "\n      },\n      \"axis\": [";
   for (int i = 0; i < 3; ++i) {
-    scratch.clear();
-    append_axis_component(scratch, o.rotation, i);
-    out.value(scratch);
+    out += i == 0 ? "\n        \"" : ",\n        \"";
+    append_axis_component(out, o.rotation, i);
+    out += '"';
   }
-  out.end_array();
   // An angle off the 15-degree lattice has no exact number of degrees: null, and its exact
   // cosine beside it (on finer grids only, so the quarter-turn table keeps its documented keys).
-  out.key("angle");
+  out += "\n      ],\n      \"angle\": ";
   if (o.rotation.angle_known) {
-    out.value(static_cast<long>(o.rotation.angle_degrees));
+    append_number(out, o.rotation.angle_degrees);
   } else {
-    out.null();
+    out += "null";
   }
   if (step != 90) {
-    out.key("angle_cos");
-    exact_value(out, o.rotation.cos_angle, scratch);
+    out += ",\n      \"angle_cos\": ";
+    append_quoted(out, o.rotation.cos_angle);
   }
-  out.key("singular");
-  out.value(o.singular);
-  out.key("combinations");
-  out.begin_array();
-  for (const auto& triple : o.combinations) {
-    out.begin_array();
-    for (const int angle : triple) out.value(static_cast<long>(angle));
-    out.end_array();
+  out += o.singular ? ",\n      \"singular\": true,\n      \"combinations\": ["
+                    : ",\n      \"singular\": false,\n      \"combinations\": [";
+  if (o.combinations.empty()) {
+    out += ']';
+  } else {
+    for (std::size_t k = 0; k < o.combinations.size(); ++k) {
+      out += k == 0 ? "\n        [\n          " : ",\n        [\n          ";
+      append_number(out, o.combinations[k][0]);
+      out += ",\n          ";
+      append_number(out, o.combinations[k][1]);
+      out += ",\n          ";
+      append_number(out, o.combinations[k][2]);
+      out += "\n        ]";
+    }
+    out += "\n      ]";
   }
-  out.end_array();
-  out.end_object();
+  out += "\n    }";
 }
 
 }  // namespace
@@ -98,12 +113,16 @@ std::string table_to_json(const orientation_table& table) {
 
   // Thousands of orientations on the finer grids: each is written on its own, spread over the
   // cores, then spliced in where a marker stands.
+  // Angle names are keys: quoted by nlohmann (which escapes whatever needs it), once.
+  std::array<std::string, 3> keys;
+  for (std::size_t i = 0; i < 3; ++i) keys[i] = json(table.angle_names[i]).dump() + ": ";
   std::vector<std::string> printed(table.orientations.size());
   parallel_for(printed.size(), 64, [&](std::size_t i) {
+    const orientation& o = table.orientations[i];
     std::string& out = printed[i];
-    out.reserve(1024);
-    out = "    ";
-    write_orientation(out, table.orientations[i], table.angle_names, table.step);
+    // About 900 bytes and 70 per combination: room for all of it at once.
+    out.reserve(1024 + 80 * o.combinations.size());
+    write_orientation(out, o, keys, table.step);
   });
   // A string no table can contain (NUL is escaped in JSON output, so "\u0000" never comes from
   // data printed raw): dump() writes it as "\"\\u0000rotproof-orientations\"".

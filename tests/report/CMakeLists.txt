@@ -5,7 +5,6 @@ rotproof_catch_test(report_tests
     test_atomic_file.cpp
     test_certificate_json.cpp
     test_certificate_text.cpp
-    test_json_text.cpp
     test_table_csv.cpp
     test_table_json.cpp
     test_table_latex.cpp

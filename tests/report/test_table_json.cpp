@@ -106,15 +106,28 @@ TEST_CASE("table_to_json: output is the same on every call", "[report][json]") {
 }
 
 TEST_CASE("table_to_json: finer grids print exactly as nlohmann's dump(2)", "[report][json]") {
-  // The orientations are written without a DOM (json_text); parsing and dumping again must give
-  // the same bytes, for conventions of both kinds, passive, and two steps.
+  // The orientations are written without a DOM, in a fixed layout; parsing and dumping again
+  // must give the same bytes, for conventions of both kinds, passive, three steps (step 15 has
+  // axes beyond the fast form, such as sqrt(21)/7, and singular orientations), and angle names
+  // of both kinds.
   for (const auto& [name, passive, step] : {std::tuple{"heading-attitude-bank", false, 30},
                                             std::tuple{"extrinsic-zyz", true, 30},
-                                            std::tuple{"XYX", false, 45}}) {
+                                            std::tuple{"XYX", false, 45},
+                                            std::tuple{"ZXZ", false, 15}}) {
     const std::string text = table_to_json(rotproof::build_orientation_table(rotproof::find_convention(name, passive), step));
     INFO(name << " step " << step);
     const ojson doc = ojson::parse(text);
     CHECK(doc["orientations"].size() == doc["distinct"]);
     CHECK(doc.dump(2) + "\n" == text);
   }
+}
+
+TEST_CASE("table_to_json: escaped angle names and an empty combination list print as nlohmann's dump(2)", "[report][json]") {
+  rotproof::orientation_table table = tricky_table({"roll", "pitch", "yaw, \"really\"\t"});
+  std::string text = table_to_json(table);
+  CHECK(ojson::parse(text).dump(2) + "\n" == text);
+  table.orientations[0].combinations.clear();
+  text = table_to_json(table);
+  CHECK(text.find("\"combinations\": []") != std::string::npos);
+  CHECK(ojson::parse(text).dump(2) + "\n" == text);
 }
