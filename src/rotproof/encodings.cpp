@@ -132,89 +132,134 @@ void append_axis_component(std::string& out, const axis_angle& aa, int i) {
 
 namespace {
 
-using words = std::array<std::int64_t, 8>;  // on (1, sqrt 2, sqrt 3, sqrt 6) x (1, t)
-
-// num / 2^exponent on machine words; `fits` turns false when an operation could overflow, and
-// stays false in everything made from it.
+// num / 2^exponent on machine words, on (1, sqrt 2, sqrt 3, sqrt 6) for N = 4 and on that
+// times (1, t) for N = 8; `fits` turns false when an operation could overflow, and stays false
+// in everything made from it.
+template <std::size_t N>
 struct word_value {
-  words num{};
+  std::array<std::int64_t, N> num{};
   int exponent = 0;
   bool fits = true;
 };
 
-int bit_length(const words& num) {
+// Each output coefficient of a product sums products of weight at most 12 (N = 4) or 52
+// (N = 8) in all (basis_product.hpp): below 2^4, resp. 2^6.
+template <std::size_t N>
+constexpr int weight_bits = N == 4 ? 4 : 6;
+
+template <std::size_t N>
+int bit_length(const std::array<std::int64_t, N>& num) {
   std::uint64_t bits = 0;
   for (const std::int64_t n : num) bits |= n < 0 ? 0 - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n);
   return bits == 0 ? 0 : 64 - __builtin_clzll(bits);
 }
 
-// x on machine words when it lies in Q(sqrt 2, sqrt 3, t) over a power of two.
-word_value word_of(const exact& x) {
-  word_value v;
-  v.fits = x.dyadic_parts(v.num, v.exponent);
+// x on machine words when it lies in Q(sqrt 2, sqrt 3) (N = 4) or Q(sqrt 2, sqrt 3, t) (N = 8)
+// over a power of two.
+template <std::size_t N>
+word_value<N> word_of(const exact& x) {
+  std::array<std::int64_t, 8> num{};
+  word_value<N> v;
+  v.fits = x.dyadic_parts(num, v.exponent) && (N == 8 || basis::no_nested_part(num));
+  for (std::size_t k = 0; k < N; ++k) v.num[k] = num[k];
   return v;
 }
 
-word_value operator*(const word_value& a, const word_value& b) {
-  word_value p;
-  // Each output coefficient sums products of weight at most 52 < 2^6 (basis_product.hpp).
-  p.fits = a.fits && b.fits && bit_length(a.num) + bit_length(b.num) + 6 <= 62 && a.exponent + b.exponent <= 60;
+template <std::size_t N>
+word_value<N> operator*(const word_value<N>& a, const word_value<N>& b) {
+  word_value<N> p;
+  p.fits = a.fits && b.fits && bit_length(a.num) + bit_length(b.num) + weight_bits<N> <= 62 && a.exponent + b.exponent <= 60;
   if (!p.fits) return p;
-  p.num = basis::multiply_nested<std::int64_t>(a.num, b.num);
+  if constexpr (N == 4) {
+    p.num = basis::multiply_plain<std::int64_t>(a.num.data(), b.num.data());
+  } else {
+    p.num = basis::multiply_nested<std::int64_t>(a.num, b.num);
+  }
   p.exponent = a.exponent + b.exponent;
   return p;
 }
 
-word_value operator-(const word_value& a, const word_value& b) {
-  word_value d;
+template <std::size_t N>
+word_value<N> operator-(const word_value<N>& a, const word_value<N>& b) {
+  word_value<N> d;
   const int top = std::max(a.exponent, b.exponent);
   const int shift_a = top - a.exponent;
   const int shift_b = top - b.exponent;
   d.fits = a.fits && b.fits && bit_length(a.num) + shift_a <= 61 && bit_length(b.num) + shift_b <= 61;
   if (!d.fits) return d;
-  for (std::size_t k = 0; k < 8; ++k) d.num[k] = a.num[k] * (std::int64_t{1} << shift_a) - b.num[k] * (std::int64_t{1} << shift_b);
+  for (std::size_t k = 0; k < N; ++k) d.num[k] = a.num[k] * (std::int64_t{1} << shift_a) - b.num[k] * (std::int64_t{1} << shift_b);
   d.exponent = top;
   return d;
 }
 
-word_value operator+(const word_value& a, const word_value& b) {
-  word_value negated = b;
+template <std::size_t N>
+word_value<N> operator+(const word_value<N>& a, const word_value<N>& b) {
+  word_value<N> negated = b;
   for (std::int64_t& n : negated.num) n = -n;  // magnitudes below 2^62: no overflow
   return a - negated;
 }
 
 // a == b as values, or nullopt when either did not fit.
-std::optional<bool> same_value(const word_value& a, const word_value& b) {
-  const word_value d = a - b;
+template <std::size_t N>
+std::optional<bool> same_value(const word_value<N>& a, const word_value<N>& b) {
+  const word_value<N> d = a - b;
   if (!d.fits) return std::nullopt;
   return bit_length(d.num) == 0;
+}
+
+// The factor sigma of K(axis) in Rodrigues' formula as to_matrix uses it, R = I + sigma K(a) +
+// (1 - cos t) r K(a)^2 for the axis n = a sqrt(r): sin(t) sqrt(r). That is 0 for a half turn,
+// sin(t) on the lattice (r = 1), sqrt(1 - cos^2 t) off it when that is rational (r = 1), and r
+// otherwise (then sqrt(r) = sin t). nullopt when r = 1 and sin^2 t is irrational (no such pair).
+std::optional<exact> rodrigues_sine(const axis_angle& aa) {
+  if (aa.cos_angle == exact(-1)) return exact(0);
+  if (aa.root != exact(1)) return aa.root;
+  if (aa.angle_known) return sin_degrees(aa.angle_degrees);  // >= 0 on [0, 180]
+  const exact s2 = exact(1) - aa.cos_angle * aa.cos_angle;
+  if (!s2.is_rational()) return std::nullopt;
+  return exact::sqrt_of(s2.rational_value());
 }
 
 }  // namespace
 
 std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact_matrix& m) {
-  if (aa.root == exact(1) || aa.root.is_zero() || aa.cos_angle == exact(-1)) return std::nullopt;
-  const word_value r = word_of(aa.root);
-  const word_value one_minus_c = word_of(exact(1) - aa.cos_angle);
-  const word_value one = word_of(exact(1));
-  // b = r a: the products that meet the odd denominators, in exact arithmetic, once.
-  const std::array<word_value, 3> b{word_of(aa.root * aa.axis[0]), word_of(aa.root * aa.axis[1]),
-                                    word_of(aa.root * aa.axis[2])};
-  const word_value zero;
-  // r |a|^2 = 1 exactly when |b|^2 = r^2 |a|^2 = r (r is not 0).
-  const std::optional<bool> unit = same_value(b[0] * b[0] + b[1] * b[1] + b[2] * b[2], r);
+  if (aa.root.is_zero()) return std::nullopt;
+  const std::optional<exact> sine = rodrigues_sine(aa);
+  if (!sine) return std::nullopt;
+  // to_matrix's entries m_ij = sigma K(a)_ij + (1 - c) r a_i a_j, m_ii = 1 - (1 - c) r (a_j^2 +
+  // a_k^2) and the length r |a|^2 = 1, multiplied by mu^2 r (any mu != 0), read with b = mu r a,
+  // R = mu^2 r and S = mu sigma: R m_ij - S K(b)_ij = (1 - c) b_i b_j, R (m_ii - 1) = -(1 - c)
+  // (b_j^2 + b_k^2), |b|^2 = R. mu is chosen so that b lies in the fast form over a power of two:
+  // 1 for a root (r a clears the large odd denominators of an off-lattice axis) or a zero sine,
+  // sigma when r = 1 (sin(t) a is half the antisymmetric part of m: no sqrt(3)/3 as at 60
+  // degrees, and no sqrt(21)/7 as off the lattice, where sigma itself is sqrt(15)/8).
+  const exact& r = aa.root;
+  const exact& sigma = *sine;
+  const bool by_sine = r == exact(1) && !sigma.is_zero();
+  const exact& mu_r = by_sine ? sigma : r;  // mu r
+  const exact_vector b{mu_r * aa.axis[0], mu_r * aa.axis[1], mu_r * aa.axis[2]};
+  const exact big_r = by_sine ? sigma * sigma : r;
+  const exact big_s = by_sine ? sigma * sigma : sigma;
+  using word = word_value<4>;
+  const word rw = word_of<4>(big_r);
+  const word one_minus_c = word_of<4>(exact(1) - aa.cos_angle);
+  const word one = word_of<4>(exact(1));
+  const word s = word_of<4>(big_s);
+  const std::array<word, 3> bw{word_of<4>(b[0]), word_of<4>(b[1]), word_of<4>(b[2])};
+  const std::optional<bool> unit = same_value(bw[0] * bw[0] + bw[1] * bw[1] + bw[2] * bw[2], rw);
   if (!unit) return std::nullopt;
   if (!*unit) return false;
-  const std::array<std::array<word_value, 3>, 3> k{{{zero, zero - b[2], b[1]}, {b[2], zero, zero - b[0]}, {zero - b[1], b[0], zero}}};
+  const word zero;
+  const std::array<std::array<word, 3>, 3> k{{{zero, zero - bw[2], bw[1]}, {bw[2], zero, zero - bw[0]}, {zero - bw[1], bw[0], zero}}};
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
-      const word_value entry = word_of(m[i][j]);
+      const word entry = word_of<4>(m[i][j]);
       std::optional<bool> same;
       if (i == j) {
         const std::size_t p = (i + 1) % 3, q = (i + 2) % 3;
-        same = same_value(r * (entry - one), zero - one_minus_c * (b[p] * b[p] + b[q] * b[q]));
+        same = same_value(rw * (entry - one), zero - one_minus_c * (bw[p] * bw[p] + bw[q] * bw[q]));
       } else {
-        same = same_value(r * (entry - k[i][j]), one_minus_c * (b[i] * b[j]));
+        same = same_value(rw * entry - s * k[i][j], one_minus_c * (bw[i] * bw[j]));
       }
       if (!same) return std::nullopt;
       if (!*same) return false;
@@ -224,21 +269,22 @@ std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact
 }
 
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m) {
-  const word_value w = word_of(q.w), x = word_of(q.x), y = word_of(q.y), z = word_of(q.z);
-  const word_value one = word_of(exact(1));
-  const word_value two = word_of(exact(2));
+  using word = word_value<8>;
+  const word w = word_of<8>(q.w), x = word_of<8>(q.x), y = word_of<8>(q.y), z = word_of<8>(q.z);
+  const word one = word_of<8>(exact(1));
+  const word two = word_of<8>(exact(2));
   const std::optional<bool> unit = same_value(w * w + x * x + y * y + z * z, one);
   if (!unit) return std::nullopt;
   if (!*unit) return false;
   // The entries of to_matrix(quaternion), in the same formula.
-  const word_value xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z;
-  const word_value wx = w * x, wy = w * y, wz = w * z;
-  const std::array<std::array<word_value, 3>, 3> r{{{one - two * (yy + zz), two * (xy - wz), two * (xz + wy)},
-                                                    {two * (xy + wz), one - two * (xx + zz), two * (yz - wx)},
-                                                    {two * (xz - wy), two * (yz + wx), one - two * (xx + yy)}}};
+  const word xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z;
+  const word wx = w * x, wy = w * y, wz = w * z;
+  const std::array<std::array<word, 3>, 3> r{{{one - two * (yy + zz), two * (xy - wz), two * (xz + wy)},
+                                              {two * (xy + wz), one - two * (xx + zz), two * (yz - wx)},
+                                              {two * (xz - wy), two * (yz + wx), one - two * (xx + yy)}}};
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) {
-      const std::optional<bool> same = same_value(r[i][j], word_of(m[i][j]));
+      const std::optional<bool> same = same_value(r[i][j], word_of<8>(m[i][j]));
       if (!same) return std::nullopt;
       if (!*same) return false;
     }
@@ -260,18 +306,9 @@ exact_matrix to_matrix(const axis_angle& aa) {
   const exact& z = aa.axis[2];
   const exact_matrix k{{{0, -z, y}, {z, 0, -x}, {-y, x, 0}}};
   const exact one_minus_c = exact(1) - aa.cos_angle;
-  exact s_root;
-  if (aa.cos_angle == exact(-1)) {
-    s_root = 0;
-  } else if (aa.root == exact(1) && aa.angle_known) {
-    s_root = sin_degrees(aa.angle_degrees);  // >= 0 on [0, 180]
-  } else if (aa.root == exact(1)) {
-    const exact s2 = exact(1) - aa.cos_angle * aa.cos_angle;
-    if (!s2.is_rational()) throw std::invalid_argument("to_matrix(axis_angle): sin^2 is irrational but root is 1");
-    s_root = exact::sqrt_of(s2.rational_value());
-  } else {
-    s_root = aa.root;
-  }
+  const std::optional<exact> sine = rodrigues_sine(aa);
+  if (!sine) throw std::invalid_argument("to_matrix(axis_angle): sin^2 is irrational but root is 1");
+  const exact& s_root = *sine;
   // K(a)^2 = a a^T - |a|^2 I for every a, so with w = (1 - cos t) r the entries are
   // 1 - w (a_j^2 + a_k^2) on the diagonal and w a_i a_j + sin(t) sqrt(r) K_ij off it: the same
   // matrix as I + ... + w K^2 from a third of the products.

@@ -60,12 +60,15 @@ exact_matrix to_matrix(const quaternion& q);
 /// exact arithmetic decides.
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m);
 
-/// Whether r |a|^2 = 1 and to_matrix(aa) = m, decided on machine words for an axis that
-/// carries a root (off the lattice its coefficients have large odd denominators): with
-/// b = r a, the length is |b|^2 = r, and Rodrigues' entries are
-/// m_ij = (1 - c)/r b_i b_j + K(b)_ij and m_ii = 1 - (1 - c)/r (b_j^2 + b_k^2), so
-/// r (m_ij - K(b)_ij) = (1 - c) b_i b_j and r (m_ii - 1) = -(1 - c)(b_j^2 + b_k^2) decide it,
-/// in small numbers. nullopt for any other pair (then exact arithmetic decides).
+/// Whether r |a|^2 = 1 and to_matrix(aa) = m, decided on machine words for every pair of the
+/// 15-degree lattice (on it, off it, half turns). With sigma the factor of K(a) in to_matrix
+/// (sin(t) sqrt(r); 0 for a half turn), Rodrigues' entries are m_ij = sigma K(a)_ij +
+/// (1 - c) r a_i a_j and m_ii = 1 - (1 - c) r (a_j^2 + a_k^2); multiplied by mu^2 r they hold
+/// exactly when R m_ij - S K(b)_ij = (1 - c) b_i b_j and R (m_ii - 1) = -(1 - c)(b_j^2 + b_k^2),
+/// with b = mu r a, R = mu^2 r, S = mu sigma, and the length is |b|^2 = R. mu (1, or sigma when
+/// r = 1) makes b small and dyadic: it clears an off-lattice axis' large odd denominators and
+/// brings an axis beyond the fast form (sqrt(21)/7) back into it. nullopt when a value does not
+/// fit (then exact arithmetic decides).
 std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact_matrix& m);
 
 /// Rodrigues: R = I + sin(t) K + (1 - cos(t)) K^2, K the cross-product matrix of the axis.

@@ -7,6 +7,8 @@
 #include "rotproof/table_builder.hpp"
 
 #include <cstdlib>
+#include <map>
+#include <string>
 
 using namespace rotproof;
 
@@ -159,12 +161,15 @@ TEST_CASE("encodings: the quaternion check on machine words agrees with exact ar
 }
 
 TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigues in exact arithmetic", "[encodings]") {
-  // Step 15 reaches angles off the lattice, whose axes carry a root: every such orientation of
-  // the table, and wrong pairs made from each (an axis component negated, another root, another
-  // cosine, a longer axis), judged alike on words and by the exact length and to_matrix.
+  // Step 15 has every kind of pair: on the lattice, half turns (some with a root), off the
+  // lattice with a root, and off it with the root folded into an axis beyond the fast form
+  // (sqrt(21)/7). Every fifth orientation of the table, and wrong pairs made from each (an axis
+  // component negated, another root, another cosine, a longer axis), judged alike on words and
+  // by the exact length and to_matrix.
   const orientation_table table = build_orientation_table(find_convention("YXY"), 15);
   std::size_t on_words = 0;
   std::size_t wrong_refuted = 0;
+  std::map<std::string, std::size_t> kinds;
   for (std::size_t n = 0; n < table.orientations.size(); n += 5) {
     const orientation& o = table.orientations[n];
     const std::optional<bool> verdict = unit_and_rebuilds_on_words(o.rotation, o.matrix);
@@ -172,6 +177,8 @@ TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigue
     INFO("orientation " << o.index);
     ++on_words;
     CHECK(*verdict);
+    const axis_angle& aa = o.rotation;
+    ++kinds[aa.cos_angle == exact(-1) ? "half turn" : aa.angle_known ? "lattice" : aa.root == exact(1) ? "folded" : "rooted"];
     axis_angle flipped = o.rotation;
     flipped.axis[1] = -flipped.axis[1];
     axis_angle other_root = o.rotation;
@@ -192,8 +199,17 @@ TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigue
       if (!*wrong_verdict) ++wrong_refuted;
     }
   }
-  CHECK(on_words > 500);
+  CHECK(on_words == (table.orientations.size() + 4) / 5);  // every one of them
   CHECK(wrong_refuted > 2 * on_words);
-  // The lattice's pairs (root 1) are left to to_matrix.
-  CHECK_FALSE(unit_and_rebuilds_on_words(to_axis_angle(identity_matrix()), identity_matrix()).has_value());
+  for (const char* kind : {"half turn", "lattice", "folded", "rooted"}) {
+    INFO(kind);
+    CHECK(kinds[kind] > 5);
+  }
+  CHECK(unit_and_rebuilds_on_words(to_axis_angle(identity_matrix()), identity_matrix()) == true);
+  // Off the form (an axis component of 1/3 with root 1 and an irrational sine): left to exact arithmetic.
+  axis_angle odd;
+  odd.axis = {rational(1, 3), 0, 0};
+  odd.cos_angle = exact::sqrt_of(2) * rational(1, 3);
+  odd.angle_known = false;
+  CHECK_FALSE(unit_and_rebuilds_on_words(odd, identity_matrix()).has_value());
 }
