@@ -80,7 +80,8 @@ quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees)
   return finish(conv, first_two(conv, degrees), degrees);
 }
 
-std::vector<quaternion> from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples) {
+void from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples,
+                     const std::function<quaternion&(std::size_t)>& slot) {
   const std::array<std::size_t, 3> order = composition_order(conv);
   // One representative triple per pair of first-composed angles, and each triple's pair.
   std::map<std::array<int, 2>, std::size_t> pair_index;
@@ -93,9 +94,7 @@ std::vector<quaternion> from_euler_each(const convention& conv, const std::vecto
   }
   std::vector<quaternion> prefix(representative.size());
   parallel_for(prefix.size(), 16, [&](std::size_t p) { prefix[p] = first_two(conv, triples[representative[p]]); });
-  std::vector<quaternion> out(triples.size());
-  parallel_for(out.size(), 64, [&](std::size_t i) { out[i] = finish(conv, prefix[pair_of[i]], triples[i]); });
-  return out;
+  parallel_for(triples.size(), 64, [&](std::size_t i) { slot(i) = finish(conv, prefix[pair_of[i]], triples[i]); });
 }
 
 exact_matrix to_matrix(const quaternion& q) {

@@ -7,6 +7,7 @@
 #include "rotproof/exact_matrix.hpp"
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,10 +47,13 @@ quaternion canonical_sign(const quaternion& q);
 /// y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3. Precondition: angles are multiples of 15 degrees.
 quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees);
 
-/// from_euler of each triple, in order, computed over the cores: triples that share the two
-/// angles composed first share their product (the step-15 table has about 6,400 triples and
-/// about 300 such pairs), so most cost one elementary product instead of two.
-std::vector<quaternion> from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples);
+/// from_euler of each triple, written where slot(i) says for the i-th (called from several
+/// threads, for distinct i), computed over the cores: triples that share the two angles
+/// composed first share their product (the step-15 table has about 6,400 triples and about 300
+/// such pairs), so most cost one elementary product instead of two. Written in place because a
+/// vector of them, copied out and freed, cost more in fresh pages than the products saved.
+void from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples,
+                     const std::function<quaternion&(std::size_t)>& slot);
 
 /// The active rotation matrix of a unit quaternion.
 exact_matrix to_matrix(const quaternion& q);

@@ -79,14 +79,14 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   std::vector<std::array<int, 3>> ranked_angles;
   ranked_angles.reserve(classes.size());
   for (const auto& entry : order) ranked_angles.push_back(angles[entry.second]);
-  const std::vector<quaternion> quaternions = from_euler_each(conv, ranked_angles);
+  from_euler_each(conv, ranked_angles, [&table](std::size_t rank) -> quaternion& { return table.orientations[rank].q; });
   // The encodings are exact arithmetic only, one orientation each: spread over the cores.
   parallel_for(classes.size(), 64, [&](std::size_t rank) {
     const std::size_t i = order[rank].second;
     orientation& o = table.orientations[rank];
     o.index = static_cast<int>(rank + 1);
     o.angles = angles[i];
-    o.q = canonical_sign(quaternions[rank]);
+    o.q = canonical_sign(o.q);
     o.rotation = to_axis_angle(classes[i].matrix);
     o.matrix = std::move(classes[i].matrix);
   });

@@ -56,8 +56,8 @@ TEST_CASE("encodings: from_euler_each rebuilds every step-45 grid matrix, all 48
       std::vector<std::array<int, 3>> triples;
       for (auto p = grid.rbegin(); p != grid.rend(); ++p) triples.push_back(p->degrees);
       triples.push_back(grid.front().degrees);
-      const std::vector<quaternion> each = from_euler_each(conv, triples);
-      REQUIRE(each.size() == triples.size());
+      std::vector<quaternion> each(triples.size());
+      from_euler_each(conv, triples, [&each](std::size_t i) -> quaternion& { return each[i]; });
       for (std::size_t i = 0; i < grid.size(); ++i) {
         const grid_point& p = grid[grid.size() - 1 - i];
         if (to_matrix(each[i]) != p.matrix || !(each[i] == from_euler(conv, p.degrees)))
