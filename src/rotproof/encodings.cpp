@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <stdexcept>
@@ -357,15 +358,59 @@ void make_first_nonzero_positive(exact_vector& v) {
   }
 }
 
+// What the angle's cosine alone decides: the lattice angle, if any, and off the lattice the
+// root of the axis and the factor 1 / (2 sin t) (folded into the axis when sin t is rational),
+// or 1 / (2 sin^2 t) with root sin^2 t. A table has thousands of axes and a few hundred angles:
+// kept per thread (searches and inverses are most of the work), up to a bound so that a long
+// validate run cannot grow it without end.
+struct cosine_facts {
+  std::optional<int> angle;
+  exact root = 1;
+  exact scale;  ///< v times this is the axis, v the antisymmetric part of R as a vector
+};
+
+cosine_facts facts_of(const exact& c) {
+  cosine_facts f;
+  f.angle = acos_degrees(c);
+  if (c == exact(1) || c == exact(-1)) return f;  // no sine to divide by
+  if (f.angle) {
+    // sin(angle) is exact in the field for every multiple of 15 degrees, so the unit axis is
+    // too (even where sin^2 is irrational, as at 15 and 75 degrees).
+    f.scale = half_inverse_sine(*f.angle);
+    return f;
+  }
+  const exact s2 = exact(1) - c * c;
+  exact s;
+  if (fold_root(s2, s)) {
+    f.scale = (exact(2) * s).inverse();
+  } else {
+    f.root = s2;  // n = v / (2 sqrt(s2)) = (v / (2 s2)) sqrt(s2)
+    f.scale = (exact(2) * s2).inverse();
+  }
+  return f;
+}
+
+const cosine_facts& cached_facts_of(const exact& c) {
+  struct hash {
+    std::size_t operator()(const exact& x) const { return x.representation_hash(); }
+  };
+  constexpr std::size_t bound = 4096;
+  thread_local std::unordered_map<exact, cosine_facts, hash> cache;
+  const auto found = cache.find(c);
+  if (found != cache.end()) return found->second;
+  if (cache.size() >= bound) cache.clear();
+  return cache.emplace(c, facts_of(c)).first->second;
+}
+
 }  // namespace
 
 axis_angle to_axis_angle(const exact_matrix& m) {
   const exact trace = m[0][0] + m[1][1] + m[2][2];
   axis_angle aa;
   aa.cos_angle = (trace - exact(1)) * rational(1, 2);  // trace = 1 + 2 cos(angle)
-  const std::optional<int> angle = acos_degrees(aa.cos_angle);
-  aa.angle_known = angle.has_value();
-  aa.angle_degrees = angle.value_or(0);
+  const cosine_facts& facts = cached_facts_of(aa.cos_angle);
+  aa.angle_known = facts.angle.has_value();
+  aa.angle_degrees = facts.angle.value_or(0);
   if (aa.cos_angle == exact(1)) {
     aa.axis = {1, 0, 0};  // any axis; (1, 0, 0) by convention
     return aa;
@@ -390,23 +435,8 @@ axis_angle to_axis_angle(const exact_matrix& m) {
   }
   // The antisymmetric part of R is sin(angle) K: v = 2 sin(angle) n.
   const exact_vector v{m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]};
-  exact scale;
-  if (aa.angle_known) {
-    // sin(angle) is exact in the field for every multiple of 15 degrees, so the unit axis is
-    // too (even where sin^2 is irrational, as at 15 and 75 degrees).
-    scale = half_inverse_sine(aa.angle_degrees);
-    aa.axis = {v[0] * scale, v[1] * scale, v[2] * scale};
-    return aa;
-  }
-  const exact s2 = exact(1) - aa.cos_angle * aa.cos_angle;
-  exact s;
-  if (fold_root(s2, s)) {
-    scale = (exact(2) * s).inverse();
-  } else {
-    aa.root = s2;  // n = v / (2 sqrt(s2)) = (v / (2 s2)) sqrt(s2)
-    scale = (exact(2) * s2).inverse();
-  }
-  aa.axis = {v[0] * scale, v[1] * scale, v[2] * scale};
+  aa.root = facts.root;
+  aa.axis = {v[0] * facts.scale, v[1] * facts.scale, v[2] * facts.scale};
   return aa;
 }
 
