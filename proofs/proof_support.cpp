@@ -5,6 +5,7 @@
 #include "rotproof/grid.hpp"
 #include "rotproof/parallel.hpp"
 
+#include <charconv>
 #include <vector>
 
 namespace rotproof {
@@ -17,10 +18,16 @@ bool vanishes_identically(const GiNaC::matrix& m, const angle_symbols& sym) {
 }
 
 std::string describe_angles(const convention& conv, const std::array<int, 3>& degrees) {
+  // Once per grid point and per orientation (20,000 times at step 15): appended in place, not
+  // concatenated from temporaries.
   std::string out;
-  for (int i = 0; i < 3; ++i) {
+  out.reserve(conv.angle_names[0].size() + conv.angle_names[1].size() + conv.angle_names[2].size() + 32);
+  for (std::size_t i = 0; i < 3; ++i) {
     if (i > 0) out += ", ";
-    out += conv.angle_names[i] + " = " + std::to_string(degrees[i]);
+    out += conv.angle_names[i];
+    out += " = ";
+    char digits[16];
+    out.append(digits, std::to_chars(digits, digits + sizeof digits, degrees[i]).ptr);
   }
   return out;
 }

@@ -5,13 +5,24 @@
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <stdexcept>
+#include <string_view>
 
 namespace rotproof {
 namespace {
 
+// n spaces (n up to 64), from one constant buffer: the indents of every step (20,000 of them
+// at step 15; a string per indent was a tenth of this file's time).
+std::string_view spaces(std::size_t n) {
+  static const std::string buffer(64, ' ');
+  if (n > buffer.size()) throw std::logic_error("certificate text: indent wider than 64");
+  return std::string_view(buffer).substr(0, n);
+}
+
 // Appends text with indent after every newline in it (not before its first line), in place:
 // step-15 certificates run to megabytes.
-void append_indented(std::string& out, const std::string& text, const std::string& indent) {
+void append_indented(std::string& out, const std::string& text, std::string_view indent) {
   std::size_t start = 0;
   for (std::size_t newline = text.find('\n'); newline != std::string::npos; newline = text.find('\n', start)) {
     out.append(text, start, newline + 1 - start);
@@ -23,24 +34,35 @@ void append_indented(std::string& out, const std::string& text, const std::strin
 
 // Continuation lines of a multi-line value line up under its first line, so a step never
 // looks like the start of the next one.
-void append_line(std::string& out, const std::string& label, const std::string& text) {
+void append_line(std::string& out, std::string_view label, const std::string& text) {
   out += label;
-  append_indented(out, text, std::string(label.size(), ' '));
+  append_indented(out, text, spaces(label.size()));
   out += '\n';
 }
 
 void append_certificate_text(std::string& out, const certificate& c) {
+  std::size_t size = c.name.size() + c.statement.size() + c.method.size() + c.counterexample.size() + 128;
+  for (const proof_step& step : c.steps) size += step.description.size() + step.result.size() + 32;
+  out.reserve(out.size() + size);
   append_line(out, "theorem: ", c.name);
   append_line(out, "statement: ", c.statement);
   append_line(out, "method: ", c.method);
   out += "steps:\n";
   for (std::size_t i = 0; i < c.steps.size(); ++i) {
-    const std::string number = "  " + std::to_string(i + 1) + ". ";
-    const std::string indent(number.size(), ' ');
-    out += number;
+    // "  12. " and then "      result: ", continuation lines under the first character.
+    char number[32] = {' ', ' '};
+    char* end = std::to_chars(number + 2, number + sizeof number - 2, i + 1).ptr;
+    *end++ = '.';
+    *end++ = ' ';
+    const auto width = static_cast<std::size_t>(end - number);
+    const std::string_view indent = spaces(width);
+    out.append(number, width);
     append_indented(out, c.steps[i].description, indent);
     out += '\n';
-    append_line(out, indent + "result: ", c.steps[i].result);
+    out += indent;
+    out += "result: ";
+    append_indented(out, c.steps[i].result, spaces(width + 8));
+    out += '\n';
   }
   out += std::string("verdict: ") + to_string(c.outcome) + "\n";
   if (c.outcome == verdict::refuted) append_line(out, "counterexample: ", c.counterexample);
