@@ -199,6 +199,20 @@ word_value<N> operator+(const word_value<N>& a, const word_value<N>& b) {
   return a - negated;
 }
 
+// 2 a: one power of two less in the denominator, or the numerators doubled when there is none.
+template <std::size_t N>
+word_value<N> twice(word_value<N> a) {
+  if (!a.fits) return a;
+  if (a.exponent > 0) {
+    --a.exponent;
+    return a;
+  }
+  a.fits = bit_length(a.num) <= 61;
+  if (a.fits)
+    for (std::int64_t& n : a.num) n *= 2;
+  return a;
+}
+
 // a == b as values, or nullopt when either did not fit.
 template <std::size_t N>
 std::optional<bool> same_value(const word_value<N>& a, const word_value<N>& b) {
@@ -246,42 +260,41 @@ std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact
   const word one = word_of<4>(exact(1));
   const word s = word_of<4>(big_s);
   const std::array<word, 3> bw{word_of<4>(b[0]), word_of<4>(b[1]), word_of<4>(b[2])};
-  const std::optional<bool> unit = same_value(bw[0] * bw[0] + bw[1] * bw[1] + bw[2] * bw[2], rw);
-  if (!unit) return std::nullopt;
-  if (!*unit) return false;
+  // Each product once: the squares serve the length and the diagonal, and the pair (i, j),
+  // (j, i) shares b_i b_j and S K(b)_ij (K(b)_ji = -K(b)_ij).
+  const std::array<word, 3> square{bw[0] * bw[0], bw[1] * bw[1], bw[2] * bw[2]};
+  std::optional<bool> same = same_value(square[0] + square[1] + square[2], rw);
   const word zero;
-  const std::array<std::array<word, 3>, 3> k{{{zero, zero - bw[2], bw[1]}, {bw[2], zero, zero - bw[0]}, {zero - bw[1], bw[0], zero}}};
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = 0; j < 3; ++j) {
-      const word entry = word_of<4>(m[i][j]);
-      std::optional<bool> same;
-      if (i == j) {
-        const std::size_t p = (i + 1) % 3, q = (i + 2) % 3;
-        same = same_value(rw * (entry - one), zero - one_minus_c * (bw[p] * bw[p] + bw[q] * bw[q]));
-      } else {
-        same = same_value(rw * entry - s * k[i][j], one_minus_c * (bw[i] * bw[j]));
-      }
-      if (!same) return std::nullopt;
-      if (!*same) return false;
-    }
+  for (std::size_t i = 0; i < 3 && same == true; ++i) {
+    const std::size_t p = (i + 1) % 3, q = (i + 2) % 3;
+    same = same_value(rw * (word_of<4>(m[i][i]) - one), zero - one_minus_c * (square[p] + square[q]));
   }
-  return true;
+  // K(b)_ij for i < j: K(b)_01 = -b_2, K(b)_02 = b_1, K(b)_12 = -b_0.
+  constexpr std::array<std::array<std::size_t, 2>, 3> pairs{{{0, 1}, {0, 2}, {1, 2}}};
+  const std::array<word, 3> k_upper{zero - bw[2], bw[1], zero - bw[0]};
+  for (std::size_t n = 0; n < 3 && same == true; ++n) {
+    const std::size_t i = pairs[n][0], j = pairs[n][1];
+    const word product = one_minus_c * (bw[i] * bw[j]);
+    const word sk = s * k_upper[n];
+    same = same_value(rw * word_of<4>(m[i][j]) - sk, product);
+    if (same == true) same = same_value(rw * word_of<4>(m[j][i]) + sk, product);
+  }
+  return same;
 }
 
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m) {
   using word = word_value<8>;
   const word w = word_of<8>(q.w), x = word_of<8>(q.x), y = word_of<8>(q.y), z = word_of<8>(q.z);
   const word one = word_of<8>(exact(1));
-  const word two = word_of<8>(exact(2));
   const std::optional<bool> unit = same_value(w * w + x * x + y * y + z * z, one);
   if (!unit) return std::nullopt;
   if (!*unit) return false;
   // The entries of to_matrix(quaternion), in the same formula.
   const word xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z;
   const word wx = w * x, wy = w * y, wz = w * z;
-  const std::array<std::array<word, 3>, 3> r{{{one - two * (yy + zz), two * (xy - wz), two * (xz + wy)},
-                                              {two * (xy + wz), one - two * (xx + zz), two * (yz - wx)},
-                                              {two * (xz - wy), two * (yz + wx), one - two * (xx + yy)}}};
+  const std::array<std::array<word, 3>, 3> r{{{one - twice(yy + zz), twice(xy - wz), twice(xz + wy)},
+                                              {twice(xy + wz), one - twice(xx + zz), twice(yz - wx)},
+                                              {twice(xz - wy), twice(yz + wx), one - twice(xx + yy)}}};
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) {
       const std::optional<bool> same = same_value(r[i][j], word_of<8>(m[i][j]));
