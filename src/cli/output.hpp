@@ -10,4 +10,11 @@ namespace rotproof::cli {
 /// Throws std::runtime_error naming the path when the file cannot be written.
 void emit(const std::string& path, const std::string& content);
 
+/// Ends the process with `code` once its output is complete and flushed, without destroying
+/// anything: a step-15 prove or table holds hundreds of thousands of exact values, and freeing
+/// them one by one took 3 to 6 ms after the last byte was written, while the kernel drops a
+/// process's pages at once. Call it last, with nothing left to write. Sanitizer builds return
+/// `code` instead, so that their leak checks still see the whole run.
+int end_process(int code);
+
 }  // namespace rotproof::cli

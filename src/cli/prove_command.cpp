@@ -56,9 +56,10 @@ int run_prove(const prove_options& options) {
     emit(options.output, options.format == "json" ? certificates_to_json(certificates)
                                                   : certificates_to_text(certificates));
   }
+  int code = exit_ok;
   for (const certificate& c : certificates)
-    if (c.outcome != verdict::proven) return exit_refuted;
-  return exit_ok;
+    if (c.outcome != verdict::proven) code = exit_refuted;
+  return end_process(code);
 }
 
 }  // namespace rotproof::cli

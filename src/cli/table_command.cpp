@@ -33,7 +33,7 @@ int run_table(const table_options& options) {
   else if (options.format == "tex") text = table_to_latex(table);
   else text = table_to_markdown(table);
   emit(options.output, text);
-  return exit_ok;
+  return end_process(exit_ok);
 }
 
 }  // namespace rotproof::cli

@@ -1,4 +1,4 @@
 # CLI tests: one CTest test per case of cli_test.sh.
-foreach(case help version usage-errors prove-all prove-one prove-json table-json output-file conventions convention-options steps threads)
+foreach(case help version usage-errors prove-all prove-one prove-json table-json output-file full-stdout conventions convention-options steps threads)
   add_test(NAME cli:${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rotproof> ${case})
 endforeach()

@@ -87,6 +87,18 @@ PY
     run 3 table -o "$tmp/missing-dir/t.md"; err_has "$tmp/missing-dir/t.md"
     [ -z "$(ls "$tmp" | grep -v -e '^out$' -e '^err$' -e '^t.csv$' -e '^keep.md$')" ] || fail "stray files: $(ls "$tmp")"
     ;;
+  full-stdout)
+    # prove and table end without tearing down (end_process): a write that failed must still
+    # give exit 3 and say so, and a complete one exit 0 with every byte there.
+    for cmd in "prove --step 90" "table --format json"; do
+      "$bin" $cmd >/dev/full 2>"$tmp/err"
+      status=$?
+      [ "$status" -eq 3 ] || fail "rotproof $cmd >/dev/full exited $status, expected 3"
+      err_has "standard output"
+    done
+    "$bin" prove --step 90 | tail -n 1 >"$tmp/out"
+    [ "$(cat "$tmp/out")" = "9 theorems: 9 proven, 0 refuted, 0 undecided" ] || fail "piped summary: $(cat "$tmp/out")"
+    ;;
   conventions)
     run 0 conventions
     [ "$(grep -c '^intrinsic-\|^extrinsic-' "$tmp/out")" -eq 24 ] || fail "expected 24 conventions"
