@@ -69,6 +69,9 @@ wide gcd_wide(wide a, wide b) {
 }
 
 std::string integer_string(const cln::cl_I& value) {
+  // Word-sized integers (all of them in practice) without a stream: a stream per integer was
+  // most of printing a value outside the fast form, as the axes sqrt(21)/7 of a step-15 table.
+  if (cln::integer_length(value) <= 62) return std::to_string(cln::cl_I_to_long(value));
   std::ostringstream out;
   cln::fprintdecimal(out, value);
   return out.str();

@@ -94,6 +94,12 @@ TEST_CASE("exact: one representation near the fast form's bound, however the val
   const cln::cl_I two57 = cln::expt_pos(cln::cl_I(2), 57);
   CHECK(exact(1L << 56) * exact(2) == exact(cln::cl_RA(two57)));
   CHECK((exact(1L << 56) * exact(2)).to_string() == "144115188075855872");
+  // Printing switches from machine words to CLN past 2^62, for either sign.
+  const cln::cl_I two62 = cln::expt_pos(cln::cl_I(2), 62);
+  CHECK(exact(cln::cl_RA(two62 - 1)).to_string() == "4611686018427387903");
+  CHECK(exact(cln::cl_RA(two62)).to_string() == "4611686018427387904");
+  CHECK(exact(cln::cl_RA(-two62 * two62)).to_string() == "-21267647932558653966460912964485513216");
+  CHECK((exact::sqrt_of(5) * exact(cln::cl_RA(1) / cln::cl_RA(two62 * 3))).to_string() == "sqrt(5)/13835058055282163712");
 }
 
 TEST_CASE("exact: products with the nested root agree with doubles and with the field's laws", "[exact]") {
