@@ -33,23 +33,20 @@ std::optional<plain_word> plain_word_of(const exact& x) {
   return plain_word{{num[0], num[1], num[2], num[3]}, exponent};
 }
 
-// sum_k p_k t_k, or nullopt when a factor lacks the form or the terms are too many or too far
-// apart in scale to sum on words. Factors below 2^20 give products below 12 * 2^40 < 2^44;
-// shifted by at most 8 bits and summed over at most 16 terms they stay below 2^56.
-std::optional<exact> sum_on_words(const std::vector<std::optional<plain_word>>& p,
-                                  const std::vector<const std::optional<plain_word>*>& t) {
-  if (p.size() > 16) return std::nullopt;
+// sum_k p_k t_k over n terms, or nullopt when a factor lacks the form or the terms are too
+// many or too far apart in scale to sum on words. Factors below 2^20 give products below
+// 12 * 2^40 < 2^44; shifted by at most 8 bits and summed over at most 16 terms they stay below
+// 2^56.
+std::optional<exact> sum_on_words(const plain_word* p, const plain_word* t, std::size_t n) {
+  if (n > 16) return std::nullopt;
   int top = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (!p[k] || !*t[k]) return std::nullopt;
-    top = std::max(top, p[k]->exponent + (*t[k])->exponent);
-  }
+  for (std::size_t k = 0; k < n; ++k) top = std::max(top, p[k].exponent + t[k].exponent);
   if (top > 56) return std::nullopt;  // the denominator 2^top must fit a word
   std::array<std::int64_t, 8> sum{};
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const int shift = top - p[k]->exponent - (*t[k])->exponent;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int shift = top - p[k].exponent - t[k].exponent;
     if (shift > 8) return std::nullopt;
-    const std::array<std::int64_t, 4> product = basis::multiply_plain<std::int64_t>(p[k]->num.data(), (*t[k])->num.data());
+    const std::array<std::int64_t, 4> product = basis::multiply_plain<std::int64_t>(p[k].num.data(), t[k].num.data());
     for (std::size_t i = 0; i < 4; ++i) sum[i] += product[i] * (std::int64_t{1} << shift);
   }
   return exact::from_parts(sum, std::int64_t{1} << top);
@@ -128,50 +125,56 @@ std::vector<exact_matrix> polynomial_matrix::on_grid(int step) const {
 void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std::size_t)>& slot) const {
   require_grid_step(step);
   const int n = 360 / step;
-  // Factors of the third angle, per entry, monomial and grid value.
-  std::vector<std::vector<std::vector<exact>>> third(9);
+  const auto columns = static_cast<std::size_t>(n);
+  // Factors of the third angle, per entry and grid value, the monomials side by side; and
+  // whether all of an entry's factors at a value lie on words.
+  std::array<std::vector<std::vector<exact>>, 9> third;
+  std::array<std::vector<std::vector<plain_word>>, 9> third_words;
+  std::array<std::vector<bool>, 9> third_on_words;
   for (std::size_t e = 0; e < 9; ++e) {
-    for (const auto& mono : entries_[e].monomials()) {
-      std::vector<exact> values;
-      for (int v = 0; v < n; ++v) values.push_back(exact_polynomial::factor(mono.powers[2], v * step));
-      third[e].push_back(std::move(values));
+    const std::vector<exact_polynomial::monomial>& monomials = entries_[e].monomials();
+    third[e].resize(columns);
+    third_words[e].resize(columns);
+    third_on_words[e].assign(columns, true);
+    for (std::size_t c = 0; c < columns; ++c) {
+      for (const auto& mono : monomials) {
+        third[e][c].push_back(exact_polynomial::factor(mono.powers[2], static_cast<int>(c) * step));
+        const std::optional<plain_word> w = plain_word_of(third[e][c].back());
+        third_on_words[e][c] = third_on_words[e][c] && w.has_value();
+        third_words[e][c].push_back(w.value_or(plain_word{}));
+      }
     }
   }
-  std::vector<std::vector<std::vector<std::optional<plain_word>>>> third_words(9);
-  for (std::size_t e = 0; e < 9; ++e)
-    for (const std::vector<exact>& values : third[e]) {
-      std::vector<std::optional<plain_word>> words;
-      for (const exact& v : values) words.push_back(plain_word_of(v));
-      third_words[e].push_back(std::move(words));
-    }
   // Each (a, b) fills its own n matrices: independent work, spread over the cores.
   parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
     const int a = static_cast<int>(ab) / n;
     const int b = static_cast<int>(ab) % n;
     // coefficient * f0(a) * f1(b), shared by the n triples (a, b, *).
     std::array<std::vector<exact>, 9> prefix;
-    std::array<std::vector<std::optional<plain_word>>, 9> prefix_words;
+    std::array<std::vector<plain_word>, 9> prefix_words;
+    std::array<bool, 9> prefix_on_words{};
     for (std::size_t e = 0; e < 9; ++e) {
+      prefix_on_words[e] = true;
       for (const auto& mono : entries_[e].monomials()) {
         prefix[e].push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
                             exact_polynomial::factor(mono.powers[1], b * step));
-        prefix_words[e].push_back(plain_word_of(prefix[e].back()));
+        const std::optional<plain_word> w = plain_word_of(prefix[e].back());
+        prefix_on_words[e] = prefix_on_words[e] && w.has_value();
+        prefix_words[e].push_back(w.value_or(plain_word{}));
       }
     }
-    std::vector<const std::optional<plain_word>*> factors;
-    for (int c = 0; c < n; ++c) {
-      const auto column = static_cast<std::size_t>(c);
-      exact_matrix& m = slot(ab * static_cast<std::size_t>(n) + column);
+    for (std::size_t c = 0; c < columns; ++c) {
+      exact_matrix& m = slot(ab * columns + c);
       for (std::size_t e = 0; e < 9; ++e) {
-        factors.clear();
-        for (std::size_t k = 0; k < prefix[e].size(); ++k) factors.push_back(&third_words[e][k][column]);
         exact& entry = m[e / 3][e % 3];
-        if (std::optional<exact> on_words = sum_on_words(prefix_words[e], factors)) {
-          entry = std::move(*on_words);
-          continue;
+        if (prefix_on_words[e] && third_on_words[e][c]) {
+          if (std::optional<exact> on_words = sum_on_words(prefix_words[e].data(), third_words[e][c].data(), prefix[e].size())) {
+            entry = std::move(*on_words);
+            continue;
+          }
         }
         entry = exact();
-        for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][k][column];
+        for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][c][k];
       }
     }
   });
