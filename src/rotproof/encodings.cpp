@@ -133,12 +133,14 @@ void append_axis_component(std::string& out, const axis_angle& aa, int i) {
 namespace {
 
 // num / 2^exponent on machine words, on (1, sqrt 2, sqrt 3, sqrt 6) for N = 4 and on that
-// times (1, t) for N = 8; `fits` turns false when an operation could overflow, and stays false
-// in everything made from it.
+// times (1, t) for N = 8. `bits` bounds the numerators' bit length from above (exact when read
+// from a value, then derived per operation, so that no operation scans its operands); `fits`
+// turns false when an operation could overflow, and stays false in everything made from it.
 template <std::size_t N>
 struct word_value {
   std::array<std::int64_t, N> num{};
   int exponent = 0;
+  int bits = 0;
   bool fits = true;
 };
 
@@ -162,13 +164,15 @@ word_value<N> word_of(const exact& x) {
   word_value<N> v;
   v.fits = x.dyadic_parts(num, v.exponent) && (N == 8 || basis::no_nested_part(num));
   for (std::size_t k = 0; k < N; ++k) v.num[k] = num[k];
+  v.bits = bit_length(v.num);
   return v;
 }
 
 template <std::size_t N>
 word_value<N> operator*(const word_value<N>& a, const word_value<N>& b) {
   word_value<N> p;
-  p.fits = a.fits && b.fits && bit_length(a.num) + bit_length(b.num) + weight_bits<N> <= 62 && a.exponent + b.exponent <= 60;
+  p.bits = a.bits + b.bits + weight_bits<N>;
+  p.fits = a.fits && b.fits && p.bits <= 62 && a.exponent + b.exponent <= 60;
   if (!p.fits) return p;
   if constexpr (N == 4) {
     p.num = basis::multiply_plain<std::int64_t>(a.num.data(), b.num.data());
@@ -185,9 +189,14 @@ word_value<N> operator-(const word_value<N>& a, const word_value<N>& b) {
   const int top = std::max(a.exponent, b.exponent);
   const int shift_a = top - a.exponent;
   const int shift_b = top - b.exponent;
-  d.fits = a.fits && b.fits && bit_length(a.num) + shift_a <= 61 && bit_length(b.num) + shift_b <= 61;
+  d.bits = std::max(a.bits + shift_a, b.bits + shift_b) + 1;
+  d.fits = a.fits && b.fits && d.bits <= 62;
   if (!d.fits) return d;
-  for (std::size_t k = 0; k < N; ++k) d.num[k] = a.num[k] * (std::int64_t{1} << shift_a) - b.num[k] * (std::int64_t{1} << shift_b);
+  if (shift_a == 0 && shift_b == 0) {
+    for (std::size_t k = 0; k < N; ++k) d.num[k] = a.num[k] - b.num[k];
+  } else {
+    for (std::size_t k = 0; k < N; ++k) d.num[k] = a.num[k] * (std::int64_t{1} << shift_a) - b.num[k] * (std::int64_t{1} << shift_b);
+  }
   d.exponent = top;
   return d;
 }
@@ -207,7 +216,8 @@ word_value<N> twice(word_value<N> a) {
     --a.exponent;
     return a;
   }
-  a.fits = bit_length(a.num) <= 61;
+  ++a.bits;
+  a.fits = a.bits <= 62;
   if (a.fits)
     for (std::int64_t& n : a.num) n *= 2;
   return a;
@@ -218,7 +228,9 @@ template <std::size_t N>
 std::optional<bool> same_value(const word_value<N>& a, const word_value<N>& b) {
   const word_value<N> d = a - b;
   if (!d.fits) return std::nullopt;
-  return bit_length(d.num) == 0;
+  std::int64_t any = 0;
+  for (const std::int64_t n : d.num) any |= n;
+  return any == 0;
 }
 
 // The factor sigma of K(axis) in Rodrigues' formula as to_matrix uses it, R = I + sigma K(a) +

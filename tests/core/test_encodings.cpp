@@ -155,6 +155,13 @@ TEST_CASE("encodings: the quaternion check on machine words agrees with exact ar
     }
   }
   CHECK(wrong_refuted >= 2 * table.orientations.size());  // the longer one always, most others too
+  // On the 15-degree lattice too (half angles of 7.5 degrees: the t part), every one on words.
+  const orientation_table fine = build_orientation_table(find_convention("intrinsic-YZX"), 15);
+  for (std::size_t n = 0; n < fine.orientations.size(); n += 7) {
+    const orientation& o = fine.orientations[n];
+    INFO("step 15, orientation " << o.index);
+    CHECK(unit_and_rebuilds_on_words(o.q, o.matrix) == true);
+  }
   // Off the form (a component of 1/3): left to exact arithmetic.
   const quaternion third{rational(1, 3), 0, 0, 0};
   CHECK_FALSE(unit_and_rebuilds_on_words(third, identity_matrix()).has_value());
