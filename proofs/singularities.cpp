@@ -47,13 +47,13 @@ certificate prove_singularities(const proof_input& in) {
     return c;
   }
 
-  // On the grid, singular exactly where the determinant is 0 at the exact angles.
-  // Only the singular points' matrices are needed: decide singularity first, then evaluate.
+  // On the grid, singular exactly where the determinant is 0 at the exact angles; the
+  // matrices are the grid's (the same substitution, made once for every theorem of the run).
   vanishing_test det_vanishes(exact_polynomial(gram_det, in.sym));
-  const polynomial_matrix rotation(in.rotation, in.sym);
+  const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(in.rotation, in.sym, in.step);
   std::vector<grid_point> singular_points;
-  for (const auto& triple : grid_triples(in.step))
-    if (det_vanishes(triple)) singular_points.push_back({triple, rotation.at(triple)});
+  for (const grid_point& p : *grid)
+    if (det_vanishes(p.degrees)) singular_points.push_back(p);
   const std::vector<matrix_class> classes = distinct_matrices(singular_points);
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;

@@ -63,7 +63,9 @@ namespace {
 
 using plain = std::array<std::int64_t, 4>;  // a + b sqrt(2) + c sqrt(3) + d sqrt(6)
 
-plain times(const plain& a, const plain& b) { return basis::multiply_plain<std::int64_t>(a.data(), b.data()); }
+inline __attribute__((always_inline)) plain times(const plain& a, const plain& b) {
+  return basis::multiply_plain<std::int64_t>(a.data(), b.data());
+}
 
 // The value as n / 2^exponent when it lies in Q(sqrt(2), sqrt(3)) over a power of two.
 bool dyadic_plain(const exact& value, plain& n, int& exponent) {
