@@ -58,7 +58,7 @@ certificate prove_singularities(const proof_input& in) {
   c.steps.push_back({"grid combinations with " + trig + "(" + middle + ") = 0", std::to_string(singular_points.size())});
   std::string where;
   if (classes.size() <= 8)
-    for (const auto& cls : classes) where += (where.empty() ? ": " : "; ") + to_string(cls.matrix);
+    for (const auto& cls : classes) where += (where.empty() ? ": " : "; ") + to_string(*cls.matrix);
   c.steps.push_back({"distinct orientations they reach", std::to_string(classes.size()) + where});
   if (singular_points.size() == expected_points && classes.size() == expected_classes) {
     c.outcome = verdict::proven;

@@ -34,7 +34,8 @@ certificate prove_twenty_four(const proof_input& in) {
                 "the 24 signed permutation matrices of determinant +1";
   c.method = "group the exact grid matrices by equality, enumerate the 48 signed permutation "
              "matrices, keep those of determinant +1, and compare the two sets";
-  const std::vector<matrix_class> classes = distinct_matrices(evaluate_grid(in.rotation, in.sym, 90));
+  const std::vector<grid_point> grid = evaluate_grid(in.rotation, in.sym, 90);
+  const std::vector<matrix_class> classes = distinct_matrices(grid);
   const std::vector<exact_matrix> cube = cube_rotations();
   c.steps.push_back({"distinct matrices among the 64 combinations", std::to_string(classes.size())});
   c.steps.push_back({"signed permutation matrices of determinant +1", std::to_string(cube.size())});
@@ -43,10 +44,10 @@ certificate prove_twenty_four(const proof_input& in) {
   for (const auto& m : cube) cube_keys.emplace(to_string(m), false);
   std::string extra;
   for (const auto& cls : classes) {
-    auto it = cube_keys.find(to_string(cls.matrix));
+    auto it = cube_keys.find(to_string(*cls.matrix));
     if (it == cube_keys.end()) {
       if (extra.empty()) {
-        extra = to_string(cls.matrix) + " (reached by " + describe_angles(in.conv, cls.triples.front()) +
+        extra = to_string(*cls.matrix) + " (reached by " + describe_angles(in.conv, cls.triples.front()) +
                 ") is not a signed permutation matrix of determinant +1";
       }
     } else {

@@ -84,7 +84,7 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
   classes.reserve(points.size() / 2);
   for (std::size_t i = 0; i < points.size(); ++i) {
     auto [it, inserted] = seen.emplace(i, classes.size());
-    if (inserted) classes.push_back({points[i].matrix, {}});
+    if (inserted) classes.push_back({&points[i].matrix, {}});
     classes[it->second].triples.push_back(points[i].degrees);
   }
   for (auto& c : classes) std::sort(c.triples.begin(), c.triples.end());

@@ -34,11 +34,14 @@ std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbol
 std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step);
 
 /// Distinct matrices among the points, each with the triples that reach it (sorted), in order
-/// of first appearance.
+/// of first appearance. A class points at its first point's matrix rather than copying it
+/// (6,384 matrices at step 15, copied on one thread): the points must outlive the classes, so
+/// a temporary vector of points is refused.
 struct matrix_class {
-  exact_matrix matrix;
+  const exact_matrix* matrix;
   std::vector<std::array<int, 3>> triples;
 };
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points);
+std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>&& points) = delete;
 
 }  // namespace rotproof

@@ -69,7 +69,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   std::vector<std::array<int, 3>> angles(classes.size());
   parallel_for(classes.size(), 64, [&](std::size_t i) {
     const std::optional<std::array<int, 3>> picked = canonical_among(classes[i].triples, conv);
-    angles[i] = picked ? *picked : to_canonical_angles(classes[i].matrix, conv);
+    angles[i] = picked ? *picked : to_canonical_angles(*classes[i].matrix, conv);
   });
   std::vector<std::pair<std::array<int, 3>, std::size_t>> order;
   order.reserve(classes.size());
@@ -87,8 +87,8 @@ orientation_table build_orientation_table(const convention& conv, int step) {
     o.index = static_cast<int>(rank + 1);
     o.angles = angles[i];
     o.q = canonical_sign(o.q);
-    o.rotation = to_axis_angle(classes[i].matrix);
-    o.matrix = std::move(classes[i].matrix);
+    o.rotation = to_axis_angle(*classes[i].matrix);
+    o.matrix = *classes[i].matrix;
   });
   for (std::size_t rank = 0; rank < classes.size(); ++rank) {
     std::vector<std::array<int, 3>>& triples = classes[order[rank].second].triples;

@@ -81,14 +81,15 @@ TEST_CASE("euler: picking canonical angles among a class's triples agrees with d
     std::size_t lacking = 0;
     for (const convention& conv : every_convention()) {
       const angle_symbols sym = make_angle_symbols(conv);
-      for (const matrix_class& c : distinct_matrices(evaluate_grid(rotation_matrix(conv, sym), sym, step))) {
+      const std::vector<grid_point> grid = evaluate_grid(rotation_matrix(conv, sym), sym, step);
+      for (const matrix_class& c : distinct_matrices(grid)) {
         const std::optional<std::array<int, 3>> among = canonical_among(c.triples, conv);
         if (!among) {
           ++lacking;
           continue;
         }
         ++picked;
-        if (*among != to_canonical_angles(c.matrix, conv)) FAIL(conv.full_id() << " step " << step << ": " << to_string(c.matrix));
+        if (*among != to_canonical_angles(*c.matrix, conv)) FAIL(conv.full_id() << " step " << step << ": " << to_string(*c.matrix));
       }
     }
     INFO("step " << step);

@@ -25,7 +25,8 @@ TEST_CASE("grid: triples in lexicographic order", "[grid]") {
 TEST_CASE("grid: 64 exact matrices group into 24 classes of sizes 2 and 4", "[grid]") {
   const convention& conv = heading_attitude_bank();
   const angle_symbols sym = make_angle_symbols(conv);
-  const auto classes = distinct_matrices(evaluate_grid(rotation_matrix(conv, sym), sym, 90));
+  const std::vector<grid_point> grid = evaluate_grid(rotation_matrix(conv, sym), sym, 90);
+  const auto classes = distinct_matrices(grid);
   REQUIRE(classes.size() == 24);
   int twos = 0, fours = 0;
   for (const auto& c : classes) {
