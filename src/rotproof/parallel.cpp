@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
@@ -23,6 +25,83 @@ std::size_t thread_budget() {
   }
   return threads;
 }
+
+// Helper threads kept for the whole run and reused by every parallel_for: a step-15 prove
+// made a dozen threads one after the other, each paying for its creation and starting with
+// cold per-thread caches (printed values, cosine facts). One job at a time; a parallel_for
+// called while another runs (from inside a body, or from a second thread) runs serially.
+class worker_pool {
+ public:
+  static worker_pool& instance() {
+    static worker_pool pool;
+    return pool;
+  }
+
+  ~worker_pool() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+
+  // Runs job on the calling thread and on up to `helpers` pool threads (fewer when no more can
+  // be made), returning once every thread that started it has finished; false, without running
+  // anything, when another job is under way.
+  bool run(std::size_t helpers, const std::function<void()>& job) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (job_ != nullptr) return false;
+    try {
+      while (threads_.size() < helpers) threads_.emplace_back([this] { serve(); });
+    } catch (const std::system_error&) {
+      helpers = threads_.size();  // no thread to be had: the others take its chunks
+    }
+    job_ = &job;
+    ++generation_;
+    seats_ = helpers;
+    lock.unlock();
+    wake_.notify_all();
+    job();
+    lock.lock();
+    seats_ = 0;  // a helper not yet awake stays out: the chunks are all taken by now
+    finished_.wait(lock, [this] { return running_ == 0; });
+    job_ = nullptr;
+    return true;
+  }
+
+ private:
+  worker_pool() = default;
+
+  void serve() {
+    std::uint64_t seen = 0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return stopping_ || (generation_ != seen && seats_ > 0); });
+      if (stopping_) return;
+      seen = generation_;
+      --seats_;
+      ++running_;
+      const std::function<void()>* job = job_;
+      lock.unlock();
+      (*job)();
+      lock.lock();
+      if (--running_ == 0) finished_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;      // helpers wait here for a job
+  std::condition_variable finished_;  // the caller waits here for its helpers
+  std::vector<std::thread> threads_;
+  const std::function<void()>* job_ = nullptr;
+  std::uint64_t generation_ = 0;  // one more per job, so that a helper joins each job once
+  std::size_t seats_ = 0;         // helpers the current job may still take
+  std::size_t running_ = 0;       // helpers inside the current job
+  bool stopping_ = false;
+};
+
+thread_local bool inside_parallel_body = false;
 
 }  // namespace
 
@@ -61,14 +140,14 @@ void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function
       }
     }
   };
-  std::vector<std::thread> workers;
-  try {
-    for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run_chunks);
-  } catch (const std::system_error&) {
-    // No thread to be had: the caller's thread takes the chunks the others would have.
-  }
-  run_chunks();
-  for (std::thread& w : workers) w.join();
+  const std::function<void()> job = [&] {
+    const bool outer = inside_parallel_body;
+    inside_parallel_body = true;
+    run_chunks();
+    inside_parallel_body = outer;
+  };
+  // Nested or concurrent calls (the pool is busy) run on this thread alone.
+  if (inside_parallel_body || !worker_pool::instance().run(threads - 1, job)) job();
   if (failure) std::rethrow_exception(failure);
 }
 

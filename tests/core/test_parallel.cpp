@@ -67,3 +67,33 @@ TEST_CASE("parallel_for: an exception reaches the caller, the one a serial run m
   const thread_cap one("1");
   REQUIRE_THROWS_WITH(parallel_for(1000, 1, two_failures), "early");
 }
+
+TEST_CASE("parallel_for: a parallel_for inside a body runs every inner index exactly once", "[parallel]") {
+  const thread_cap cap("4");
+  std::vector<std::atomic<int>> visits(50 * 40);
+  parallel_for(50, 1, [&](std::size_t i) {
+    parallel_for(40, 1, [&](std::size_t j) { visits[i * 40 + j].fetch_add(1); });
+  });
+  for (const auto& v : visits) REQUIRE(v.load() == 1);
+}
+
+namespace {
+std::atomic<int> threads_seen{0};
+thread_local bool counted = false;
+}  // namespace
+
+TEST_CASE("parallel_for: helper threads are kept and reused from call to call", "[parallel]") {
+  // A thread counts itself the first time it runs a body; threads made per call would count
+  // again on every call.
+  const thread_cap cap("4");
+  for (int call = 0; call < 30; ++call) {
+    parallel_for(4000, 1, [](std::size_t) {
+      if (!counted) {
+        counted = true;
+        threads_seen.fetch_add(1);
+      }
+    });
+  }
+  CHECK(threads_seen.load() >= 1);
+  CHECK(threads_seen.load() <= 4);
+}
