@@ -362,14 +362,16 @@ bool representation_less(const exact& a, const exact& b) {
 }
 
 std::size_t exact::fast_form_hash::operator()(const fast_form& f) const {
-  // FNV-1a over the nine words: cheap, and grid values differ in many of them.
-  std::uint64_t h = 14695981039346656037ULL;
-  auto mix = [&h](std::int64_t word) {
-    h ^= static_cast<std::uint64_t>(word);
-    h *= 1099511628211ULL;
-  };
-  for (const std::int64_t n : f.num) mix(n);
-  mix(f.den);
+  // Each word times its own odd constant, summed (independent products rather than one long
+  // chain of them), then the high bits folded down: cheap, and grid values differ in many words.
+  constexpr std::array<std::uint64_t, 9> k{0x9E3779B97F4A7C15ULL, 0xC2B2AE3D27D4EB4FULL, 0x165667B19E3779F9ULL,
+                                           0xD6E8FEB86659FD93ULL, 0xFF51AFD7ED558CCDULL, 0xC4CEB9FE1A85EC53ULL,
+                                           0x94D049BB133111EBULL, 0xBF58476D1CE4E5B9ULL, 0x2545F4914F6CDD1DULL};
+  std::uint64_t h = static_cast<std::uint64_t>(f.den) * k[8];
+  for (std::size_t i = 0; i < 8; ++i) h += static_cast<std::uint64_t>(f.num[i]) * k[i];
+  h ^= h >> 31;
+  h *= 0x9E3779B97F4A7C15ULL;
+  h ^= h >> 29;
   return static_cast<std::size_t>(h);
 }
 
@@ -542,11 +544,50 @@ std::string fast_form_string(const std::array<std::int64_t, 8>& num, std::int64_
 const std::string& exact::printed(const fast_form& f) {
   // One cache per thread (reports print on every core), so no locking; bounded, because a
   // long validate run may meet values without end. The reference lives until the next call.
-  thread_local std::unordered_map<fast_form, std::string, fast_form_hash> cache;
-  constexpr std::size_t capacity = 1 << 16;
-  if (const auto found = cache.find(f); found != cache.end()) return found->second;
-  if (cache.size() >= capacity) cache.clear();
-  return cache.emplace(f, fast_form_string(f.num, f.den)).first->second;
+  // Open addressing over a power of two of slots: a step-15 prove and table look up about
+  // 400,000 values among a few thousand, and a node-based map's modulo and pointer chase
+  // were most of each look-up.
+  struct entry {
+    bool used = false;
+    fast_form key;
+    std::string text;
+  };
+  struct cache {
+    std::vector<entry> slots = std::vector<entry>(1024);
+    std::size_t used = 0;
+  };
+  thread_local cache c;
+  constexpr std::size_t most_slots = std::size_t{1} << 17;
+  std::size_t mask = c.slots.size() - 1;
+  std::size_t i = fast_form_hash()(f) & mask;
+  for (; c.slots[i].used; i = (i + 1) & mask)
+    if (c.slots[i].key == f) return c.slots[i].text;
+  // Not there: keep the table at most half full, growing it (or starting afresh at the bound).
+  if (2 * (c.used + 1) > c.slots.size()) {
+    std::vector<entry> old;
+    old.swap(c.slots);
+    const bool full = old.size() >= most_slots;
+    c.slots = std::vector<entry>(full ? old.size() : 2 * old.size());
+    c.used = 0;
+    mask = c.slots.size() - 1;
+    if (!full) {
+      for (entry& e : old) {
+        if (!e.used) continue;
+        std::size_t j = fast_form_hash()(e.key) & mask;
+        while (c.slots[j].used) j = (j + 1) & mask;
+        c.slots[j] = std::move(e);
+        ++c.used;
+      }
+    }
+    i = fast_form_hash()(f) & mask;
+    while (c.slots[i].used) i = (i + 1) & mask;
+  }
+  entry& e = c.slots[i];
+  e.used = true;
+  e.key = f;
+  e.text = fast_form_string(f.num, f.den);
+  ++c.used;
+  return e.text;
 }
 
 void exact::append_to(std::string& out) const {
