@@ -155,3 +155,18 @@ TEST_CASE("exact: sums over different denominators agree with CLN, also near the
     CHECK(exact(a) - exact(b) == exact(a - b));
   }
 }
+
+TEST_CASE("exact: printing through the per-thread cache, past its growth and its bound", "[exact]") {
+  // 70,000 distinct values: the cache grows from 1,024 slots and starts afresh at its bound
+  // (65,536 values); every string must still be the value's, then and when asked again.
+  auto expected = [](long k) { return k % 7 == 0 ? std::to_string(k / 7) : std::to_string(k) + "/7"; };
+  for (int pass = 0; pass < 2; ++pass) {
+    for (long k = 1; k <= 70000; ++k) {
+      const std::string text = rational(k, 7).to_string();
+      if (text != expected(k)) FAIL("pass " << pass << ": " << k << "/7 printed as " << text);
+    }
+  }
+  std::string out;
+  for (long k = 1; k <= 3; ++k) rational(-k, 7).append_to(out);
+  CHECK(out == "-1/7-2/7-3/7");
+}
