@@ -28,110 +28,6 @@ quaternion canonical_sign(const quaternion& q) {
 
 namespace {
 
-// q times the elementary quaternion (c, s e) about one axis, written out: the product of
-// (w, v) and (c, s e) is (c w - s v.e, c v + s w e + s v x e), so 8 products instead of the
-// 16 of a general product (which would multiply by the two zero components too).
-quaternion times_elementary(const quaternion& q, axis about, const exact& c, const exact& s) {
-  const exact cw = c * q.w, cx = c * q.x, cy = c * q.y, cz = c * q.z;
-  const exact sw = s * q.w, sx = s * q.x, sy = s * q.y, sz = s * q.z;
-  switch (about) {
-    case axis::x: return quaternion{cw - sx, cx + sw, cy + sz, cz - sy};  // v x e_x = (0, z, -y)
-    case axis::y: return quaternion{cw - sy, cx - sz, cy + sw, cz + sx};  // v x e_y = (-z, 0, x)
-    case axis::z: return quaternion{cw - sz, cx + sy, cy - sx, cz + sw};  // v x e_z = (y, -x, 0)
-  }
-  throw std::invalid_argument("times_elementary(): unknown axis");
-}
-
-// The elementary quaternion about one axis on its own.
-quaternion elementary_quaternion(axis about, const exact& c, const exact& s) {
-  quaternion q{c, 0, 0, 0};
-  if (about == axis::x) q.x = s;
-  if (about == axis::y) q.y = s;
-  if (about == axis::z) q.z = s;
-  return q;
-}
-
-// Same composition order as the matrices (see rotation_matrix): intrinsic q1 q2 q3,
-// extrinsic q3 q2 q1, each q the half-angle quaternion of one elementary rotation.
-std::array<std::size_t, 3> composition_order(const convention& conv) {
-  return conv.kind == frame::intrinsic ? std::array<std::size_t, 3>{0, 1, 2} : std::array<std::size_t, 3>{2, 1, 0};
-}
-
-// The product of the first two elementary quaternions in composition order.
-quaternion first_two(const convention& conv, const std::array<int, 3>& degrees) {
-  const std::array<std::size_t, 3> order = composition_order(conv);
-  const quaternion first = elementary_quaternion(conv.sequence[order[0]], cos_half_degrees(degrees[order[0]]),
-                                                 sin_half_degrees(degrees[order[0]]));
-  return times_elementary(first, conv.sequence[order[1]], cos_half_degrees(degrees[order[1]]),
-                          sin_half_degrees(degrees[order[1]]));
-}
-
-// first_two(conv, degrees) times the last elementary quaternion; conjugated when passive
-// (the inverse rotation).
-quaternion finish(const convention& conv, const quaternion& first_two, const std::array<int, 3>& degrees) {
-  const std::size_t last = composition_order(conv)[2];
-  const quaternion active = times_elementary(first_two, conv.sequence[last], cos_half_degrees(degrees[last]),
-                                             sin_half_degrees(degrees[last]));
-  return conv.passive ? quaternion{active.w, -active.x, -active.y, -active.z} : active;
-}
-
-}  // namespace
-
-quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees) {
-  return finish(conv, first_two(conv, degrees), degrees);
-}
-
-void from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples,
-                     const std::function<quaternion&(std::size_t)>& slot) {
-  const std::array<std::size_t, 3> order = composition_order(conv);
-  // One representative triple per pair of first-composed angles, and each triple's pair.
-  std::map<std::array<int, 2>, std::size_t> pair_index;
-  std::vector<std::size_t> representative;
-  std::vector<std::size_t> pair_of(triples.size());
-  for (std::size_t i = 0; i < triples.size(); ++i) {
-    const auto [it, inserted] = pair_index.emplace(std::array<int, 2>{triples[i][order[0]], triples[i][order[1]]}, representative.size());
-    if (inserted) representative.push_back(i);
-    pair_of[i] = it->second;
-  }
-  std::vector<quaternion> prefix(representative.size());
-  parallel_for(prefix.size(), 16, [&](std::size_t p) { prefix[p] = first_two(conv, triples[representative[p]]); });
-  parallel_for(triples.size(), 64, [&](std::size_t i) { slot(i) = finish(conv, prefix[pair_of[i]], triples[i]); });
-}
-
-exact_matrix to_matrix(const quaternion& q) {
-  // The nine products once each (the usual formula names each twice).
-  const exact xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-  const exact xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
-  const exact wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  const exact two = 2;
-  exact_matrix m;
-  m[0][0] = exact(1) - two * (yy + zz);
-  m[0][1] = two * (xy - wz);
-  m[0][2] = two * (xz + wy);
-  m[1][0] = two * (xy + wz);
-  m[1][1] = exact(1) - two * (xx + zz);
-  m[1][2] = two * (yz - wx);
-  m[2][0] = two * (xz - wy);
-  m[2][1] = two * (yz + wx);
-  m[2][2] = exact(1) - two * (xx + yy);
-  return m;
-}
-
-void append_axis_component(std::string& out, const axis_angle& aa, int i) {
-  const exact& c = aa.axis[static_cast<std::size_t>(i)];
-  if (aa.root == exact(1) || c.is_zero()) {
-    c.append_to(out);
-    return;
-  }
-  out += '(';
-  c.append_to(out);
-  out += ")*sqrt(";
-  aa.root.append_to(out);
-  out += ')';
-}
-
-namespace {
-
 // num / 2^exponent on machine words, on (1, sqrt 2, sqrt 3, sqrt 6) for N = 4 and on that
 // times (1, t) for N = 8. `bits` bounds the numerators' bit length from above (exact when read
 // from a value, then derived per operation, so that no operation scans its operands); `fits`
@@ -232,6 +128,135 @@ std::optional<bool> same_value(const word_value<N>& a, const word_value<N>& b) {
   for (const std::int64_t n : d.num) any |= n;
   return any == 0;
 }
+
+// q times the elementary quaternion (c, s e) about one axis, written out: the product of
+// (w, v) and (c, s e) is (c w - s v.e, c v + s w e + s v x e), so 8 products instead of the
+// 16 of a general product (which would multiply by the two zero components too).
+quaternion times_elementary(const quaternion& q, axis about, const exact& c, const exact& s) {
+  const exact cw = c * q.w, cx = c * q.x, cy = c * q.y, cz = c * q.z;
+  const exact sw = s * q.w, sx = s * q.x, sy = s * q.y, sz = s * q.z;
+  switch (about) {
+    case axis::x: return quaternion{cw - sx, cx + sw, cy + sz, cz - sy};  // v x e_x = (0, z, -y)
+    case axis::y: return quaternion{cw - sy, cx - sz, cy + sw, cz + sx};  // v x e_y = (-z, 0, x)
+    case axis::z: return quaternion{cw - sz, cx + sy, cy - sx, cz + sw};  // v x e_z = (y, -x, 0)
+  }
+  throw std::invalid_argument("times_elementary(): unknown axis");
+}
+
+// times_elementary on machine words (every half-angle quaternion of the 15-degree lattice lies
+// in Q(sqrt 2, sqrt 3, t) over a power of two), each component made exact once at the end
+// instead of normalised after each of the 12 operations; nullopt when a value does not fit.
+std::optional<quaternion> times_elementary_on_words(const quaternion& q, axis about, const exact& c, const exact& s) {
+  using word = word_value<8>;
+  const word wc = word_of<8>(c), ws = word_of<8>(s);
+  const word w = word_of<8>(q.w), x = word_of<8>(q.x), y = word_of<8>(q.y), z = word_of<8>(q.z);
+  const word cw = wc * w, cx = wc * x, cy = wc * y, cz = wc * z;
+  const word sw = ws * w, sx = ws * x, sy = ws * y, sz = ws * z;
+  std::array<word, 4> out;
+  switch (about) {
+    case axis::x: out = {cw - sx, cx + sw, cy + sz, cz - sy}; break;  // v x e_x = (0, z, -y)
+    case axis::y: out = {cw - sy, cx - sz, cy + sw, cz + sx}; break;  // v x e_y = (-z, 0, x)
+    case axis::z: out = {cw - sz, cx + sy, cy - sx, cz + sw}; break;  // v x e_z = (y, -x, 0)
+  }
+  std::array<exact, 4> parts;
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!out[k].fits || out[k].exponent > 62) return std::nullopt;
+    parts[k] = exact::from_parts(out[k].num, std::int64_t{1} << out[k].exponent);
+  }
+  return quaternion{parts[0], parts[1], parts[2], parts[3]};
+}
+
+// The elementary quaternion about one axis on its own.
+quaternion elementary_quaternion(axis about, const exact& c, const exact& s) {
+  quaternion q{c, 0, 0, 0};
+  if (about == axis::x) q.x = s;
+  if (about == axis::y) q.y = s;
+  if (about == axis::z) q.z = s;
+  return q;
+}
+
+// Same composition order as the matrices (see rotation_matrix): intrinsic q1 q2 q3,
+// extrinsic q3 q2 q1, each q the half-angle quaternion of one elementary rotation.
+std::array<std::size_t, 3> composition_order(const convention& conv) {
+  return conv.kind == frame::intrinsic ? std::array<std::size_t, 3>{0, 1, 2} : std::array<std::size_t, 3>{2, 1, 0};
+}
+
+// The product of the first two elementary quaternions in composition order.
+quaternion first_two(const convention& conv, const std::array<int, 3>& degrees) {
+  const std::array<std::size_t, 3> order = composition_order(conv);
+  const quaternion first = elementary_quaternion(conv.sequence[order[0]], cos_half_degrees(degrees[order[0]]),
+                                                 sin_half_degrees(degrees[order[0]]));
+  return times_elementary(first, conv.sequence[order[1]], cos_half_degrees(degrees[order[1]]),
+                          sin_half_degrees(degrees[order[1]]));
+}
+
+// first_two(conv, degrees) times the last elementary quaternion; conjugated when passive
+// (the inverse rotation).
+quaternion finish(const convention& conv, const quaternion& first_two, const std::array<int, 3>& degrees) {
+  const std::size_t last = composition_order(conv)[2];
+  const exact c = cos_half_degrees(degrees[last]);
+  const exact s = sin_half_degrees(degrees[last]);
+  const std::optional<quaternion> on_words = times_elementary_on_words(first_two, conv.sequence[last], c, s);
+  const quaternion active = on_words ? *on_words : times_elementary(first_two, conv.sequence[last], c, s);
+  return conv.passive ? quaternion{active.w, -active.x, -active.y, -active.z} : active;
+}
+
+}  // namespace
+
+quaternion from_euler(const convention& conv, const std::array<int, 3>& degrees) {
+  return finish(conv, first_two(conv, degrees), degrees);
+}
+
+void from_euler_each(const convention& conv, const std::vector<std::array<int, 3>>& triples,
+                     const std::function<quaternion&(std::size_t)>& slot) {
+  const std::array<std::size_t, 3> order = composition_order(conv);
+  // One representative triple per pair of first-composed angles, and each triple's pair.
+  std::map<std::array<int, 2>, std::size_t> pair_index;
+  std::vector<std::size_t> representative;
+  std::vector<std::size_t> pair_of(triples.size());
+  for (std::size_t i = 0; i < triples.size(); ++i) {
+    const auto [it, inserted] = pair_index.emplace(std::array<int, 2>{triples[i][order[0]], triples[i][order[1]]}, representative.size());
+    if (inserted) representative.push_back(i);
+    pair_of[i] = it->second;
+  }
+  std::vector<quaternion> prefix(representative.size());
+  parallel_for(prefix.size(), 16, [&](std::size_t p) { prefix[p] = first_two(conv, triples[representative[p]]); });
+  parallel_for(triples.size(), 64, [&](std::size_t i) { slot(i) = finish(conv, prefix[pair_of[i]], triples[i]); });
+}
+
+exact_matrix to_matrix(const quaternion& q) {
+  // The nine products once each (the usual formula names each twice).
+  const exact xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const exact xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+  const exact wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  const exact two = 2;
+  exact_matrix m;
+  m[0][0] = exact(1) - two * (yy + zz);
+  m[0][1] = two * (xy - wz);
+  m[0][2] = two * (xz + wy);
+  m[1][0] = two * (xy + wz);
+  m[1][1] = exact(1) - two * (xx + zz);
+  m[1][2] = two * (yz - wx);
+  m[2][0] = two * (xz - wy);
+  m[2][1] = two * (yz + wx);
+  m[2][2] = exact(1) - two * (xx + yy);
+  return m;
+}
+
+void append_axis_component(std::string& out, const axis_angle& aa, int i) {
+  const exact& c = aa.axis[static_cast<std::size_t>(i)];
+  if (aa.root == exact(1) || c.is_zero()) {
+    c.append_to(out);
+    return;
+  }
+  out += '(';
+  c.append_to(out);
+  out += ")*sqrt(";
+  aa.root.append_to(out);
+  out += ')';
+}
+
+namespace {
 
 // The factor sigma of K(axis) in Rodrigues' formula as to_matrix uses it, R = I + sigma K(a) +
 // (1 - cos t) r K(a)^2 for the axis n = a sqrt(r): sin(t) sqrt(r). That is 0 for a half turn,
