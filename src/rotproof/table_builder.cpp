@@ -11,6 +11,7 @@
 #include "rotproof/symbolic.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -18,9 +19,11 @@
 namespace rotproof {
 namespace {
 
-std::array<int, 3> table_key(const std::array<int, 3>& angles) {
-  auto turn = [](int d) { return ((d % 360) + 360) % 360; };
-  return {turn(angles[2]), turn(angles[1]), turn(angles[0])};
+// The table order: canonical angles taken in [0, 360), the last angle most significant, packed
+// into one integer (each turn below 2^9) so that sorting compares words, not arrays.
+std::uint32_t table_key(const std::array<int, 3>& angles) {
+  auto turn = [](int d) { return static_cast<std::uint32_t>(((d % 360) + 360) % 360); };
+  return turn(angles[2]) << 18 | turn(angles[1]) << 9 | turn(angles[0]);
 }
 
 // The 24 quarter-turn orientations are the rotation group of the cube: label each with its
@@ -71,7 +74,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
     const std::optional<std::array<int, 3>> picked = canonical_among(classes[i].triples, conv);
     angles[i] = picked ? *picked : to_canonical_angles(*classes[i].matrix, conv);
   });
-  std::vector<std::pair<std::array<int, 3>, std::size_t>> order;
+  std::vector<std::pair<std::uint32_t, std::size_t>> order;
   order.reserve(classes.size());
   for (std::size_t i = 0; i < classes.size(); ++i) order.emplace_back(table_key(angles[i]), i);
   std::sort(order.begin(), order.end());
