@@ -6,10 +6,13 @@
 
 #include "report/atomic_file.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
+#include <string_view>
 
 #if defined(__SANITIZE_ADDRESS__)
 #define ROTPROOF_SANITIZED 1
@@ -21,13 +24,26 @@
 
 namespace rotproof::cli {
 
-void emit(const std::string& path, const std::string& content) {
+namespace {
+
+void emit_views(const std::string& path, const std::vector<std::string_view>& pieces) {
   if (path.empty() || path == "-") {
-    std::cout << content << std::flush;
-    if (!std::cout) throw std::runtime_error("cannot write to standard output");
+    std::cout.flush();  // anything written through the stream goes first
+    if (!std::cout || write_pieces(STDOUT_FILENO, pieces) != 0) throw std::runtime_error("cannot write to standard output");
     return;
   }
-  write_file_atomically(path, content);
+  write_file_atomically(path, pieces);
+}
+
+}  // namespace
+
+
+void emit(const std::string& path, const std::string& content) {
+  emit_views(path, {content});
+}
+
+void emit(const std::string& path, const std::vector<std::string>& pieces) {
+  emit_views(path, std::vector<std::string_view>(pieces.begin(), pieces.end()));
 }
 
 int end_process(int code) {

@@ -3,12 +3,16 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace rotproof::cli {
 
 /// Writes content to stdout when path is empty or "-", else atomically to path.
 /// Throws std::runtime_error naming the path when the file cannot be written.
 void emit(const std::string& path, const std::string& content);
+
+/// The same for a text in pieces, written one after another (never joined).
+void emit(const std::string& path, const std::vector<std::string>& pieces);
 
 /// Ends the process with `code` once its output is complete and flushed, without destroying
 /// anything: a step-15 prove or table holds hundreds of thousands of exact values, and freeing

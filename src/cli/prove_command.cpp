@@ -52,9 +52,10 @@ int run_prove(const prove_options& options) {
   if (options.emit == "maxima") {
     // The script restates the claims of the theorems just run, from the same input.
     emit(options.output, maxima_script(make_maxima_input(input, ran)));
+  } else if (options.format == "json") {
+    emit(options.output, certificates_to_json(certificates));
   } else {
-    emit(options.output, options.format == "json" ? certificates_to_json(certificates)
-                                                  : certificates_to_text(certificates));
+    emit(options.output, certificates_to_text_pieces(certificates));
   }
   int code = exit_ok;
   for (const certificate& c : certificates)

@@ -27,9 +27,12 @@ CLI::App* setup_table(CLI::App& app, table_options& options) {
 
 int run_table(const table_options& options) {
   const orientation_table table = build_orientation_table(options.convention.resolve(), options.step);
+  if (options.format == "json") {
+    emit(options.output, table_to_json_pieces(table));
+    return end_process(exit_ok);
+  }
   std::string text;
-  if (options.format == "json") text = table_to_json(table);
-  else if (options.format == "csv") text = table_to_csv(table);
+  if (options.format == "csv") text = table_to_csv(table);
   else if (options.format == "tex") text = table_to_latex(table);
   else text = table_to_markdown(table);
   emit(options.output, text);

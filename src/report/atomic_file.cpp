@@ -4,12 +4,14 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
+#include <climits>
 #include <random>
 #include <stdexcept>
 #include <system_error>
@@ -42,35 +44,19 @@ int create_temporary(const std::string& path, std::string& temporary) {
   return -1;
 }
 
-void write_all(int fd, const std::string& content, const std::function<void(int)>& on_error) {
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t written = ::write(fd, data, left);
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      on_error(errno);
-      return;
-    }
-    // write() may write less than asked (signals, quotas); keep going from where it stopped.
-    data += written;
-    left -= static_cast<std::size_t>(written);
-  }
-}
-
 // A device or pipe (/dev/null, /dev/stdout, a FIFO) cannot be replaced by renaming a file over
 // it, and must not be: it is written in place.
-bool write_to_special_file(const std::string& path, const std::string& content) {
+bool write_to_special_file(const std::string& path, const std::vector<std::string_view>& pieces) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) return false;
   if (S_ISDIR(info.st_mode)) fail(path, EISDIR);
   if (S_ISREG(info.st_mode)) return false;
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) fail(path, errno);
-  write_all(fd, content, [&](int error) {
+  if (const int error = write_pieces(fd, pieces); error != 0) {
     ::close(fd);
     fail(path, error);
-  });
+  }
   if (::close(fd) != 0) fail(path, errno);
   return true;
 }
@@ -88,8 +74,36 @@ std::string resolve_link(const std::string& path) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& requested_path, const std::string& content) {
-  if (write_to_special_file(requested_path, content)) return;
+int write_pieces(int fd, const std::vector<std::string_view>& pieces) {
+  std::vector<iovec> pending;
+  pending.reserve(pieces.size());
+  for (const std::string_view piece : pieces)
+    if (!piece.empty()) pending.push_back({const_cast<char*>(piece.data()), piece.size()});  // NOLINT: writev only reads
+  std::size_t first = 0;
+  while (first < pending.size()) {
+    const int count = static_cast<int>(std::min<std::size_t>(pending.size() - first, IOV_MAX));
+    const ssize_t written = ::writev(fd, pending.data() + first, count);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    // writev may write less than asked (signals, quotas, pipes): skip what went, go on from there.
+    auto left = static_cast<std::size_t>(written);
+    while (first < pending.size() && left >= pending[first].iov_len) left -= pending[first++].iov_len;
+    if (left > 0) {
+      pending[first].iov_base = static_cast<char*>(pending[first].iov_base) + left;
+      pending[first].iov_len -= left;
+    }
+  }
+  return 0;
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  write_file_atomically(path, std::vector<std::string_view>{content});
+}
+
+void write_file_atomically(const std::string& requested_path, const std::vector<std::string_view>& pieces) {
+  if (write_to_special_file(requested_path, pieces)) return;
   const std::string path = resolve_link(requested_path);
   std::string temporary;
   int fd = create_temporary(path, temporary);
@@ -101,7 +115,7 @@ void write_file_atomically(const std::string& requested_path, const std::string&
     fail(path, error);
   };
 
-  write_all(fd, content, abandon);
+  if (const int error = write_pieces(fd, pieces); error != 0) abandon(error);
   // Without fsync a crash right after the rename could leave path naming an empty file.
   if (::fsync(fd) != 0) abandon(errno);
   const int closed = ::close(fd);

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace rotproof {
 
@@ -11,5 +13,13 @@ namespace rotproof {
 /// is removed, path is untouched, and std::runtime_error("write_file_atomically(): <path>:
 /// <reason>") is thrown.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+/// The same for content in pieces, written one after another: a report of megabytes need not
+/// be joined into one string first. The pieces must outlive the call.
+void write_file_atomically(const std::string& path, const std::vector<std::string_view>& pieces);
+
+/// Writes the pieces to an open descriptor in order, whole (a short write continues where it
+/// stopped, several pieces go in one writev); returns 0, or the errno of the failed write.
+int write_pieces(int fd, const std::vector<std::string_view>& pieces);
 
 }  // namespace rotproof

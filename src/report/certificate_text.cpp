@@ -80,21 +80,25 @@ std::string summary_line(const std::vector<certificate>& certificates) {
          count(verdict::refuted) + " refuted, " + count(verdict::undecided) + " undecided";
 }
 
-std::string certificates_to_text(const std::vector<certificate>& certificates) {
+std::vector<std::string> certificates_to_text_pieces(const std::vector<certificate>& certificates) {
   // Each certificate on its own (plain strings, so any thread may): at step 15 the grid and
-  // encodings certificates are megabytes each, and they then print at once.
-  std::vector<std::string> texts(certificates.size());
+  // encodings certificates are megabytes each.
+  std::vector<std::string> pieces(certificates.size() + 1);
   parallel_for(certificates.size(), 1, [&](std::size_t i) {
-    append_certificate_text(texts[i], certificates[i]);
-    texts[i] += '\n';
+    append_certificate_text(pieces[i], certificates[i]);
+    pieces[i] += '\n';
   });
+  pieces.back() = summary_line(certificates) + "\n";
+  return pieces;
+}
+
+std::string certificates_to_text(const std::vector<certificate>& certificates) {
+  const std::vector<std::string> pieces = certificates_to_text_pieces(certificates);
   std::size_t size = 0;
-  for (const std::string& text : texts) size += text.size();
+  for (const std::string& p : pieces) size += p.size();
   std::string out;
-  out.reserve(size + 128);
-  for (const std::string& text : texts) out += text;
-  out += summary_line(certificates);  // in place: `out + ...` would copy megabytes
-  out += '\n';
+  out.reserve(size);
+  for (const std::string& p : pieces) out += p;
   return out;
 }
 

@@ -104,7 +104,7 @@ void write_orientation(std::string& out, const orientation& o, const std::array<
 
 }  // namespace
 
-std::string table_to_json(const orientation_table& table) {
+std::vector<std::string> table_to_json_pieces(const orientation_table& table) {
   json convention = json::object();
   convention["name"] = table.convention_name;
   convention["sequence"] = table.sequence;
@@ -123,6 +123,7 @@ std::string table_to_json(const orientation_table& table) {
     // About 900 bytes and 70 per combination: room for all of it at once.
     out.reserve(1024 + 80 * o.combinations.size());
     write_orientation(out, o, keys, table.step);
+    if (i + 1 < table.orientations.size()) out += ",\n";
   });
   // A string no table can contain (NUL is escaped in JSON output, so "\u0000" never comes from
   // data printed raw): dump() writes it as "\"\\u0000rotproof-orientations\"".
@@ -147,24 +148,27 @@ std::string table_to_json(const orientation_table& table) {
   const std::size_t at = text.find(quoted_marker);
   if (at == std::string::npos || text.find(quoted_marker, at + 1) != std::string::npos)
     throw std::logic_error("table_to_json(): the orientations marker is not where it belongs");
-  // One string of the final size, written once (the table runs to megabytes at step 15).
-  std::size_t size = text.size() + 16;
-  for (const std::string& p : printed) size += p.size() + 2;
+  std::vector<std::string> pieces;
+  pieces.reserve(printed.size() + 2);
+  if (printed.empty()) {
+    pieces.push_back(text.substr(0, at) + "[]");
+  } else {
+    pieces.push_back(text.substr(0, at) + "[\n");
+    for (std::string& p : printed) pieces.push_back(std::move(p));
+    pieces.push_back("\n  ]");
+  }
+  pieces.back() += text.substr(at + quoted_marker.size());
+  pieces.back() += '\n';
+  return pieces;
+}
+
+std::string table_to_json(const orientation_table& table) {
+  const std::vector<std::string> pieces = table_to_json_pieces(table);
+  std::size_t size = 0;
+  for (const std::string& p : pieces) size += p.size();
   std::string out;
   out.reserve(size);
-  out.append(text, 0, at);
-  if (printed.empty()) {
-    out += "[]";
-  } else {
-    out += "[\n";
-    for (std::size_t i = 0; i < printed.size(); ++i) {
-      if (i > 0) out += ",\n";
-      out += printed[i];
-    }
-    out += "\n  ]";
-  }
-  out.append(text, at + quoted_marker.size(), std::string::npos);
-  out += '\n';
+  for (const std::string& p : pieces) out += p;
   return out;
 }
 

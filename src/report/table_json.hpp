@@ -5,11 +5,16 @@
 #include "rotproof/orientation_table.hpp"
 
 #include <string>
+#include <vector>
 
 namespace rotproof {
 
 /// The table as a JSON document (two-space indent, trailing newline); keys keep a fixed order
 /// so that the output is byte-identical across runs and compilers.
 std::string table_to_json(const orientation_table& table);
+
+/// The same text in pieces, in order (their concatenation is table_to_json's): written out one
+/// after another, the step-15 table (8 MB) is never copied into one string.
+std::vector<std::string> table_to_json_pieces(const orientation_table& table);
 
 }  // namespace rotproof

@@ -5,10 +5,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +18,8 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace fs = std::filesystem;
 using rotproof::write_file_atomically;
@@ -102,6 +106,33 @@ TEST_CASE("write_file_atomically: creates and replaces, leaving only the target"
   const std::string big(1 << 20, 'x');
   write_file_atomically(target.string(), big);
   CHECK(read(target) == big);
+}
+
+TEST_CASE("write_file_atomically: content in pieces, more than one writev takes, empty ones among them", "[report][atomic]") {
+  scratch_dir dir;
+  const fs::path target = dir.path / "pieces.txt";
+  // 3,000 pieces (IOV_MAX is 1,024 on Linux), every third empty, of growing sizes.
+  std::vector<std::string> texts;
+  std::string expected;
+  for (int i = 0; i < 3000; ++i) {
+    texts.push_back(i % 3 == 0 ? std::string() : std::to_string(i) + std::string(static_cast<std::size_t>(i % 97), '.') + "\n");
+    expected += texts.back();
+  }
+  const std::vector<std::string_view> pieces(texts.begin(), texts.end());
+  write_file_atomically(target.string(), pieces);
+  CHECK(read(target) == expected);
+  write_file_atomically(target.string(), std::vector<std::string_view>{});
+  CHECK(read(target).empty());
+  CHECK(names_in(dir.path) == std::set<std::string>{"pieces.txt"});
+  // Straight to a descriptor, as standard output is written.
+  const fs::path direct = dir.path / "direct.txt";
+  const int fd = ::open(direct.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  REQUIRE(fd >= 0);
+  CHECK(rotproof::write_pieces(fd, pieces) == 0);
+  ::close(fd);
+  CHECK(read(direct) == expected);
+  // A descriptor that cannot be written gives its errno, not silence.
+  CHECK(rotproof::write_pieces(-1, pieces) == EBADF);
 }
 
 TEST_CASE("write_file_atomically: the new file's mode follows the umask", "[report][atomic]") {
