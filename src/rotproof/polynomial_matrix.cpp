@@ -145,36 +145,74 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
       }
     }
   }
+  // coefficient * f0(a) * f1(b) for each monomial of entry e: shared by the n triples (a, b, *).
+  struct prefix {
+    std::vector<exact> values;
+    std::vector<plain_word> words;
+    bool on_words = true;
+  };
+  const auto prefix_of = [&](std::size_t e, int a, int b) {
+    prefix p;
+    for (const auto& mono : entries_[e].monomials()) {
+      p.values.push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
+                         exact_polynomial::factor(mono.powers[1], b * step));
+      const std::optional<plain_word> w = plain_word_of(p.values.back());
+      p.on_words = p.on_words && w.has_value();
+      p.words.push_back(w.value_or(plain_word{}));
+    }
+    return p;
+  };
+  const auto value_at = [&](std::size_t e, const prefix& p, std::size_t c) {
+    if (p.on_words && third_on_words[e][c]) {
+      if (std::optional<exact> on_words = sum_on_words(p.words.data(), third_words[e][c].data(), p.values.size()))
+        return std::move(*on_words);
+    }
+    exact sum;
+    for (std::size_t k = 0; k < p.values.size(); ++k) sum += p.values[k] * third[e][c][k];
+    return sum;
+  };
+  // An Euler matrix has a column free of the third angle and a row free of the first (for
+  // R_i(a) R_j(b) R_k(c): R e_k and e_i^T R), and a rotation polynomial shows it: such an entry
+  // is evaluated once per (a, b), resp. once per (b, c), and copied, which leaves four of the
+  // nine entries to evaluate at every triple.
+  std::array<bool, 9> free_of_third{};
+  std::array<bool, 9> free_of_first{};
+  for (std::size_t e = 0; e < 9; ++e) {
+    free_of_third[e] = !entries_[e].depends_on(2);
+    free_of_first[e] = !free_of_third[e] && !entries_[e].depends_on(0);
+  }
+  std::array<std::vector<exact>, 9> by_second_and_third;  // [b * n + c], for entries free of the first angle
+  for (std::size_t e = 0; e < 9; ++e)
+    if (free_of_first[e]) by_second_and_third[e].resize(columns * columns);
+  parallel_for(columns, 1, [&](std::size_t b) {
+    for (std::size_t e = 0; e < 9; ++e) {
+      if (!free_of_first[e]) continue;
+      const prefix p = prefix_of(e, 0, static_cast<int>(b));
+      for (std::size_t c = 0; c < columns; ++c) by_second_and_third[e][b * columns + c] = value_at(e, p, c);
+    }
+  });
   // Each (a, b) fills its own n matrices: independent work, spread over the cores.
   parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
     const int a = static_cast<int>(ab) / n;
     const int b = static_cast<int>(ab) % n;
-    // coefficient * f0(a) * f1(b), shared by the n triples (a, b, *).
-    std::array<std::vector<exact>, 9> prefix;
-    std::array<std::vector<plain_word>, 9> prefix_words;
-    std::array<bool, 9> prefix_on_words{};
+    std::array<prefix, 9> prefixes;
+    std::array<exact, 9> fixed;  // the entries free of the third angle, at (a, b)
     for (std::size_t e = 0; e < 9; ++e) {
-      prefix_on_words[e] = true;
-      for (const auto& mono : entries_[e].monomials()) {
-        prefix[e].push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
-                            exact_polynomial::factor(mono.powers[1], b * step));
-        const std::optional<plain_word> w = plain_word_of(prefix[e].back());
-        prefix_on_words[e] = prefix_on_words[e] && w.has_value();
-        prefix_words[e].push_back(w.value_or(plain_word{}));
-      }
+      if (free_of_first[e]) continue;
+      prefixes[e] = prefix_of(e, a, b);
+      if (free_of_third[e]) fixed[e] = value_at(e, prefixes[e], 0);
     }
     for (std::size_t c = 0; c < columns; ++c) {
       exact_matrix& m = slot(ab * columns + c);
       for (std::size_t e = 0; e < 9; ++e) {
         exact& entry = m[e / 3][e % 3];
-        if (prefix_on_words[e] && third_on_words[e][c]) {
-          if (std::optional<exact> on_words = sum_on_words(prefix_words[e].data(), third_words[e][c].data(), prefix[e].size())) {
-            entry = std::move(*on_words);
-            continue;
-          }
+        if (free_of_third[e]) {
+          entry = fixed[e];
+        } else if (free_of_first[e]) {
+          entry = by_second_and_third[e][static_cast<std::size_t>(b) * columns + c];
+        } else {
+          entry = value_at(e, prefixes[e], c);
         }
-        entry = exact();
-        for (std::size_t k = 0; k < prefix[e].size(); ++k) entry += prefix[e][k] * third[e][c][k];
       }
     }
   });

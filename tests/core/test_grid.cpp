@@ -243,3 +243,37 @@ TEST_CASE("grid: rotation_on_words leaves large numerators to exact arithmetic",
   near_limit[0][0] = rational(1, 1L << 13);  // the 1s scale to 2^13, just inside the words
   CHECK(rotation_on_words(near_limit) == std::optional<bool>(false));
 }
+
+TEST_CASE("grid: on_grid's shared entries (free of the first or the third angle) agree with exact evaluation, all 48", "[grid]") {
+  // Each Euler matrix has a column free of its third angle and a row free of its first, which
+  // on_grid evaluates once and copies; any other shape (an entry free of the middle angle, a
+  // constant, an entry of the first angle alone) must come out right too.
+  for (const convention& base : all_conventions()) {
+    for (const bool passive : {false, true}) {
+      const convention conv = find_convention(base.id, passive);
+      const angle_symbols sym = make_angle_symbols(conv);
+      const polynomial_matrix p(rotation_matrix(conv, sym), sym);
+      const std::vector<exact_matrix> grid = p.on_grid(45);
+      const std::vector<std::array<int, 3>> triples = grid_triples(45);
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < triples.size(); ++i)
+        if (grid[i] != p.at(triples[i])) ++differ;
+      INFO(conv.full_id());
+      CHECK(differ == 0);
+    }
+  }
+  const convention& conv = heading_attitude_bank();
+  const angle_symbols sym = make_angle_symbols(conv);
+  GiNaC::matrix odd = rotation_matrix(conv, sym);
+  odd(0, 0) = sym.cos[0] * sym.sin[2];  // free of the middle angle
+  odd(0, 1) = 3;                         // a constant
+  odd(1, 1) = sym.sin[0];                // the first angle alone
+  odd(2, 2) = sym.cos[2] * sym.cos[1];   // free of the first angle
+  const polynomial_matrix p(odd, sym);
+  const std::vector<exact_matrix> grid = p.on_grid(30);
+  const std::vector<std::array<int, 3>> triples = grid_triples(30);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < triples.size(); ++i)
+    if (grid[i] != p.at(triples[i])) ++differ;
+  CHECK(differ == 0);
+}
