@@ -361,19 +361,26 @@ bool representation_less(const exact& a, const exact& b) {
   return a.fast_value_.num < b.fast_value_.num;
 }
 
-std::size_t exact::fast_form_hash::operator()(const fast_form& f) const {
-  // Each word times its own odd constant, summed (independent products rather than one long
-  // chain of them), then the high bits folded down: cheap, and grid values differ in many words.
+namespace {
+
+// Each word times its own odd constant, summed (independent products rather than one long
+// chain of them), then the high bits folded down: cheap, and grid values differ in many words.
+// Inline, for the print cache's look-ups.
+inline std::size_t hash_words(const std::array<std::int64_t, 8>& num, std::int64_t den) {
   constexpr std::array<std::uint64_t, 9> k{0x9E3779B97F4A7C15ULL, 0xC2B2AE3D27D4EB4FULL, 0x165667B19E3779F9ULL,
                                            0xD6E8FEB86659FD93ULL, 0xFF51AFD7ED558CCDULL, 0xC4CEB9FE1A85EC53ULL,
                                            0x94D049BB133111EBULL, 0xBF58476D1CE4E5B9ULL, 0x2545F4914F6CDD1DULL};
-  std::uint64_t h = static_cast<std::uint64_t>(f.den) * k[8];
-  for (std::size_t i = 0; i < 8; ++i) h += static_cast<std::uint64_t>(f.num[i]) * k[i];
+  std::uint64_t h = static_cast<std::uint64_t>(den) * k[8];
+  for (std::size_t i = 0; i < 8; ++i) h += static_cast<std::uint64_t>(num[i]) * k[i];
   h ^= h >> 31;
   h *= 0x9E3779B97F4A7C15ULL;
   h ^= h >> 29;
   return static_cast<std::size_t>(h);
 }
+
+}  // namespace
+
+std::size_t exact::fast_form_hash::operator()(const fast_form& f) const { return hash_words(f.num, f.den); }
 
 std::size_t exact::representation_hash() const {
   if (!fast_) return std::hash<std::string>()(to_string());  // rare: off the 7.5-degree lattice
@@ -559,7 +566,7 @@ const std::string& exact::printed(const fast_form& f) {
   thread_local cache c;
   constexpr std::size_t most_slots = std::size_t{1} << 17;
   std::size_t mask = c.slots.size() - 1;
-  std::size_t i = fast_form_hash()(f) & mask;
+  std::size_t i = hash_words(f.num, f.den) & mask;
   for (; c.slots[i].used; i = (i + 1) & mask)
     if (c.slots[i].key == f) return c.slots[i].text;
   // Not there: keep the table at most half full, growing it (or starting afresh at the bound).
@@ -573,13 +580,13 @@ const std::string& exact::printed(const fast_form& f) {
     if (!full) {
       for (entry& e : old) {
         if (!e.used) continue;
-        std::size_t j = fast_form_hash()(e.key) & mask;
+        std::size_t j = hash_words(e.key.num, e.key.den) & mask;
         while (c.slots[j].used) j = (j + 1) & mask;
         c.slots[j] = std::move(e);
         ++c.used;
       }
     }
-    i = fast_form_hash()(f) & mask;
+    i = hash_words(f.num, f.den) & mask;
     while (c.slots[i].used) i = (i + 1) & mask;
   }
   entry& e = c.slots[i];
