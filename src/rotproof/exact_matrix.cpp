@@ -92,9 +92,8 @@ std::optional<bool> rotation_on_words(const exact_matrix& m) {
     }
   if (k > 14) return std::nullopt;
   // Scaled numerators below 2^14: a Gram entry sums 3 products of weight at most 12 (below
-  // 2^34); a determinant term multiplies a difference of two such products (below 2^33) by one
-  // more entry (below 12 * 2^33 * 2^14 < 2^51), three of them below 2^53; and 2^(3k) <= 2^42.
-  // Nothing overflows 64 bits.
+  // 2^34), a cross-product component is a difference of two (below 2^33), and 2^(2k), 2^k n2_i
+  // are at most 2^28. Nothing overflows 64 bits.
   constexpr std::int64_t limit = std::int64_t{1} << 14;
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j)
@@ -112,10 +111,18 @@ std::optional<bool> rotation_on_words(const exact_matrix& m) {
       const plain dot = plus(plus(times(n[0][i], n[0][j]), times(n[1][i], n[1][j])), times(n[2][i], n[2][j]));
       if (dot != (i == j ? one : zero)) return false;
     }
-  const plain det = plus(minus(times(n[0][0], minus(times(n[1][1], n[2][2]), times(n[1][2], n[2][1]))),
-                               times(n[0][1], minus(times(n[1][0], n[2][2]), times(n[1][2], n[2][0])))),
-                         times(n[0][2], minus(times(n[1][0], n[2][1]), times(n[1][1], n[2][0]))));
-  return det == plain{std::int64_t{1} << (3 * k), 0, 0, 0};
+  // R is orthogonal now, so its rows satisfy r0 x r1 = det(R) r2, and r2 is a unit vector: det R
+  // = 1 exactly when one component of r0 x r1 equals that of r2 where r2's is not 0 (two
+  // products instead of the determinant's nine). In numerators: (n0 x n1)_i = 2^k det n2_i.
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (n[2][i] == zero) continue;
+    const std::size_t j = (i + 1) % 3, l = (i + 2) % 3;
+    const plain cross = minus(times(n[0][j], n[1][l]), times(n[0][l], n[1][j]));
+    plain scaled = n[2][i];
+    for (std::int64_t& c : scaled) c *= std::int64_t{1} << k;  // below 2^28
+    return cross == scaled;
+  }
+  return false;  // unreachable: a row of an orthogonal matrix is not zero
 }
 
 bool structural_less::operator()(const exact_matrix& a, const exact_matrix& b) const {

@@ -153,6 +153,29 @@ TEST_CASE("grid: rotation_on_words agrees with exact arithmetic and refutes wron
     ++checked;
   }
   CHECK(checked > 50);
+  // The sign of the determinant is read from one component of r0 x r1: on the step-15 grid,
+  // with any one row negated (orthogonal, det -1), every such matrix must be refuted, whichever
+  // component of the last row is the first that is not 0.
+  const std::vector<grid_point> fine = evaluate_grid(rotation_matrix(conv, sym), sym, 15);
+  std::array<std::size_t, 3> leading{};  // how often r2's first non-zero component is 0, 1, 2
+  for (std::size_t i = 0; i < fine.size(); i += 13) {
+    const exact_matrix& m = fine[i].matrix;
+    INFO(to_string(m));
+    REQUIRE(rotation_on_words(m) == std::optional<bool>(true));
+    for (std::size_t row = 0; row < 3; ++row) {
+      exact_matrix negated = m;
+      for (exact& e : negated[row]) e = -e;
+      CHECK(rotation_on_words(negated) == std::optional<bool>(false));
+    }
+    for (std::size_t j = 0; j < 3; ++j)
+      if (!m[2][j].is_zero()) {
+        ++leading[j];
+        break;
+      }
+  }
+  CHECK(leading[0] > 0);
+  CHECK(leading[1] > 0);
+  CHECK(leading[2] > 0);
   // Entries off Q(sqrt 2, sqrt 3) over a power of two are left to exact arithmetic.
   exact_matrix third = identity;
   third[0][0] = rational(1, 3);
