@@ -70,24 +70,43 @@ std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& 
 
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points) {
   // Equal exact values have equal representations, so hashing and comparing representations
-  // identifies them. The set holds indices into points (no matrix copies); the classes come out
-  // in order of first appearance, whatever the hash.
-  // Hashing is most of the work and independent per point: done over the cores first.
+  // identifies them. Hashing is independent per point, and so is grouping once the points are
+  // split by hash (equal matrices hash alike, so a class never spans two parts): both run over
+  // the cores. The classes then come out in order of first appearance, whatever the hash.
   std::vector<std::size_t> hashes(points.size());
   parallel_for(points.size(), 512, [&](std::size_t i) { hashes[i] = structural_hash()(points[i].matrix); });
-  const auto hash = [&hashes](std::size_t i) { return hashes[i]; };
-  const auto equal = [&points](std::size_t i, std::size_t j) { return points[i].matrix == points[j].matrix; };
-  std::unordered_map<std::size_t, std::size_t, decltype(hash), decltype(equal)> seen(points.size(), hash, equal);
+  struct found {
+    std::size_t first;  // index of the first point reaching the matrix
+    std::vector<std::array<int, 3>> triples;
+  };
+  constexpr std::size_t parts = 16;
+  std::array<std::vector<found>, parts> grouped;
+  parallel_for(parts, 1, [&](std::size_t part) {
+    const auto hash = [&hashes](std::size_t i) { return hashes[i]; };
+    const auto equal = [&points](std::size_t i, std::size_t j) { return points[i].matrix == points[j].matrix; };
+    std::unordered_map<std::size_t, std::size_t, decltype(hash), decltype(equal)> seen(points.size() / parts, hash, equal);
+    std::vector<found>& classes = grouped[part];
+    // Off the singular set every orientation is reached twice ((a, b, c) and its mirror
+    // triple), so about half the points are distinct: room for them at once.
+    classes.reserve(points.size() / parts / 2 + 16);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (hashes[i] % parts != part) continue;
+      auto [it, inserted] = seen.emplace(i, classes.size());
+      if (inserted) classes.push_back({i, {}});
+      classes[it->second].triples.push_back(points[i].degrees);
+    }
+    for (found& c : classes) std::sort(c.triples.begin(), c.triples.end());
+  });
+  std::vector<found> all;
+  std::size_t total = 0;
+  for (const std::vector<found>& part : grouped) total += part.size();
+  all.reserve(total);
+  for (std::vector<found>& part : grouped)
+    for (found& c : part) all.push_back(std::move(c));
+  std::sort(all.begin(), all.end(), [](const found& x, const found& y) { return x.first < y.first; });
   std::vector<matrix_class> classes;
-  // Off the singular set every orientation is reached twice ((a, b, c) and its mirror triple),
-  // so about half the points are distinct: room for them at once, not by doubling.
-  classes.reserve(points.size() / 2);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    auto [it, inserted] = seen.emplace(i, classes.size());
-    if (inserted) classes.push_back({&points[i].matrix, {}});
-    classes[it->second].triples.push_back(points[i].degrees);
-  }
-  for (auto& c : classes) std::sort(c.triples.begin(), c.triples.end());
+  classes.reserve(all.size());
+  for (found& c : all) classes.push_back({&points[c.first].matrix, std::move(c.triples)});
   return classes;
 }
 

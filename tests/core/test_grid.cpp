@@ -300,3 +300,29 @@ TEST_CASE("grid: on_grid's shared entries (free of the first or the third angle)
     if (grid[i] != p.at(triples[i])) ++differ;
   CHECK(differ == 0);
 }
+
+TEST_CASE("grid: distinct classes come in order of first appearance, each point in exactly one", "[grid]") {
+  // Grouping runs on parts of the points split by hash; the result must not show it.
+  const convention& conv = find_convention("extrinsic-ZYX");
+  const angle_symbols sym = make_angle_symbols(conv);
+  const std::vector<grid_point> grid = evaluate_grid(rotation_matrix(conv, sym), sym, 30);
+  const std::vector<matrix_class> classes = distinct_matrices(grid);
+  const auto index_of = [](const std::array<int, 3>& t) {
+    return static_cast<std::size_t>(((t[0] / 30) * 12 + t[1] / 30) * 12 + t[2] / 30);
+  };
+  std::size_t points = 0;
+  std::size_t previous_first = 0;
+  for (std::size_t k = 0; k < classes.size(); ++k) {
+    const matrix_class& c = classes[k];
+    REQUIRE(!c.triples.empty());
+    CHECK(std::is_sorted(c.triples.begin(), c.triples.end()));
+    const std::size_t first = index_of(c.triples.front());
+    if (k > 0) CHECK(first > previous_first);
+    previous_first = first;
+    CHECK(c.matrix == &grid[first].matrix);
+    for (const auto& t : c.triples) CHECK(grid[index_of(t)].matrix == *c.matrix);
+    points += c.triples.size();
+  }
+  CHECK(points == grid.size());
+  for (std::size_t k = 1; k < classes.size(); ++k) CHECK(*classes[k].matrix != *classes[k - 1].matrix);
+}
