@@ -80,6 +80,9 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
     std::vector<std::array<int, 3>> triples;
   };
   constexpr std::size_t parts = 16;
+  std::array<std::vector<std::size_t>, parts> members;  // each part's points, in order
+  for (std::vector<std::size_t>& m : members) m.reserve(points.size() / parts * 2);
+  for (std::size_t i = 0; i < points.size(); ++i) members[hashes[i] % parts].push_back(i);
   std::array<std::vector<found>, parts> grouped;
   parallel_for(parts, 1, [&](std::size_t part) {
     const auto hash = [&hashes](std::size_t i) { return hashes[i]; };
@@ -89,8 +92,7 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
     // Off the singular set every orientation is reached twice ((a, b, c) and its mirror
     // triple), so about half the points are distinct: room for them at once.
     classes.reserve(points.size() / parts / 2 + 16);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (hashes[i] % parts != part) continue;
+    for (const std::size_t i : members[part]) {
       auto [it, inserted] = seen.emplace(i, classes.size());
       if (inserted) classes.push_back({i, {}});
       classes[it->second].triples.push_back(points[i].degrees);
