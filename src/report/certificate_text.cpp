@@ -2,6 +2,7 @@
 /// Plain-text emitter for theorem certificates.
 #include "report/certificate_text.hpp"
 
+#include "report/text_pieces.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
@@ -93,13 +94,7 @@ std::vector<std::string> certificates_to_text_pieces(const std::vector<certifica
 }
 
 std::string certificates_to_text(const std::vector<certificate>& certificates) {
-  const std::vector<std::string> pieces = certificates_to_text_pieces(certificates);
-  std::size_t size = 0;
-  for (const std::string& p : pieces) size += p.size();
-  std::string out;
-  out.reserve(size);
-  for (const std::string& p : pieces) out += p;
-  return out;
+  return joined(certificates_to_text_pieces(certificates));
 }
 
 }  // namespace rotproof

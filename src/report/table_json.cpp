@@ -2,6 +2,7 @@
 /// JSON emitter for the orientation table.
 #include "report/table_json.hpp"
 
+#include "report/text_pieces.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <nlohmann/json.hpp>
@@ -163,13 +164,7 @@ std::vector<std::string> table_to_json_pieces(const orientation_table& table) {
 }
 
 std::string table_to_json(const orientation_table& table) {
-  const std::vector<std::string> pieces = table_to_json_pieces(table);
-  std::size_t size = 0;
-  for (const std::string& p : pieces) size += p.size();
-  std::string out;
-  out.reserve(size);
-  for (const std::string& p : pieces) out += p;
-  return out;
+  return joined(table_to_json_pieces(table));
 }
 
 }  // namespace rotproof
