@@ -87,6 +87,7 @@ int write_pieces(int fd, const std::vector<std::string_view>& pieces) {
       if (errno == EINTR) continue;
       return errno;
     }
+    if (written == 0) return EIO;  // nothing taken and no error: give up rather than spin
     // writev may write less than asked (signals, quotas, pipes): skip what went, go on from there.
     auto left = static_cast<std::size_t>(written);
     while (first < pending.size() && left >= pending[first].iov_len) left -= pending[first++].iov_len;

@@ -61,6 +61,7 @@ word_value<N> word_of(const exact& x) {
   v.fits = x.dyadic_parts(num, v.exponent) && (N == 8 || basis::no_nested_part(num));
   for (std::size_t k = 0; k < N; ++k) v.num[k] = num[k];
   v.bits = bit_length(v.num);
+  v.fits = v.fits && v.bits <= 62;  // (no numerator of -2^63 to negate)
   return v;
 }
 
@@ -274,7 +275,9 @@ std::optional<exact> rodrigues_sine(const axis_angle& aa) {
 }  // namespace
 
 std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact_matrix& m) {
-  if (aa.root.is_zero()) return std::nullopt;
+  // A zero root, or a "known" angle off the lattice (to_matrix would throw), is left to exact
+  // arithmetic, which spells out what is wrong.
+  if (aa.root.is_zero() || (aa.angle_known && aa.angle_degrees % 15 != 0)) return std::nullopt;
   const std::optional<exact> sine = rodrigues_sine(aa);
   if (!sine) return std::nullopt;
   // to_matrix's entries m_ij = sigma K(a)_ij + (1 - c) r a_i a_j, m_ii = 1 - (1 - c) r (a_j^2 +
@@ -446,10 +449,19 @@ const cosine_facts& cached_facts_of(const exact& c) {
   };
   constexpr std::size_t bound = 4096;
   thread_local std::unordered_map<exact, cosine_facts, hash> cache;
+  thread_local cosine_facts unshared;
   const auto found = cache.find(c);
   if (found != cache.end()) return found->second;
+  cosine_facts facts = facts_of(c);
+  // The root is copied into the axis-angle pair, which other threads read: only a root in the
+  // fast form (no reference-counted CLN number) may be shared that way, so any other is made
+  // afresh for each pair (no such root arises on the lattice).
+  if (!facts.root.in_fast_form() || !c.in_fast_form()) {
+    unshared = std::move(facts);
+    return unshared;
+  }
   if (cache.size() >= bound) cache.clear();
-  return cache.emplace(c, facts_of(c)).first->second;
+  return cache.emplace(c, std::move(facts)).first->second;
 }
 
 }  // namespace

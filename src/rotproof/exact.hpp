@@ -42,6 +42,9 @@ class exact {
   bool is_zero() const;
   /// True when the value is rational (no radical term).
   bool is_rational() const;
+  /// True when the value is held in the fast form (Q(sqrt 2, sqrt 3, t) with small integers):
+  /// such a value owns no reference-counted CLN number, so threads may share its copies.
+  bool in_fast_form() const { return fast_; }
   /// The value as a rational; precondition: is_rational().
   cln::cl_RA rational_value() const;
   /// True, with the value in `value`, when it is an integer below 2^27 in magnitude, so that

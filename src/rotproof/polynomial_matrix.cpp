@@ -191,6 +191,18 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
       for (std::size_t c = 0; c < columns; ++c) by_second_and_third[e][b * columns + c] = value_at(e, p, c);
     }
   });
+  // Those copies land in matrices that other threads fill: only values in the fast form (no
+  // reference-counted CLN number) may be shared so; an entry with any other is evaluated at
+  // every triple instead (no rotation's entry is such).
+  for (std::size_t e = 0; e < 9; ++e) {
+    if (!free_of_first[e]) continue;
+    for (const exact& v : by_second_and_third[e]) {
+      if (v.in_fast_form()) continue;
+      free_of_first[e] = false;
+      by_second_and_third[e].clear();
+      break;
+    }
+  }
   // Each (a, b) fills its own n matrices: independent work, spread over the cores.
   parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
     const int a = static_cast<int>(ab) / n;

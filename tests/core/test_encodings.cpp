@@ -219,4 +219,8 @@ TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigue
   odd.cos_angle = exact::sqrt_of(2) * rational(1, 3);
   odd.angle_known = false;
   CHECK_FALSE(unit_and_rebuilds_on_words(odd, identity_matrix()).has_value());
+  // A "known" angle off the lattice is left to exact arithmetic too (which reports it).
+  axis_angle off = to_axis_angle(identity_matrix());
+  off.angle_degrees = 10;
+  CHECK_FALSE(unit_and_rebuilds_on_words(off, identity_matrix()).has_value());
 }

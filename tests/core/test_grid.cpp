@@ -292,6 +292,9 @@ TEST_CASE("grid: on_grid's shared entries (free of the first or the third angle)
   odd(0, 1) = 3;                         // a constant
   odd(1, 1) = sym.sin[0];                // the first angle alone
   odd(2, 2) = sym.cos[2] * sym.cos[1];   // free of the first angle
+  // Free of the first angle and beyond the fast form (a denominator of 3^40): not shared
+  // between threads, evaluated at every triple.
+  odd(2, 1) = sym.sin[2] * sym.cos[1] * GiNaC::pow(GiNaC::numeric(3), -40);
   const polynomial_matrix p(odd, sym);
   const std::vector<exact_matrix> grid = p.on_grid(30);
   const std::vector<std::array<int, 3>> triples = grid_triples(30);
@@ -299,6 +302,7 @@ TEST_CASE("grid: on_grid's shared entries (free of the first or the third angle)
   for (std::size_t i = 0; i < triples.size(); ++i)
     if (grid[i] != p.at(triples[i])) ++differ;
   CHECK(differ == 0);
+  CHECK_FALSE(grid[5][2][1].in_fast_form());
 }
 
 TEST_CASE("grid: distinct classes come in order of first appearance, each point in exactly one", "[grid]") {
