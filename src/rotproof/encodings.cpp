@@ -130,41 +130,36 @@ std::optional<bool> same_value(const word_value<N>& a, const word_value<N>& b) {
   return any == 0;
 }
 
-// q times the elementary quaternion (c, s e) about one axis, written out: the product of
-// (w, v) and (c, s e) is (c w - s v.e, c v + s w e + s v x e), so 8 products instead of the
-// 16 of a general product (which would multiply by the two zero components too).
-quaternion times_elementary(const quaternion& q, axis about, const exact& c, const exact& s) {
-  const exact cw = c * q.w, cx = c * q.x, cy = c * q.y, cz = c * q.z;
-  const exact sw = s * q.w, sx = s * q.x, sy = s * q.y, sz = s * q.z;
+// (w, x, y, z) times the elementary quaternion (c, s e) about one axis, written out for exact
+// values and for machine words alike: the product of (w, v) and (c, s e) is (c w - s v.e,
+// c v + s w e + s v x e), so 8 products instead of the 16 of a general product (which would
+// multiply by the two zero components too).
+template <typename V>
+std::array<V, 4> times_elementary(const std::array<V, 4>& q, axis about, const V& c, const V& s) {
+  const V cw = c * q[0], cx = c * q[1], cy = c * q[2], cz = c * q[3];
+  const V sw = s * q[0], sx = s * q[1], sy = s * q[2], sz = s * q[3];
   switch (about) {
-    case axis::x: return quaternion{cw - sx, cx + sw, cy + sz, cz - sy};  // v x e_x = (0, z, -y)
-    case axis::y: return quaternion{cw - sy, cx - sz, cy + sw, cz + sx};  // v x e_y = (-z, 0, x)
-    case axis::z: return quaternion{cw - sz, cx + sy, cy - sx, cz + sw};  // v x e_z = (y, -x, 0)
+    case axis::x: return {cw - sx, cx + sw, cy + sz, cz - sy};  // v x e_x = (0, z, -y)
+    case axis::y: return {cw - sy, cx - sz, cy + sw, cz + sx};  // v x e_y = (-z, 0, x)
+    case axis::z: return {cw - sz, cx + sy, cy - sx, cz + sw};  // v x e_z = (y, -x, 0)
   }
   throw std::invalid_argument("times_elementary(): unknown axis");
 }
 
-// times_elementary on machine words (every half-angle quaternion of the 15-degree lattice lies
-// in Q(sqrt 2, sqrt 3, t) over a power of two), each component made exact once at the end
-// instead of normalised after each of the 12 operations; nullopt when a value does not fit.
-std::optional<quaternion> times_elementary_on_words(const quaternion& q, axis about, const exact& c, const exact& s) {
+// The product on machine words when q, c and s lie in Q(sqrt 2, sqrt 3, t) over a power of two
+// (every half-angle quaternion of the 15-degree lattice), each component made exact once at the
+// end instead of normalised after each of the 12 operations; in exact arithmetic otherwise.
+quaternion times_elementary(const quaternion& q, axis about, const exact& c, const exact& s) {
   using word = word_value<8>;
-  const word wc = word_of<8>(c), ws = word_of<8>(s);
-  const word w = word_of<8>(q.w), x = word_of<8>(q.x), y = word_of<8>(q.y), z = word_of<8>(q.z);
-  const word cw = wc * w, cx = wc * x, cy = wc * y, cz = wc * z;
-  const word sw = ws * w, sx = ws * x, sy = ws * y, sz = ws * z;
-  std::array<word, 4> out;
-  switch (about) {
-    case axis::x: out = {cw - sx, cx + sw, cy + sz, cz - sy}; break;  // v x e_x = (0, z, -y)
-    case axis::y: out = {cw - sy, cx - sz, cy + sw, cz + sx}; break;  // v x e_y = (-z, 0, x)
-    case axis::z: out = {cw - sz, cx + sy, cy - sx, cz + sw}; break;  // v x e_z = (y, -x, 0)
+  const std::array<word, 4> out = times_elementary<word>(
+      {word_of<8>(q.w), word_of<8>(q.x), word_of<8>(q.y), word_of<8>(q.z)}, about, word_of<8>(c), word_of<8>(s));
+  if (std::all_of(out.begin(), out.end(), [](const word& v) { return v.fits && v.exponent <= 62; })) {
+    std::array<exact, 4> parts;
+    for (std::size_t k = 0; k < 4; ++k) parts[k] = exact::from_parts(out[k].num, std::int64_t{1} << out[k].exponent);
+    return quaternion{parts[0], parts[1], parts[2], parts[3]};
   }
-  std::array<exact, 4> parts;
-  for (std::size_t k = 0; k < 4; ++k) {
-    if (!out[k].fits || out[k].exponent > 62) return std::nullopt;
-    parts[k] = exact::from_parts(out[k].num, std::int64_t{1} << out[k].exponent);
-  }
-  return quaternion{parts[0], parts[1], parts[2], parts[3]};
+  const std::array<exact, 4> p = times_elementary<exact>({q.w, q.x, q.y, q.z}, about, c, s);
+  return quaternion{p[0], p[1], p[2], p[3]};
 }
 
 // The elementary quaternion about one axis on its own.
@@ -195,10 +190,8 @@ quaternion first_two(const convention& conv, const std::array<int, 3>& degrees) 
 // (the inverse rotation).
 quaternion finish(const convention& conv, const quaternion& first_two, const std::array<int, 3>& degrees) {
   const std::size_t last = composition_order(conv)[2];
-  const exact c = cos_half_degrees(degrees[last]);
-  const exact s = sin_half_degrees(degrees[last]);
-  const std::optional<quaternion> on_words = times_elementary_on_words(first_two, conv.sequence[last], c, s);
-  const quaternion active = on_words ? *on_words : times_elementary(first_two, conv.sequence[last], c, s);
+  const quaternion active = times_elementary(first_two, conv.sequence[last], cos_half_degrees(degrees[last]),
+                                             sin_half_degrees(degrees[last]));
   return conv.passive ? quaternion{active.w, -active.x, -active.y, -active.z} : active;
 }
 
@@ -292,8 +285,9 @@ std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact
   const bool by_sine = r == exact(1) && !sigma.is_zero();
   const exact& mu_r = by_sine ? sigma : r;  // mu r
   const exact_vector b{mu_r * aa.axis[0], mu_r * aa.axis[1], mu_r * aa.axis[2]};
-  const exact big_r = by_sine ? sigma * sigma : r;
-  const exact big_s = by_sine ? sigma * sigma : sigma;
+  const exact sigma_squared = by_sine ? sigma * sigma : exact();
+  const exact& big_r = by_sine ? sigma_squared : r;
+  const exact& big_s = by_sine ? sigma_squared : sigma;
   using word = word_value<4>;
   const word rw = word_of<4>(big_r);
   const word one_minus_c = word_of<4>(exact(1) - aa.cos_angle);

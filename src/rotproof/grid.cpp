@@ -6,6 +6,8 @@
 #include "rotproof/polynomial_matrix.hpp"
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <list>
 #include <mutex>
 #include <unordered_map>
@@ -75,40 +77,36 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
   // the cores. The classes then come out in order of first appearance, whatever the hash.
   std::vector<std::size_t> hashes(points.size());
   parallel_for(points.size(), 512, [&](std::size_t i) { hashes[i] = structural_hash()(points[i].matrix); });
-  struct found {
-    std::size_t first;  // index of the first point reaching the matrix
-    std::vector<std::array<int, 3>> triples;
-  };
   constexpr std::size_t parts = 16;
   std::array<std::vector<std::size_t>, parts> members;  // each part's points, in order
   for (std::vector<std::size_t>& m : members) m.reserve(points.size() / parts * 2);
   for (std::size_t i = 0; i < points.size(); ++i) members[hashes[i] % parts].push_back(i);
-  std::array<std::vector<found>, parts> grouped;
+  std::array<std::vector<matrix_class>, parts> grouped;
   parallel_for(parts, 1, [&](std::size_t part) {
     const auto hash = [&hashes](std::size_t i) { return hashes[i]; };
     const auto equal = [&points](std::size_t i, std::size_t j) { return points[i].matrix == points[j].matrix; };
     std::unordered_map<std::size_t, std::size_t, decltype(hash), decltype(equal)> seen(points.size() / parts, hash, equal);
-    std::vector<found>& classes = grouped[part];
+    std::vector<matrix_class>& classes = grouped[part];
     // Off the singular set every orientation is reached twice ((a, b, c) and its mirror
     // triple), so about half the points are distinct: room for them at once.
     classes.reserve(points.size() / parts / 2 + 16);
     for (const std::size_t i : members[part]) {
       auto [it, inserted] = seen.emplace(i, classes.size());
-      if (inserted) classes.push_back({i, {}});
+      if (inserted) classes.push_back({&points[i].matrix, {}});
       classes[it->second].triples.push_back(points[i].degrees);
     }
-    for (found& c : classes) std::sort(c.triples.begin(), c.triples.end());
+    for (matrix_class& c : classes) std::sort(c.triples.begin(), c.triples.end());
   });
-  std::vector<found> all;
-  std::size_t total = 0;
-  for (const std::vector<found>& part : grouped) total += part.size();
-  all.reserve(total);
-  for (std::vector<found>& part : grouped)
-    for (found& c : part) all.push_back(std::move(c));
-  std::sort(all.begin(), all.end(), [](const found& x, const found& y) { return x.first < y.first; });
   std::vector<matrix_class> classes;
-  classes.reserve(all.size());
-  for (found& c : all) classes.push_back({&points[c.first].matrix, std::move(c.triples)});
+  std::size_t total = 0;
+  for (const std::vector<matrix_class>& part : grouped) total += part.size();
+  classes.reserve(total);
+  for (std::vector<matrix_class>& part : grouped)
+    for (matrix_class& c : part) classes.push_back(std::move(c));
+  // A class points at its first point's matrix, and the points lie in one vector: ordering the
+  // pointers orders the classes by first appearance.
+  std::sort(classes.begin(), classes.end(),
+            [](const matrix_class& x, const matrix_class& y) { return std::less<const exact_matrix*>()(x.matrix, y.matrix); });
   return classes;
 }
 

@@ -126,49 +126,42 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
   require_grid_step(step);
   const int n = 360 / step;
   const auto columns = static_cast<std::size_t>(n);
-  // Factors of the third angle, per entry and grid value, the monomials side by side; and
-  // whether all of an entry's factors at a value lie on words.
-  std::array<std::vector<std::vector<exact>>, 9> third;
-  std::array<std::vector<std::vector<plain_word>>, 9> third_words;
-  std::array<std::vector<bool>, 9> third_on_words;
-  for (std::size_t e = 0; e < 9; ++e) {
-    const std::vector<exact_polynomial::monomial>& monomials = entries_[e].monomials();
-    third[e].resize(columns);
-    third_words[e].resize(columns);
-    third_on_words[e].assign(columns, true);
-    for (std::size_t c = 0; c < columns; ++c) {
-      for (const auto& mono : monomials) {
-        third[e][c].push_back(exact_polynomial::factor(mono.powers[2], static_cast<int>(c) * step));
-        const std::optional<plain_word> w = plain_word_of(third[e][c].back());
-        third_on_words[e][c] = third_on_words[e][c] && w.has_value();
-        third_words[e][c].push_back(w.value_or(plain_word{}));
-      }
-    }
-  }
-  // coefficient * f0(a) * f1(b) for each monomial of entry e: shared by the n triples (a, b, *).
-  struct prefix {
+  // An entry's factors, one per monomial, side by side in exact form and on words, and whether
+  // all of them lie on words: the third angle's per grid value, and the product of the
+  // coefficient with the first two angles' (shared by the n triples (a, b, *)).
+  struct factors {
     std::vector<exact> values;
     std::vector<plain_word> words;
     bool on_words = true;
-  };
-  const auto prefix_of = [&](std::size_t e, int a, int b) {
-    prefix p;
-    for (const auto& mono : entries_[e].monomials()) {
-      p.values.push_back(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
-                         exact_polynomial::factor(mono.powers[1], b * step));
-      const std::optional<plain_word> w = plain_word_of(p.values.back());
-      p.on_words = p.on_words && w.has_value();
-      p.words.push_back(w.value_or(plain_word{}));
+    void add(exact value) {
+      const std::optional<plain_word> w = plain_word_of(value);
+      on_words = on_words && w.has_value();
+      words.push_back(w.value_or(plain_word{}));
+      values.push_back(std::move(value));
     }
+  };
+  std::array<std::vector<factors>, 9> third;  // [e][c]
+  for (std::size_t e = 0; e < 9; ++e) {
+    third[e].resize(columns);
+    for (std::size_t c = 0; c < columns; ++c)
+      for (const auto& mono : entries_[e].monomials())
+        third[e][c].add(exact_polynomial::factor(mono.powers[2], static_cast<int>(c) * step));
+  }
+  const auto prefix_of = [&](std::size_t e, int a, int b) {
+    factors p;
+    for (const auto& mono : entries_[e].monomials())
+      p.add(mono.coefficient * exact_polynomial::factor(mono.powers[0], a * step) *
+            exact_polynomial::factor(mono.powers[1], b * step));
     return p;
   };
-  const auto value_at = [&](std::size_t e, const prefix& p, std::size_t c) {
-    if (p.on_words && third_on_words[e][c]) {
-      if (std::optional<exact> on_words = sum_on_words(p.words.data(), third_words[e][c].data(), p.values.size()))
+  const auto value_at = [&](std::size_t e, const factors& p, std::size_t c) {
+    const factors& t = third[e][c];
+    if (p.on_words && t.on_words) {
+      if (std::optional<exact> on_words = sum_on_words(p.words.data(), t.words.data(), p.values.size()))
         return std::move(*on_words);
     }
     exact sum;
-    for (std::size_t k = 0; k < p.values.size(); ++k) sum += p.values[k] * third[e][c][k];
+    for (std::size_t k = 0; k < p.values.size(); ++k) sum += p.values[k] * t.values[k];
     return sum;
   };
   // An Euler matrix has a column free of the third angle and a row free of the first (for
@@ -187,7 +180,7 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
   parallel_for(columns, 1, [&](std::size_t b) {
     for (std::size_t e = 0; e < 9; ++e) {
       if (!free_of_first[e]) continue;
-      const prefix p = prefix_of(e, 0, static_cast<int>(b));
+      const factors p = prefix_of(e, 0, static_cast<int>(b));
       for (std::size_t c = 0; c < columns; ++c) by_second_and_third[e][b * columns + c] = value_at(e, p, c);
     }
   });
@@ -207,7 +200,7 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
   parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
     const int a = static_cast<int>(ab) / n;
     const int b = static_cast<int>(ab) % n;
-    std::array<prefix, 9> prefixes;
+    std::array<factors, 9> prefixes;
     std::array<exact, 9> fixed;  // the entries free of the third angle, at (a, b)
     for (std::size_t e = 0; e < 9; ++e) {
       if (free_of_first[e]) continue;

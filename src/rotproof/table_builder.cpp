@@ -88,7 +88,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
     const std::size_t i = order[rank].second;
     orientation& o = table.orientations[rank];
     o.index = static_cast<int>(rank + 1);
-    o.angles = angles[i];
+    o.angles = ranked_angles[rank];
     o.q = canonical_sign(o.q);
     o.rotation = to_axis_angle(*classes[i].matrix);
     o.matrix = *classes[i].matrix;
