@@ -37,7 +37,6 @@ void emit_views(const std::string& path, const std::vector<std::string_view>& pi
 
 }  // namespace
 
-
 void emit(const std::string& path, const std::string& content) {
   emit_views(path, {content});
 }

@@ -20,7 +20,6 @@
 #include <functional>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 #include <vector>
 
 namespace rotproof {

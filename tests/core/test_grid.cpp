@@ -238,21 +238,26 @@ TEST_CASE("grid: on_grid's machine-word sums fall back when scales differ or den
 
 TEST_CASE("grid: on_grid agrees with exact evaluation for every convention", "[grid]") {
   // The grid is what the table and the encodings theorem read as "the symbolic matrix at these
-  // angles": checked against direct exact evaluation for all 24 conventions at step 30.
+  // angles": checked against direct exact evaluation for all 24 conventions, active and
+  // passive, at step 30. Each Euler matrix has a column free of its third angle and a row free
+  // of its first, which on_grid evaluates once and copies.
   const std::vector<std::array<int, 3>> triples = grid_triples(30);
   std::size_t conventions = 0;
-  for (const convention& conv : all_conventions()) {
-    const angle_symbols sym = make_angle_symbols(conv);
-    const polynomial_matrix p(rotation_matrix(conv, sym), sym);
-    const std::vector<exact_matrix> grid = p.on_grid(30);
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < triples.size(); ++i)
-      if (grid[i] != p.at(triples[i])) ++differ;
-    INFO(conv.full_id());
-    CHECK(differ == 0);
-    ++conventions;
+  for (const convention& base : all_conventions()) {
+    for (const bool passive : {false, true}) {
+      const convention conv = find_convention(base.id, passive);
+      const angle_symbols sym = make_angle_symbols(conv);
+      const polynomial_matrix p(rotation_matrix(conv, sym), sym);
+      const std::vector<exact_matrix> grid = p.on_grid(30);
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < triples.size(); ++i)
+        if (grid[i] != p.at(triples[i])) ++differ;
+      INFO(conv.full_id());
+      CHECK(differ == 0);
+      ++conventions;
+    }
   }
-  CHECK(conventions == 24);
+  CHECK(conventions == 48);
 }
 
 TEST_CASE("grid: rotation_on_words leaves large numerators to exact arithmetic", "[grid]") {
@@ -267,24 +272,10 @@ TEST_CASE("grid: rotation_on_words leaves large numerators to exact arithmetic",
   CHECK(rotation_on_words(near_limit) == std::optional<bool>(false));
 }
 
-TEST_CASE("grid: on_grid's shared entries (free of the first or the third angle) agree with exact evaluation, all 48", "[grid]") {
-  // Each Euler matrix has a column free of its third angle and a row free of its first, which
-  // on_grid evaluates once and copies; any other shape (an entry free of the middle angle, a
-  // constant, an entry of the first angle alone) must come out right too.
-  for (const convention& base : all_conventions()) {
-    for (const bool passive : {false, true}) {
-      const convention conv = find_convention(base.id, passive);
-      const angle_symbols sym = make_angle_symbols(conv);
-      const polynomial_matrix p(rotation_matrix(conv, sym), sym);
-      const std::vector<exact_matrix> grid = p.on_grid(45);
-      const std::vector<std::array<int, 3>> triples = grid_triples(45);
-      std::size_t differ = 0;
-      for (std::size_t i = 0; i < triples.size(); ++i)
-        if (grid[i] != p.at(triples[i])) ++differ;
-      INFO(conv.full_id());
-      CHECK(differ == 0);
-    }
-  }
+TEST_CASE("grid: on_grid's shared entries agree with exact evaluation for a matrix of odd shapes", "[grid]") {
+  // Beyond the Euler shapes (a column free of the third angle, a row free of the first): an
+  // entry free of the middle angle, a constant, an entry of the first angle alone, and one free
+  // of the first angle but beyond the fast form must come out right too.
   const convention& conv = heading_attitude_bank();
   const angle_symbols sym = make_angle_symbols(conv);
   GiNaC::matrix odd = rotation_matrix(conv, sym);
