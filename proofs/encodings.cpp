@@ -69,22 +69,27 @@ std::string angle_string(const axis_angle& aa) {
   return out;
 }
 
-// The symbolic matrix at these angles: read from the evaluated grid when they lie on it (the
-// grid is that substitution, made once for all triples), else substituted here.
-exact_matrix substituted(const std::array<int, 3>& angles, const std::vector<grid_point>& grid, int step,
-                         const polynomial_matrix& rotation) {
+// The index of these angles in the grid, or nullopt when they are off it.
+std::optional<std::size_t> grid_index(const std::array<int, 3>& angles, const std::vector<grid_point>& grid, int step) {
   const int n = 360 / step;
   std::size_t index = 0;
   for (const int angle : angles) {
     const int turn = ((angle % 360) + 360) % 360;
-    if (turn % step != 0) return rotation.at(angles);
+    if (turn % step != 0) return std::nullopt;
     index = index * static_cast<std::size_t>(n) + static_cast<std::size_t>(turn / step);
   }
-  if (index >= grid.size()) return rotation.at(angles);
-  const grid_point& p = grid[index];
+  if (index >= grid.size()) return std::nullopt;
   for (std::size_t i = 0; i < 3; ++i)
-    if (p.degrees[i] != ((angles[i] % 360) + 360) % 360) return rotation.at(angles);
-  return p.matrix;
+    if (grid[index].degrees[i] != ((angles[i] % 360) + 360) % 360) return std::nullopt;
+  return index;
+}
+
+// The symbolic matrix at these angles: read from the evaluated grid when they lie on it (the
+// grid is that substitution, made once for all triples), else substituted here.
+exact_matrix substituted(const std::array<int, 3>& angles, const std::vector<grid_point>& grid, int step,
+                         const polynomial_matrix& rotation) {
+  const std::optional<std::size_t> index = grid_index(angles, grid, step);
+  return index ? grid[*index].matrix : rotation.at(angles);
 }
 
 // The first failed check for one orientation, or "".
@@ -146,10 +151,24 @@ certificate prove_encodings(const proof_input& in) {
              "substitution of the canonical angles into the symbolic matrix";
   c.outcome = verdict::proven;
   const polynomial_matrix rotation(in.rotation, in.sym);
-  const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(in.rotation, in.sym, in.table.step);
+  const std::shared_ptr<const grid_classes> grouped = shared_classes(in.rotation, in.sym, in.table.step);
+  const std::vector<grid_point>& grid = grouped->points();
+  const std::vector<std::string>& printed = grouped->printed();
+  // The grid theorem printed each distinct matrix already: an orientation whose matrix is its
+  // angles' grid matrix (every one, unless the table is wrong) reuses that text.
+  const auto append_matrix = [&](std::string& out, const orientation& o) {
+    if (const std::optional<std::size_t> index = grid_index(o.angles, grid, in.table.step)) {
+      const std::size_t k = grouped->class_of(*index);
+      if (*grouped->classes()[k].matrix == o.matrix) {
+        out += printed[k];
+        return;
+      }
+    }
+    append_to(out, o.matrix);
+  };
   const std::vector<orientation>& all = in.table.orientations;
   check_each(
-      c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation, *grid); },
+      c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation, grid); },
       [&](std::size_t i, const std::string& failure) {
         const orientation& o = all[i];
         std::string result;
@@ -163,7 +182,7 @@ certificate prove_encodings(const proof_input& in) {
         result += ": ";
         if (failure.empty()) {
           result += "all rebuild ";
-          append_to(result, o.matrix);
+          append_matrix(result, o);
         } else {
           result += failure;
         }

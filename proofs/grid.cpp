@@ -4,6 +4,7 @@
 #include "proof_support.hpp"
 
 #include "rotproof/grid.hpp"
+#include "rotproof/parallel.hpp"
 
 namespace rotproof {
 namespace {
@@ -47,22 +48,30 @@ certificate prove_grid(const proof_input& in) {
                 in.conv.angle_names[1] + ", " + in.conv.angle_names[2] + " in multiples of " + std::to_string(step) +
                 " degrees gives an exact " + (integer ? "integer " : "") + "matrix R with R^T R = I and det R = 1";
   c.method = "substitute the exact cosines and sines into the symbolic matrix and check each "
-             "matrix in exact arithmetic";
+             "distinct matrix in exact arithmetic (combinations whose matrices are equal, found by exact "
+             "comparison, share one check)";
   c.outcome = verdict::proven;
-  const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(in.rotation, in.sym, step);
-  const std::vector<grid_point>& points = *grid;
+  // About half the points of a fine grid repeat a matrix (each orientation off the singular set
+  // is reached twice): each distinct matrix is checked and printed once.
+  const std::shared_ptr<const grid_classes> grouped = shared_classes(in.rotation, in.sym, step);
+  const std::vector<grid_point>& points = grouped->points();
+  const std::vector<matrix_class>& classes = grouped->classes();
+  std::vector<std::string> class_failures(classes.size());
+  parallel_for(classes.size(), 128, [&](std::size_t k) { class_failures[k] = grid_failure(*classes[k].matrix, integer); });
+  const std::vector<std::string>& printed = grouped->printed();
   check_each(
-      c, points.size(), 256, [&](std::size_t i) { return grid_failure(points[i].matrix, integer); },
+      c, points.size(), 256, [&](std::size_t i) { return class_failures[grouped->class_of(i)]; },
       [&](std::size_t i, const std::string& failure) {
+        const std::string& matrix = printed[grouped->class_of(i)];
         std::string result;
-        result.reserve(192);
-        append_to(result, points[i].matrix);
+        result.reserve(matrix.size() + 24);
+        result += matrix;
         result += ": ";
         result += failure.empty() ? "orthogonal, det 1" : failure;
         return proof_step{describe_angles(in.conv, points[i].degrees), std::move(result)};
       },
       [&](std::size_t i, const std::string& failure) {
-        return describe_angles(in.conv, points[i].degrees) + ": R = " + to_string(points[i].matrix) + ", " + failure;
+        return describe_angles(in.conv, points[i].degrees) + ": R = " + printed[grouped->class_of(i)] + ", " + failure;
       });
   return c;
 }

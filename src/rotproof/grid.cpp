@@ -42,32 +42,76 @@ std::vector<grid_point> evaluate_grid(const GiNaC::matrix& m, const angle_symbol
   return points;
 }
 
-std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step) {
-  struct entry {
-    std::vector<GiNaC::ex> key;
-    int step;
-    std::shared_ptr<const std::vector<grid_point>> grid;
-  };
+namespace {
+
+// The slot of shared_grid and shared_classes: the grid of (m, sym, step), and its classes once
+// asked for (with_classes).
+struct grid_slot {
+  std::vector<GiNaC::ex> key;
+  int step;
+  std::shared_ptr<const std::vector<grid_point>> grid;
+  std::shared_ptr<const grid_classes> classes;  // made on first request
+};
+
+grid_slot recent_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step, bool with_classes) {
   // Two slots, most recent first: `prove` asks for its own step and for the quarter-turn grid
   // (the group theorems), then for its own step again (the grid theorem).
   constexpr std::size_t slots = 2;
   static std::mutex guard;
-  static std::list<entry> recent;  // splicing moves no entry
+  static std::list<grid_slot> recent;  // splicing moves no entry
   std::vector<GiNaC::ex> key = expression_key(m, sym);
   const std::lock_guard<std::mutex> lock(guard);
-  const auto same = [&](const entry& e) {
+  const auto same = [&](const grid_slot& e) {
     return e.step == step && e.key.size() == key.size() &&
            std::equal(key.begin(), key.end(), e.key.begin(), [](const GiNaC::ex& a, const GiNaC::ex& b) { return a.is_equal(b); });
   };
-  const auto found = std::find_if(recent.begin(), recent.end(), same);
+  auto found = std::find_if(recent.begin(), recent.end(), same);
   if (found != recent.end()) {
     recent.splice(recent.begin(), recent, found);
-    return found->grid;
+  } else {
+    auto grid = std::make_shared<const std::vector<grid_point>>(evaluate_grid(m, sym, step));
+    if (recent.size() == slots) recent.pop_back();
+    recent.push_front(grid_slot{std::move(key), step, std::move(grid), nullptr});
   }
-  auto grid = std::make_shared<const std::vector<grid_point>>(evaluate_grid(m, sym, step));
-  if (recent.size() == slots) recent.pop_back();
-  recent.push_front(entry{std::move(key), step, grid});
-  return grid;
+  grid_slot& slot = recent.front();
+  if (with_classes && !slot.classes) slot.classes = std::make_shared<const grid_classes>(slot.grid);
+  return grid_slot{{}, step, slot.grid, slot.classes};
+}
+
+}  // namespace
+
+std::shared_ptr<const std::vector<grid_point>> shared_grid(const GiNaC::matrix& m, const angle_symbols& sym, int step) {
+  return recent_grid(m, sym, step, false).grid;
+}
+
+std::shared_ptr<const grid_classes> shared_classes(const GiNaC::matrix& m, const angle_symbols& sym, int step) {
+  return recent_grid(m, sym, step, true).classes;
+}
+
+grid_classes::grid_classes(std::shared_ptr<const std::vector<grid_point>> grid)
+    : grid_(std::move(grid)), classes_(distinct_matrices(*grid_)), class_of_(grid_->size()) {
+  // The points are a whole grid in grid_triples order: n^3 of them, so a triple's index is
+  // its three angles read as digits base n.
+  std::size_t n = 1;
+  while (n * n * n < grid_->size()) ++n;
+  if (n * n * n != grid_->size() || 360 % n != 0) throw std::logic_error("grid_classes(): not a whole grid");
+  const int step = 360 / static_cast<int>(n);
+  for (std::size_t k = 0; k < classes_.size(); ++k) {
+    for (const std::array<int, 3>& t : classes_[k].triples) {
+      std::size_t index = 0;
+      for (const int angle : t) index = index * n + static_cast<std::size_t>(angle / step);
+      if ((*grid_)[index].degrees != t) throw std::logic_error("grid_classes(): not a whole grid");
+      class_of_[index] = static_cast<std::uint32_t>(k);
+    }
+  }
+}
+
+const std::vector<std::string>& grid_classes::printed() const {
+  std::call_once(printed_once_, [this] {
+    printed_.resize(classes_.size());
+    parallel_for(classes_.size(), 128, [this](std::size_t k) { append_to(printed_[k], *classes_[k].matrix); });
+  });
+  return printed_;
 }
 
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points) {

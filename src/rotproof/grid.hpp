@@ -6,7 +6,10 @@
 #include "rotproof/symbolic.hpp"
 
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <mutex>
+#include <string>
 #include <vector>
 
 namespace rotproof {
@@ -43,5 +46,30 @@ struct matrix_class {
 };
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& points);
 std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>&& points) = delete;
+
+/// A shared grid's distinct matrices, with what the theorems of one run read of them more than
+/// once. The table and the grid and encodings theorems of a step-15 prove all work per distinct
+/// matrix (6,384 of 13,824 points), so the grouping is made once and each matrix is printed
+/// once, when first asked for.
+class grid_classes {
+ public:
+  explicit grid_classes(std::shared_ptr<const std::vector<grid_point>> grid);
+  const std::vector<grid_point>& points() const { return *grid_; }
+  const std::vector<matrix_class>& classes() const { return classes_; }  ///< distinct_matrices(points())
+  std::size_t class_of(std::size_t point) const { return class_of_[point]; }
+  /// Each class' matrix as append_to prints it (computed over the cores on the first call).
+  const std::vector<std::string>& printed() const;
+
+ private:
+  std::shared_ptr<const std::vector<grid_point>> grid_;  // keeps the points the classes point into
+  std::vector<matrix_class> classes_;
+  std::vector<std::uint32_t> class_of_;
+  mutable std::once_flag printed_once_;
+  mutable std::vector<std::string> printed_;
+};
+
+/// grid_classes of shared_grid(m, sym, step), kept as long as that grid is: made once per
+/// grid and run. Main thread only, like shared_grid.
+std::shared_ptr<const grid_classes> shared_classes(const GiNaC::matrix& m, const angle_symbols& sym, int step);
 
 }  // namespace rotproof

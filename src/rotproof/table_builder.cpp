@@ -50,8 +50,9 @@ void add_group_structure(orientation_table& table) {
 orientation_table build_orientation_table(const convention& conv, int step) {
   const angle_symbols sym = make_angle_symbols(conv);
   const GiNaC::matrix r = rotation_matrix(conv, sym);
-  const std::shared_ptr<const std::vector<grid_point>> grid = shared_grid(r, sym, step);
-  const std::vector<grid_point>& points = *grid;
+  // Shared with the theorems of a prove run, which read the same classes.
+  const std::shared_ptr<const grid_classes> grouped = shared_classes(r, sym, step);
+  const std::vector<grid_point>& points = grouped->points();
   // Singular where det(J^T J) vanishes at the exact angles.
   vanishing_test singular(exact_polynomial(jacobian_gram_determinant(r, sym), sym));
 
@@ -64,7 +65,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   table.angle_names = conv.angle_names;
   table.step = step;
   table.combinations = static_cast<int>(points.size());
-  std::vector<matrix_class> classes = distinct_matrices(points);
+  const std::vector<matrix_class>& classes = grouped->classes();
   // Canonical angles first: they fix the table order, so every orientation is then built in
   // its final place (orientations are large; building and then sorting them moved each again).
   // Picked among the triples that reach each matrix (integers only; the encodings theorem
@@ -94,10 +95,10 @@ orientation_table build_orientation_table(const convention& conv, int step) {
     o.matrix = *classes[i].matrix;
   });
   for (std::size_t rank = 0; rank < classes.size(); ++rank) {
-    std::vector<std::array<int, 3>>& triples = classes[order[rank].second].triples;
+    const std::vector<std::array<int, 3>>& triples = classes[order[rank].second].triples;
     orientation& o = table.orientations[rank];
     o.singular = singular(triples.front());  // caches, so on this thread only
-    o.combinations = std::move(triples);
+    o.combinations = triples;
   }
   if (step == 90) add_group_structure(table);
   return table;

@@ -5,6 +5,7 @@
 #include "rotproof/convention.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <utility>
 
@@ -79,6 +80,37 @@ TEST_CASE("grid: the shared grid survives one other grid asked for in between", 
   CHECK(shared_grid(r, sym, 90) == coarse);
   CHECK(shared_grid(r, sym, 45) != fine);
   CHECK(shared_grid(r, sym, 45)->size() == fine->size());
+}
+
+TEST_CASE("grid: shared classes map every point to its matrix's class, printed once, and follow the grid", "[grid]") {
+  const convention& conv = find_convention("ZYZ");
+  const angle_symbols sym = make_angle_symbols(conv);
+  const GiNaC::matrix r = rotation_matrix(conv, sym);
+  const auto grouped = shared_classes(r, sym, 45);
+  CHECK(shared_classes(r, sym, 45) == grouped);
+  CHECK(&grouped->points() == shared_grid(r, sym, 45).get());
+  const std::vector<grid_point>& points = grouped->points();
+  const std::vector<matrix_class>& classes = grouped->classes();
+  REQUIRE(classes.size() == distinct_matrices(points).size());
+  std::vector<std::size_t> members(classes.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::size_t k = grouped->class_of(i);
+    REQUIRE(k < classes.size());
+    CHECK(*classes[k].matrix == points[i].matrix);
+    CHECK(std::count(classes[k].triples.begin(), classes[k].triples.end(), points[i].degrees) == 1);
+    ++members[k];
+  }
+  for (std::size_t k = 0; k < classes.size(); ++k) CHECK(members[k] == classes[k].triples.size());
+  const std::vector<std::string>& printed = grouped->printed();
+  REQUIRE(printed.size() == classes.size());
+  for (std::size_t k = 0; k < classes.size(); ++k) CHECK(printed[k] == to_string(*classes[k].matrix));
+  CHECK(&grouped->printed() == &printed);
+  // Another matrix has a grid of its own, and so classes of its own.
+  GiNaC::matrix wrong = r;
+  wrong(2, 2) = -wrong(2, 2);
+  const auto other = shared_classes(wrong, sym, 45);
+  CHECK(other != grouped);
+  CHECK(other->points()[0].matrix != points[0].matrix);
 }
 
 TEST_CASE("grid: distinct matrices hash by representation, so equal values built apart meet", "[grid]") {
