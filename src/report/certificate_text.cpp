@@ -41,21 +41,28 @@ void append_line(std::string& out, std::string_view label, const std::string& te
   out += '\n';
 }
 
-void append_certificate_text(std::string& out, const certificate& c) {
-  std::size_t size = c.name.size() + c.statement.size() + c.method.size() + c.counterexample.size() + 128;
-  for (const proof_step& step : c.steps) size += step.description.size() + step.result.size() + 32;
+// Steps [begin, end) of c, with its head (name, statement, method) before them when head and
+// its verdict after them when tail.
+void append_certificate_part(std::string& out, const certificate& c, std::size_t begin, std::size_t end, bool head,
+                             bool tail) {
+  std::size_t size = 128;
+  if (head) size += c.name.size() + c.statement.size() + c.method.size();
+  if (tail) size += c.counterexample.size();
+  for (std::size_t i = begin; i < end; ++i) size += c.steps[i].description.size() + c.steps[i].result.size() + 32;
   out.reserve(out.size() + size);
-  append_line(out, "theorem: ", c.name);
-  append_line(out, "statement: ", c.statement);
-  append_line(out, "method: ", c.method);
-  out += "steps:\n";
-  for (std::size_t i = 0; i < c.steps.size(); ++i) {
+  if (head) {
+    append_line(out, "theorem: ", c.name);
+    append_line(out, "statement: ", c.statement);
+    append_line(out, "method: ", c.method);
+    out += "steps:\n";
+  }
+  for (std::size_t i = begin; i < end; ++i) {
     // "  12. " and then "      result: ", continuation lines under the first character.
     char number[32] = {' ', ' '};
-    char* end = std::to_chars(number + 2, number + sizeof number - 2, i + 1).ptr;
-    *end++ = '.';
-    *end++ = ' ';
-    const auto width = static_cast<std::size_t>(end - number);
+    char* last = std::to_chars(number + 2, number + sizeof number - 2, i + 1).ptr;
+    *last++ = '.';
+    *last++ = ' ';
+    const auto width = static_cast<std::size_t>(last - number);
     const std::string_view indent = spaces(width);
     out.append(number, width);
     append_indented(out, c.steps[i].description, indent);
@@ -65,8 +72,10 @@ void append_certificate_text(std::string& out, const certificate& c) {
     append_indented(out, c.steps[i].result, spaces(width + 8));
     out += '\n';
   }
-  out += std::string("verdict: ") + to_string(c.outcome) + "\n";
-  if (c.outcome == verdict::refuted) append_line(out, "counterexample: ", c.counterexample);
+  if (tail) {
+    out += std::string("verdict: ") + to_string(c.outcome) + "\n";
+    if (c.outcome == verdict::refuted) append_line(out, "counterexample: ", c.counterexample);
+  }
 }
 
 }  // namespace
@@ -82,12 +91,29 @@ std::string summary_line(const std::vector<certificate>& certificates) {
 }
 
 std::vector<std::string> certificates_to_text_pieces(const std::vector<certificate>& certificates) {
-  // Each certificate on its own (plain strings, so any thread may): at step 15 the grid and
-  // encodings certificates are megabytes each.
-  std::vector<std::string> pieces(certificates.size() + 1);
-  parallel_for(certificates.size(), 1, [&](std::size_t i) {
-    append_certificate_text(pieces[i], certificates[i]);
-    pieces[i] += '\n';
+  // Pieces of at most 512 steps (plain strings, so any thread may build any): at step 15 the
+  // grid and encodings certificates hold 13,824 and 6,384 steps, and with one piece per
+  // certificate one thread often drew both while the other idled (perf sched: 8 ms).
+  constexpr std::size_t block = 512;
+  struct part {
+    const certificate* c;
+    std::size_t begin, end;
+  };
+  std::vector<part> parts;
+  for (const certificate& c : certificates) {
+    std::size_t begin = 0;
+    do {
+      const std::size_t end = std::min(c.steps.size(), begin + block);
+      parts.push_back({&c, begin, end});
+      begin = end;
+    } while (begin < c.steps.size());
+  }
+  std::vector<std::string> pieces(parts.size() + 1);
+  parallel_for(parts.size(), 1, [&](std::size_t k) {
+    const part& p = parts[k];
+    const bool tail = p.end == p.c->steps.size();
+    append_certificate_part(pieces[k], *p.c, p.begin, p.end, p.begin == 0, tail);
+    if (tail) pieces[k] += '\n';
   });
   pieces.back() = summary_line(certificates) + "\n";
   return pieces;
