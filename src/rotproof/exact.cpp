@@ -170,17 +170,23 @@ bool exact::to_fast(const term_map& terms, fast_form& out) {
 void exact::set_terms(term_map terms) {
   fast_form f;
   if (to_fast(terms, f)) {
-    fast_ = true;
+    release();
     fast_value_ = f;
-    general_.reset();
   } else {
-    fast_ = false;
-    general_ = std::make_shared<const term_map>(std::move(terms));
+    set_general(std::move(terms));
   }
 }
 
+void exact::set_general(term_map terms) {
+  general_block* b = new general_block{{1}, std::move(terms)};
+  release();
+  fast_value_ = fast_form{};
+  std::memcpy(fast_value_.num.data(), &b, sizeof b);
+  fast_value_.den = 0;
+}
+
 term_map exact::terms() const {
-  if (!fast_) return *general_;
+  if (!fast()) return general();
   term_map out;
   for (std::size_t k = 0; k < 8; ++k) {
     if (fast_value_.num[k] == 0) continue;
@@ -334,21 +340,21 @@ exact exact::sqrt_of(const cln::cl_RA& r) {
 // ---- queries --------------------------------------------------------------------------
 
 bool exact::is_zero() const {
-  if (!fast_) return general_->empty();
+  if (!fast()) return general().empty();
   return all_zero(fast_value_.num);
 }
 
 bool operator==(const exact& a, const exact& b) {
-  if (a.fast_ != b.fast_) return false;  // each value has one representation
-  if (!a.fast_) return *a.general_ == *b.general_;
+  if (a.fast() != b.fast()) return false;  // each value has one representation
+  if (!a.fast()) return a.general() == b.general();
   return a.fast_value_.den == b.fast_value_.den && a.fast_value_.num == b.fast_value_.num;
 }
 
 bool representation_less(const exact& a, const exact& b) {
-  if (a.fast_ != b.fast_) return a.fast_;
-  if (!a.fast_) {
-    const term_map& x_terms = *a.general_;
-    const term_map& y_terms = *b.general_;
+  if (a.fast() != b.fast()) return a.fast();
+  if (!a.fast()) {
+    const term_map& x_terms = a.general();
+    const term_map& y_terms = b.general();
     return std::lexicographical_compare(x_terms.begin(), x_terms.end(), y_terms.begin(), y_terms.end(),
                                         [](const auto& x, const auto& y) {
                                           if (x.first < y.first) return true;
@@ -382,36 +388,36 @@ inline std::size_t hash_words(const std::array<std::int64_t, 8>& num, std::int64
 std::size_t exact::fast_form_hash::operator()(const fast_form& f) const { return hash_words(f.num, f.den); }
 
 std::size_t exact::representation_hash() const {
-  if (!fast_) return std::hash<std::string>()(to_string());  // rare: off the 7.5-degree lattice
+  if (!fast()) return std::hash<std::string>()(to_string());  // rare: off the 7.5-degree lattice
   return fast_form_hash()(fast_value_);
 }
 
 bool exact::is_rational() const {
-  if (fast_) return std::all_of(fast_value_.num.begin() + 1, fast_value_.num.end(), [](std::int64_t n) { return n == 0; });
-  return general_->empty() || (general_->size() == 1 && general_->begin()->first == radical{});
+  if (fast()) return std::all_of(fast_value_.num.begin() + 1, fast_value_.num.end(), [](std::int64_t n) { return n == 0; });
+  return general().empty() || (general().size() == 1 && general().begin()->first == radical{});
 }
 
 cln::cl_RA exact::rational_value() const {
   if (!is_rational()) throw std::domain_error("exact::rational_value(): value has a radical");
-  if (fast_) return cln::cl_RA(static_cast<long>(fast_value_.num[0])) / cln::cl_RA(static_cast<long>(fast_value_.den));
-  return general_->empty() ? cln::cl_RA(0) : general_->begin()->second;
+  if (fast()) return cln::cl_RA(static_cast<long>(fast_value_.num[0])) / cln::cl_RA(static_cast<long>(fast_value_.den));
+  return general().empty() ? cln::cl_RA(0) : general().begin()->second;
 }
 
 double exact::to_double() const {
   double value = 0.0;
-  if (fast_) {
+  if (fast()) {
     for (std::size_t k = 0; k < 8; ++k)
       if (fast_value_.num[k] != 0)
         value += static_cast<double>(fast_value_.num[k]) * basis_value(radical{radicands[k % 4], k >= 4});
     return value / static_cast<double>(fast_value_.den);
   }
-  for (const auto& [r, c] : *general_) value += cln::double_approx(c) * basis_value(r);
+  for (const auto& [r, c] : general()) value += cln::double_approx(c) * basis_value(r);
   return value;
 }
 
 int exact::sign() const {
   if (is_zero()) return 0;
-  if (fast_) {
+  if (fast()) {
     int non_zero = 0;
     double sum = 0.0;
     double magnitude = 0.0;
@@ -597,7 +603,7 @@ const std::string& exact::printed(const fast_form& f) {
 }
 
 void exact::append_to(std::string& out) const {
-  if (fast_) {
+  if (fast()) {
     out += printed(fast_value_);
   } else {
     out += to_string();
@@ -606,7 +612,7 @@ void exact::append_to(std::string& out) const {
 
 std::string exact::to_string() const {
   // Reduced: gcd(all numerators, den) = 1, so den is the common denominator of the terms.
-  if (fast_) return printed(fast_value_);
+  if (fast()) return printed(fast_value_);
   const term_map terms = this->terms();
   cln::cl_I denominator = 1;
   for (const auto& term : terms) denominator = cln::lcm(denominator, cln::denominator(term.second));
@@ -622,12 +628,12 @@ std::string exact::to_string() const {
 
 exact exact::operator-() const {
   exact result = *this;
-  if (fast_) {
+  if (fast()) {
     negate(result.fast_value_.num);
   } else {
-    term_map negated = *general_;
+    term_map negated = general();
     for (auto& term : negated) term.second = -term.second;
-    result.general_ = std::make_shared<const term_map>(std::move(negated));
+    result.set_general(std::move(negated));
   }
   return result;
 }
@@ -649,7 +655,7 @@ bool unit_integer_form(const std::array<std::int64_t, 8>& num, std::int64_t den)
 }  // namespace
 
 bool exact::dyadic_parts(std::array<std::int64_t, 8>& num, int& exponent) const {
-  if (!fast_) return false;
+  if (!fast()) return false;
   const std::int64_t den = fast_value_.den;  // > 0 in the fast form
   if ((den & (den - 1)) != 0) return false;
   num = fast_value_.num;
@@ -677,13 +683,13 @@ exact exact::from_parts(std::array<std::int64_t, 8> num, std::int64_t den) {
 }
 
 bool exact::small_integer(long& value) const {
-  if (!fast_ || !small_integer_form(fast_value_.num, fast_value_.den)) return false;
+  if (!fast() || !small_integer_form(fast_value_.num, fast_value_.den)) return false;
   value = static_cast<long>(fast_value_.num[0]);
   return true;
 }
 
 exact& exact::operator+=(const exact& other) {
-  if (fast_ && other.fast_) {
+  if (fast() && other.fast()) {
     if (all_zero(other.fast_value_.num)) return *this;
     if (all_zero(fast_value_.num)) {
       fast_value_ = other.fast_value_;
@@ -740,7 +746,7 @@ exact& exact::operator+=(const exact& other) {
 exact& exact::operator-=(const exact& other) { return *this += -other; }
 
 exact& exact::operator*=(const exact& other) {
-  if (fast_ && other.fast_) {
+  if (fast() && other.fast()) {
     // Zeros fill most matrices (every quarter-turn one, the skew matrices of Rodrigues).
     if (all_zero(fast_value_.num)) return *this;
     if (all_zero(other.fast_value_.num)) {
@@ -815,7 +821,7 @@ std::array<std::int64_t, 8> conjugate_numerators(std::array<std::int64_t, 8> num
 
 exact exact::inverse() const {
   if (is_zero()) throw std::domain_error("exact::inverse(): division by zero");
-  if (fast_) {
+  if (fast()) {
     // x * conj_t(x) has no t; times its sqrt(3)-conjugate, no sqrt(3); times its
     // sqrt(2)-conjugate, a rational r. So 1/x = (product of the three conjugates) / r.
     exact norm = *this;
@@ -828,7 +834,7 @@ exact exact::inverse() const {
       if (conjugate.fast_value_.num == norm.fast_value_.num) continue;  // no such generator in it
       cofactor *= conjugate;
       norm *= conjugate;
-      stayed_fast = norm.fast_ && cofactor.fast_;
+      stayed_fast = norm.fast() && cofactor.fast();
     }
     if (stayed_fast && norm.is_rational()) {
       // 1 / (p/q) = q/p, still in lowest terms; the sign moves to the numerator.

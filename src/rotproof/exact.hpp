@@ -7,10 +7,12 @@
 #include <cln/rational.h>
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
+#include <cstring>
 
 namespace rotproof {
 
@@ -33,6 +35,27 @@ struct radical {
 class exact {
  public:
   exact() = default;
+  exact(const exact& other) noexcept : fast_value_(other.fast_value_) {
+    if (!fast()) retain();
+  }
+  exact(exact&& other) noexcept : fast_value_(other.fast_value_) {
+    if (!fast()) other.fast_value_ = fast_form{};
+  }
+  exact& operator=(const exact& other) noexcept {
+    if (!other.fast()) other.retain();  // first, so that self-assignment keeps the block
+    release();
+    fast_value_ = other.fast_value_;
+    return *this;
+  }
+  exact& operator=(exact&& other) noexcept {
+    if (this != &other) {
+      release();
+      fast_value_ = other.fast_value_;
+      if (!fast()) other.fast_value_ = fast_form{};
+    }
+    return *this;
+  }
+  ~exact() { release(); }
   exact(long value);  // NOLINT(google-explicit-constructor): integers read naturally in formulas
   explicit exact(const cln::cl_RA& value);
 
@@ -44,7 +67,7 @@ class exact {
   bool is_rational() const;
   /// True when the value is held in the fast form (Q(sqrt 2, sqrt 3, t) with small integers):
   /// such a value owns no reference-counted CLN number, so threads may share its copies.
-  bool in_fast_form() const { return fast_; }
+  bool in_fast_form() const { return fast(); }
   /// The value as a rational; precondition: is_rational().
   cln::cl_RA rational_value() const;
   /// True, with the value in `value`, when it is an integer below 2^27 in magnitude, so that
@@ -111,11 +134,34 @@ class exact {
   void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can
   void add_term(std::map<radical, cln::cl_RA>& terms, const radical& r, const cln::cl_RA& coefficient) const;
 
-  bool fast_ = true;
+  // One value in 72 bytes: the fast form (den > 0), or, with den = 0 (which no fast form has),
+  // the general form: a pointer in num[0] to its term map, shared with a reference count
+  // because a value never changes once built, so that copies (matrices copy entries all the
+  // time) cost a pointer. Grids and tables hold tens of thousands of values, read over and
+  // over by both cores: a flag and a separate shared pointer beside the fast form made each
+  // value 96 bytes.
+  struct general_block {
+    std::atomic<long> references;
+    std::map<radical, cln::cl_RA> terms;
+  };
+  bool fast() const { return fast_value_.den != 0; }
+  general_block* block() const {
+    general_block* b = nullptr;
+    std::memcpy(&b, fast_value_.num.data(), sizeof b);
+    return b;
+  }
+  /// The term map of a value in the general form (precondition: !fast()).
+  const std::map<radical, cln::cl_RA>& general() const { return block()->terms; }
+  void retain() const { block()->references.fetch_add(1, std::memory_order_relaxed); }
+  /// Gives up this value's share of its term map, if any; the caller then overwrites fast_value_.
+  void release() noexcept {
+    if (fast()) return;
+    general_block* b = block();
+    if (b->references.fetch_sub(1, std::memory_order_acq_rel) == 1) delete b;
+  }
+  void set_general(std::map<radical, cln::cl_RA> terms);  ///< stores terms in the general form
+
   fast_form fast_value_;
-  // Only when !fast_; shared because a value never changes once built, so copies (matrices
-  // copy entries all the time) cost a pointer, and the fast form carries no map at all.
-  std::shared_ptr<const std::map<radical, cln::cl_RA>> general_;
 };
 
 inline exact operator+(exact a, const exact& b) { return a += b; }
