@@ -6,20 +6,21 @@
 # the 24 conventions `rotproof conventions --format json` lists, 13,824 combinations each) take
 # less wall time than one run of sympy_peer_grid.py 30 (intrinsic YZX, 1,728 combinations: exact
 # substitution, R^T R = I checked exactly, distinct matrices counted), timed in the same run.
-# ROUNDS (default 3) alternates the two sides that many times and judges by the median of each:
-# this machine's speed drifts by 20 % within a minute, which one round apiece leaves to chance.
+# ROUNDS (default 5) alternates the two sides that many times and judges by the median of the
+# rounds' ratios: this machine's speed drifts by 20 % and more within a minute, and each round
+# times both sides within seconds of each other, so the drift mostly cancels in its ratio.
 # Before timing, untimed checks: rotproof lists 24 conventions, its step-15 table says 13824
 # combinations, and SymPy's distinct count at step 30 equals rotproof's. Every timed process's
 # exit code is checked. Exit 0 whatever the ratio (it is a report); 1 if anything errored or
 # disagreed; 2 on misuse.
 set -euo pipefail
 
-usage() { echo "usage: bash $0 ROTPROOF_BINARY [ROUNDS (a positive integer, default 3)]" >&2; exit 2; }
+usage() { echo "usage: bash $0 ROTPROOF_BINARY [ROUNDS (a positive integer, default 5)]" >&2; exit 2; }
 die() { echo "bench_conventions: $*" >&2; exit 1; }
 
 [[ $# -eq 1 || $# -eq 2 ]] || usage
 rotproof=$1
-rounds=${2:-3}
+rounds=${2:-5}
 [[ $rounds =~ ^[1-9][0-9]*$ ]] || usage
 [[ -x $rotproof && ! -d $rotproof ]] || die "not an executable: $rotproof"
 case $rotproof in /*) ;; *) rotproof=$PWD/$rotproof ;; esac
@@ -65,7 +66,7 @@ rot_distinct=$("$python" -c 'import json, sys; print(json.load(open(sys.argv[1])
 median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { printf "%.3f", (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2) }'; }
 
 load_before=$(load)
-rot_walls=() rot_cpus=() sym_walls=() sym_cpus=()
+rot_walls=() rot_cpus=() sym_walls=() sym_cpus=() ratios=()
 for ((round = 1; round <= rounds; round++)); do
   child_cpu; cpu0=$(<"$tmp/cpu")
   # --- (a) rotproof: 24 conventions x (prove, table), 48 whole processes ---
@@ -87,7 +88,8 @@ for ((round = 1; round <= rounds; round++)); do
     || die "SymPy and rotproof disagree: rotproof says $rot_distinct distinct at step 30, SymPy: $(cat "$tmp/peer.out")"
   rot_walls+=("$(elapsed "$t0" "$t1")") rot_cpus+=("$(elapsed "$cpu0" "$cpu1")")
   sym_walls+=("$(elapsed "$t2" "$t3")") sym_cpus+=("$(elapsed "$cpu1" "$cpu2")")
-  echo "round $round: rotproof ${rot_walls[-1]} s wall, sympy ${sym_walls[-1]} s wall"
+  ratios+=("$(awk -v s="${sym_walls[-1]}" -v r="${rot_walls[-1]}" 'BEGIN { printf "%.3f", (r > 0 ? s / r : 1e9) }')")
+  echo "round $round: rotproof ${rot_walls[-1]} s wall, sympy ${sym_walls[-1]} s wall, ratio ${ratios[-1]}x"
 done
 load_after=$(load)
 
@@ -95,13 +97,13 @@ rot_wall=$(median "${rot_walls[@]}")
 sym_wall=$(median "${sym_walls[@]}")
 rot_cpu=$(median "${rot_cpus[@]}")
 sym_cpu=$(median "${sym_cpus[@]}")
-ratio=$(awk -v s="$sym_wall" -v r="$rot_wall" 'BEGIN { printf "%.2f", (r > 0 ? s / r : 1e9) }')
+ratio=$(median "${ratios[@]}")
 cpu_ratio=$(awk -v s="$sym_cpu" -v r="$rot_cpu" 'BEGIN { printf "%.2f", (r > 0 ? s / r : 1e9) }')
-verdict=$(awk -v r="$rot_wall" -v s="$sym_wall" 'BEGIN { print (r < s ? "PASS" : "FAIL") }')
+verdict=$(awk -v q="$ratio" 'BEGIN { print (q > 1 ? "PASS" : "FAIL") }')
 
 echo "rotproof: prove + table --format json, --step 15, ${#ids[@]} conventions (48 processes): ${rot_wall} s wall, ${rot_cpu} s cpu (median of $rounds)"
 echo "sympy $sympy_version: $(cat "$tmp/peer.out")"
 echo "sympy: sympy_peer_grid.py 30 (1 process): ${sym_wall} s wall, ${sym_cpu} s cpu (median of $rounds)"
-echo "ratio sympy/rotproof: ${ratio}x wall, ${cpu_ratio}x cpu"
+echo "ratio sympy/rotproof: ${ratio}x wall (median of the rounds' ratios), ${cpu_ratio}x cpu (of the medians)"
 echo "load average before: ${load_before}; after: ${load_after}; $(nproc) cores"
 echo "target: rotproof (24 conventions, step 15) faster than sympy (1 convention, step 30): $verdict"
