@@ -95,13 +95,21 @@ bool exact_polynomial::depends_on(std::size_t angle) const {
   return false;
 }
 
+vanishing_test::vanishing_test(exact_polynomial p) : p_(std::move(p)) {
+  for (std::size_t k = 0; k < 3; ++k) depends_[k] = p_.depends_on(k);
+}
+
 bool vanishing_test::operator()(const std::array<int, 3>& degrees) {
   std::array<int, 3> key = degrees;
   for (std::size_t k = 0; k < 3; ++k)
-    if (!p_.depends_on(k)) key[k] = 0;
+    if (!depends_[k]) key[k] = 0;
+  if (has_last_ && key == last_key_) return last_;
   auto it = seen_.find(key);
   if (it == seen_.end()) it = seen_.emplace(key, p_.at(degrees).is_zero()).first;
-  return it->second;
+  last_key_ = key;
+  last_ = it->second;
+  has_last_ = true;
+  return last_;
 }
 
 polynomial_matrix::polynomial_matrix(const GiNaC::matrix& m, const angle_symbols& sym) {

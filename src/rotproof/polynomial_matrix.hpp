@@ -43,12 +43,18 @@ class exact_polynomial {
 /// Keeps its answers, so one thread at a time.
 class vanishing_test {
  public:
-  explicit vanishing_test(exact_polynomial p) : p_(std::move(p)) {}
+  explicit vanishing_test(exact_polynomial p);
   bool operator()(const std::array<int, 3>& degrees);
 
  private:
   exact_polynomial p_;
+  std::array<bool, 3> depends_{};  // on each angle, read once from the monomials
   std::map<std::array<int, 3>, bool> seen_;
+  // The last answer: a table asks orientation after orientation, and neighbours mostly agree on
+  // the angles a Jacobian depends on.
+  std::array<int, 3> last_key_{};
+  bool last_ = false;
+  bool has_last_ = false;
 };
 
 /// A 3x3 matrix of such polynomials.

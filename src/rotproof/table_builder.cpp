@@ -93,13 +93,9 @@ orientation_table build_orientation_table(const convention& conv, int step) {
     o.q = canonical_sign(o.q);
     o.rotation = to_axis_angle(*classes[i].matrix);
     o.matrix = *classes[i].matrix;
+    o.combinations = classes[i].triples;
   });
-  for (std::size_t rank = 0; rank < classes.size(); ++rank) {
-    const std::vector<std::array<int, 3>>& triples = classes[order[rank].second].triples;
-    orientation& o = table.orientations[rank];
-    o.singular = singular(triples.front());  // caches, so on this thread only
-    o.combinations = triples;
-  }
+  for (orientation& o : table.orientations) o.singular = singular(o.combinations.front());  // caches, so on this thread only
   if (step == 90) add_group_structure(table);
   return table;
 }
