@@ -84,12 +84,18 @@ std::optional<std::size_t> grid_index(const std::array<int, 3>& angles, const st
   return index;
 }
 
-// The symbolic matrix at these angles: read from the evaluated grid when they lie on it (the
-// grid is that substitution, made once for all triples), else substituted here.
-exact_matrix substituted(const std::array<int, 3>& angles, const std::vector<grid_point>& grid, int step,
-                         const polynomial_matrix& rotation) {
-  const std::optional<std::size_t> index = grid_index(angles, grid, step);
-  return index ? grid[*index].matrix : rotation.at(angles);
+// The symbolic matrix at these angles when it is not m, else nullopt: read from the evaluated
+// grid when they lie on it (the grid is that substitution, made once for all triples; compared
+// in place, not copied), else substituted here.
+std::optional<exact_matrix> other_than(const exact_matrix& m, const std::array<int, 3>& angles,
+                                       const std::vector<grid_point>& grid, int step, const polynomial_matrix& rotation) {
+  if (const std::optional<std::size_t> index = grid_index(angles, grid, step)) {
+    if (grid[*index].matrix == m) return std::nullopt;
+    return grid[*index].matrix;
+  }
+  exact_matrix rebuilt = rotation.at(angles);
+  if (rebuilt == m) return std::nullopt;
+  return rebuilt;
 }
 
 // The first failed check for one orientation, or "".
@@ -129,9 +135,8 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
     return "axis-angle " + axis_string(aa) + ", " + angle_string(aa) + " gives " + to_string(to_matrix(aa)) + ", not " +
            to_string(m);
   }
-  const exact_matrix rebuilt = substituted(o.angles, grid, in.table.step, rotation);
-  if (rebuilt != m) {
-    return "angles " + describe_angles(in.conv, o.angles) + " give " + to_string(rebuilt) + ", not " + to_string(m);
+  if (const std::optional<exact_matrix> rebuilt = other_than(m, o.angles, grid, in.table.step, rotation)) {
+    return "angles " + describe_angles(in.conv, o.angles) + " give " + to_string(*rebuilt) + ", not " + to_string(m);
   }
   return "";
 }
