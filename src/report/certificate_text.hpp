@@ -13,8 +13,9 @@ namespace rotproof {
 /// when refuted), a blank line between them, then a blank line and summary_line() with "\n".
 std::string certificates_to_text(const std::vector<certificate>& certificates);
 
-/// The same text in pieces, in order (one per certificate, then the summary): written out one
-/// after another, a step-15 run's 8 MB are never copied into one string.
+/// The same text in pieces, in order (parts of at most 512 steps of each certificate, then the
+/// summary), built over the cores and written out one after another: a step-15 run's 8 MB are
+/// never copied into one string.
 std::vector<std::string> certificates_to_text_pieces(const std::vector<certificate>& certificates);
 
 /// "8 theorems: 8 proven, 0 refuted, 0 undecided" (no newline).

@@ -108,8 +108,10 @@ grid_classes::grid_classes(std::shared_ptr<const std::vector<grid_point>> grid)
 
 const std::vector<std::string>& grid_classes::printed() const {
   std::call_once(printed_once_, [this] {
-    printed_.resize(classes_.size());
-    parallel_for(classes_.size(), 128, [this](std::size_t k) { append_to(printed_[k], *classes_[k].matrix); });
+    // Built aside and moved in: if this throws, call_once runs it again from nothing.
+    std::vector<std::string> printed(classes_.size());
+    parallel_for(classes_.size(), 128, [&](std::size_t k) { append_to(printed[k], *classes_[k].matrix); });
+    printed_ = std::move(printed);
   });
   return printed_;
 }

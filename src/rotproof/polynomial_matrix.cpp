@@ -220,7 +220,9 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
       for (std::size_t e = 0; e < 9; ++e) {
         exact& entry = m[e / 3][e % 3];
         if (free_of_third[e]) {
-          entry = fixed[e];
+          // Shared by this (a, b)'s matrices, which other threads read later: only in the fast
+          // form (no reference-counted CLN number); anything else is made afresh for each.
+          entry = fixed[e].in_fast_form() ? fixed[e] : value_at(e, prefixes[e], 0);
         } else if (free_of_first[e]) {
           entry = by_second_and_third[e][static_cast<std::size_t>(b) * columns + c];
         } else {

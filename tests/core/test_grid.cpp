@@ -307,7 +307,7 @@ TEST_CASE("grid: rotation_on_words leaves large numerators to exact arithmetic",
 TEST_CASE("grid: on_grid's shared entries agree with exact evaluation for a matrix of odd shapes", "[grid]") {
   // Beyond the Euler shapes (a column free of the third angle, a row free of the first): an
   // entry free of the middle angle, a constant, an entry of the first angle alone, and one free
-  // of the first angle but beyond the fast form must come out right too.
+  // of the first or of the third angle but beyond the fast form must come out right too.
   const convention& conv = heading_attitude_bank();
   const angle_symbols sym = make_angle_symbols(conv);
   GiNaC::matrix odd = rotation_matrix(conv, sym);
@@ -318,6 +318,9 @@ TEST_CASE("grid: on_grid's shared entries agree with exact evaluation for a matr
   // Free of the first angle and beyond the fast form (a denominator of 3^40): not shared
   // between threads, evaluated at every triple.
   odd(2, 1) = sym.sin[2] * sym.cos[1] * GiNaC::pow(GiNaC::numeric(3), -40);
+  // Free of the third angle and beyond the fast form: made afresh for each matrix, not copied
+  // from the one value per (first, second) angle that the fast form shares.
+  odd(1, 0) = sym.sin[1] * sym.cos[0] * GiNaC::pow(GiNaC::numeric(3), -40);
   const polynomial_matrix p(odd, sym);
   const std::vector<exact_matrix> grid = p.on_grid(30);
   const std::vector<std::array<int, 3>> triples = grid_triples(30);
@@ -326,6 +329,7 @@ TEST_CASE("grid: on_grid's shared entries agree with exact evaluation for a matr
     if (grid[i] != p.at(triples[i])) ++differ;
   CHECK(differ == 0);
   CHECK_FALSE(grid[5][2][1].in_fast_form());
+  CHECK_FALSE(grid[1 * 144 + 1 * 12 + 1][1][0].in_fast_form());  // at (30, 30, 30)
 }
 
 TEST_CASE("grid: distinct classes come in order of first appearance, each point in exactly one", "[grid]") {
