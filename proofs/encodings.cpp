@@ -69,29 +69,15 @@ std::string angle_string(const axis_angle& aa) {
   return out;
 }
 
-// The index of these angles in the grid, or nullopt when they are off it.
-std::optional<std::size_t> grid_index(const std::array<int, 3>& angles, const std::vector<grid_point>& grid, int step) {
-  const int n = 360 / step;
-  std::size_t index = 0;
-  for (const int angle : angles) {
-    const int turn = ((angle % 360) + 360) % 360;
-    if (turn % step != 0) return std::nullopt;
-    index = index * static_cast<std::size_t>(n) + static_cast<std::size_t>(turn / step);
-  }
-  if (index >= grid.size()) return std::nullopt;
-  for (std::size_t i = 0; i < 3; ++i)
-    if (grid[index].degrees[i] != ((angles[i] % 360) + 360) % 360) return std::nullopt;
-  return index;
-}
-
 // The symbolic matrix at these angles when it is not m, else nullopt: read from the evaluated
 // grid when they lie on it (the grid is that substitution, made once for all triples; compared
 // in place, not copied), else substituted here.
 std::optional<exact_matrix> other_than(const exact_matrix& m, const std::array<int, 3>& angles,
-                                       const std::vector<grid_point>& grid, int step, const polynomial_matrix& rotation) {
-  if (const std::optional<std::size_t> index = grid_index(angles, grid, step)) {
-    if (grid[*index].matrix == m) return std::nullopt;
-    return grid[*index].matrix;
+                                       const grid_classes& grid, const polynomial_matrix& rotation) {
+  if (const std::optional<std::size_t> index = grid.index_of(angles)) {
+    const exact_matrix& on_grid = grid.points()[*index].matrix;
+    if (on_grid == m) return std::nullopt;
+    return on_grid;
   }
   exact_matrix rebuilt = rotation.at(angles);
   if (rebuilt == m) return std::nullopt;
@@ -100,7 +86,7 @@ std::optional<exact_matrix> other_than(const exact_matrix& m, const std::array<i
 
 // The first failed check for one orientation, or "".
 std::string check_orientation(const orientation& o, const proof_input& in, const polynomial_matrix& rotation,
-                              const std::vector<grid_point>& grid) {
+                              const grid_classes& grid) {
   const exact_matrix& m = o.matrix;
   if (!in_canonical_ranges(in.conv, o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
   if (!(canonical_sign(o.q) == o.q)) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
@@ -135,7 +121,7 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
     return "axis-angle " + axis_string(aa) + ", " + angle_string(aa) + " gives " + to_string(to_matrix(aa)) + ", not " +
            to_string(m);
   }
-  if (const std::optional<exact_matrix> rebuilt = other_than(m, o.angles, grid, in.table.step, rotation)) {
+  if (const std::optional<exact_matrix> rebuilt = other_than(m, o.angles, grid, rotation)) {
     return "angles " + describe_angles(in.conv, o.angles) + " give " + to_string(*rebuilt) + ", not " + to_string(m);
   }
   return "";
@@ -157,12 +143,11 @@ certificate prove_encodings(const proof_input& in) {
   c.outcome = verdict::proven;
   const polynomial_matrix rotation(in.rotation, in.sym);
   const std::shared_ptr<const grid_classes> grouped = shared_classes(in.rotation, in.sym, in.table.step);
-  const std::vector<grid_point>& grid = grouped->points();
   const std::vector<std::string>& printed = grouped->printed();
   // The grid theorem printed each distinct matrix already: an orientation whose matrix is its
   // angles' grid matrix (every one, unless the table is wrong) reuses that text.
   const auto append_matrix = [&](std::string& out, const orientation& o) {
-    if (const std::optional<std::size_t> index = grid_index(o.angles, grid, in.table.step)) {
+    if (const std::optional<std::size_t> index = grouped->index_of(o.angles)) {
       const std::size_t k = grouped->class_of(*index);
       if (*grouped->classes()[k].matrix == o.matrix) {
         out += printed[k];
@@ -173,7 +158,7 @@ certificate prove_encodings(const proof_input& in) {
   };
   const std::vector<orientation>& all = in.table.orientations;
   check_each(
-      c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation, grid); },
+      c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation, *grouped); },
       [&](std::size_t i, const std::string& failure) {
         const orientation& o = all[i];
         std::string result;

@@ -90,20 +90,33 @@ std::shared_ptr<const grid_classes> shared_classes(const GiNaC::matrix& m, const
 
 grid_classes::grid_classes(std::shared_ptr<const std::vector<grid_point>> grid)
     : grid_(std::move(grid)), classes_(distinct_matrices(*grid_)), class_of_(grid_->size()) {
-  // The points are a whole grid in grid_triples order: n^3 of them, so a triple's index is
-  // its three angles read as digits base n.
-  std::size_t n = 1;
-  while (n * n * n < grid_->size()) ++n;
-  if (n * n * n != grid_->size() || 360 % n != 0) throw std::logic_error("grid_classes(): not a whole grid");
-  const int step = 360 / static_cast<int>(n);
+  // The points are a whole grid in grid_triples order: n^3 of them.
+  int n = 1;
+  while (static_cast<std::size_t>(n * n * n) < grid_->size()) ++n;
+  if (static_cast<std::size_t>(n * n * n) != grid_->size() || 360 % n != 0)
+    throw std::logic_error("grid_classes(): not a whole grid");
+  step_ = 360 / n;
   for (std::size_t k = 0; k < classes_.size(); ++k) {
     for (const std::array<int, 3>& t : classes_[k].triples) {
-      std::size_t index = 0;
-      for (const int angle : t) index = index * n + static_cast<std::size_t>(angle / step);
-      if ((*grid_)[index].degrees != t) throw std::logic_error("grid_classes(): not a whole grid");
-      class_of_[index] = static_cast<std::uint32_t>(k);
+      const std::optional<std::size_t> index = index_of(t);
+      if (!index) throw std::logic_error("grid_classes(): not a whole grid");
+      class_of_[*index] = static_cast<std::uint32_t>(k);
     }
   }
+}
+
+std::optional<std::size_t> grid_classes::index_of(const std::array<int, 3>& degrees) const {
+  // The three angles read as digits base 360 / step, checked against the point found there.
+  const auto n = static_cast<std::size_t>(360 / step_);
+  std::array<int, 3> turns{};
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    turns[i] = ((degrees[i] % 360) + 360) % 360;
+    if (turns[i] % step_ != 0) return std::nullopt;
+    index = index * n + static_cast<std::size_t>(turns[i] / step_);
+  }
+  if (index >= grid_->size() || (*grid_)[index].degrees != turns) return std::nullopt;
+  return index;
 }
 
 const std::vector<std::string>& grid_classes::printed() const {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,9 @@ class grid_classes {
   const std::vector<grid_point>& points() const { return *grid_; }
   const std::vector<matrix_class>& classes() const { return classes_; }  ///< distinct_matrices(points())
   std::size_t class_of(std::size_t point) const { return class_of_[point]; }
+  /// The index in points() of these angles (any degrees, taken modulo 360), or nullopt when
+  /// they are off the grid.
+  std::optional<std::size_t> index_of(const std::array<int, 3>& degrees) const;
   /// Each class' matrix as append_to prints it (computed over the cores on the first call).
   const std::vector<std::string>& printed() const;
 
@@ -64,6 +68,7 @@ class grid_classes {
   std::shared_ptr<const std::vector<grid_point>> grid_;  // keeps the points the classes point into
   std::vector<matrix_class> classes_;
   std::vector<std::uint32_t> class_of_;
+  int step_ = 360;  // of the grid, degrees
   mutable std::once_flag printed_once_;
   mutable std::vector<std::string> printed_;
 };

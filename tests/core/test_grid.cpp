@@ -101,6 +101,10 @@ TEST_CASE("grid: shared classes map every point to its matrix's class, printed o
     ++members[k];
   }
   for (std::size_t k = 0; k < classes.size(); ++k) CHECK(members[k] == classes[k].triples.size());
+  for (std::size_t i = 0; i < points.size(); i += 37) CHECK(grouped->index_of(points[i].degrees) == i);
+  CHECK(grouped->index_of({-45, 360, 405}) == grouped->index_of({315, 0, 45}));
+  CHECK(grouped->index_of({315, 0, 45}).has_value());
+  CHECK_FALSE(grouped->index_of({0, 15, 0}).has_value());  // off the 45-degree grid
   const std::vector<std::string>& printed = grouped->printed();
   REQUIRE(printed.size() == classes.size());
   for (std::size_t k = 0; k < classes.size(); ++k) CHECK(printed[k] == to_string(*classes[k].matrix));
