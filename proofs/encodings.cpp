@@ -4,6 +4,7 @@
 #include "proof_support.hpp"
 
 #include "rotproof/euler.hpp"
+#include "rotproof/exact_size_text.hpp"
 #include "rotproof/grid.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
@@ -161,21 +162,22 @@ certificate prove_encodings(const proof_input& in) {
       c, all.size(), 64, [&](std::size_t i) { return check_orientation(all[i], in, rotation, *grouped); },
       [&](std::size_t i, const std::string& failure) {
         const orientation& o = all[i];
-        std::string result;
-        result.reserve(512);
-        result += "q = ";
-        append_quaternion(result, o.q);
-        result += ", axis ";
-        append_axis(result, o.rotation);
-        result += " angle ";
-        append_angle(result, o.rotation);
-        result += ": ";
-        if (failure.empty()) {
-          result += "all rebuild ";
-          append_matrix(result, o);
-        } else {
-          result += failure;
-        }
+        // Steps run from about 300 to over 1,000 bytes: built to their exact size.
+        std::string result = exact_size_text([&](std::string& out) {
+          out += "q = ";
+          append_quaternion(out, o.q);
+          out += ", axis ";
+          append_axis(out, o.rotation);
+          out += " angle ";
+          append_angle(out, o.rotation);
+          out += ": ";
+          if (failure.empty()) {
+            out += "all rebuild ";
+            append_matrix(out, o);
+          } else {
+            out += failure;
+          }
+        });
         return proof_step{"#" + std::to_string(o.index) + " " + describe_angles(in.conv, o.angles), std::move(result)};
       },
       [&](std::size_t i, const std::string& failure) { return "orientation " + std::to_string(all[i].index) + ": " + failure; });

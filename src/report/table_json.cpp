@@ -3,6 +3,7 @@
 #include "report/table_json.hpp"
 
 #include "report/text_pieces.hpp"
+#include "rotproof/exact_size_text.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <nlohmann/json.hpp>
@@ -119,12 +120,10 @@ std::vector<std::string> table_to_json_pieces(const orientation_table& table) {
   for (std::size_t i = 0; i < 3; ++i) keys[i] = json(table.angle_names[i]).dump() + ": ";
   std::vector<std::string> printed(table.orientations.size());
   parallel_for(printed.size(), 64, [&](std::size_t i) {
-    const orientation& o = table.orientations[i];
-    std::string& out = printed[i];
-    // About 900 bytes and 70 per combination: room for all of it at once.
-    out.reserve(1024 + 80 * o.combinations.size());
-    write_orientation(out, o, keys, table.step);
-    if (i + 1 < table.orientations.size()) out += ",\n";
+    printed[i] = exact_size_text([&](std::string& out) {
+      write_orientation(out, table.orientations[i], keys, table.step);
+      if (i + 1 < table.orientations.size()) out += ",\n";
+    });
   });
   // A string no table can contain (NUL is escaped in JSON output, so "\u0000" never comes from
   // data printed raw): dump() writes it as "\"\\u0000rotproof-orientations\"".

@@ -2,6 +2,7 @@
 /// Grid enumeration, exact evaluation, and grouping of equal matrices.
 #include "rotproof/grid.hpp"
 
+#include "rotproof/exact_size_text.hpp"
 #include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
 
@@ -123,7 +124,9 @@ const std::vector<std::string>& grid_classes::printed() const {
   std::call_once(printed_once_, [this] {
     // Built aside and moved in: if this throws, call_once runs it again from nothing.
     std::vector<std::string> printed(classes_.size());
-    parallel_for(classes_.size(), 128, [&](std::size_t k) { append_to(printed[k], *classes_[k].matrix); });
+    parallel_for(classes_.size(), 128, [&](std::size_t k) {
+      printed[k] = exact_size_text([&](std::string& out) { append_to(out, *classes_[k].matrix); });
+    });
     printed_ = std::move(printed);
   });
   return printed_;
