@@ -344,10 +344,10 @@ bool exact::is_zero() const {
   return all_zero(fast_value_.num);
 }
 
-bool operator==(const exact& a, const exact& b) {
+bool exact::general_equal(const exact& a, const exact& b) {
   if (a.fast() != b.fast()) return false;  // each value has one representation
   if (!a.fast()) return a.general() == b.general();
-  return a.fast_value_.den == b.fast_value_.den && a.fast_value_.num == b.fast_value_.num;
+  return a.fast_value_ == b.fast_value_;
 }
 
 bool representation_less(const exact& a, const exact& b) {

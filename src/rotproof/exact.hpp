@@ -106,7 +106,14 @@ class exact {
   /// 1/x; throws std::domain_error for x = 0.
   exact inverse() const;
 
-  friend bool operator==(const exact& a, const exact& b);
+  /// Inline because the grid's grouping and the theorems compare hundreds of thousands of
+  /// entries: equal bytes are the same fast form or a share of the same term map; otherwise two
+  /// fast forms differ, and only a value in the general form needs a closer look.
+  friend bool operator==(const exact& a, const exact& b) {
+    if (std::memcmp(&a.fast_value_, &b.fast_value_, sizeof(fast_form)) == 0) return true;
+    if (a.fast() && b.fast()) return false;
+    return general_equal(a, b);
+  }
   /// A total order on representations (not on values): for maps and sorting, never for math.
   friend bool representation_less(const exact& a, const exact& b);
   /// A hash of the representation: equal values hash alike (each has one representation).
@@ -124,10 +131,12 @@ class exact {
     std::int64_t den = 1;
     friend bool operator==(const fast_form& a, const fast_form& b) { return a.den == b.den && a.num == b.num; }
   };
+  static_assert(sizeof(fast_form) == 9 * sizeof(std::int64_t), "operator== compares fast forms as bytes: no padding");
   struct fast_form_hash {
     std::size_t operator()(const fast_form& f) const;
   };
   static const std::string& printed(const fast_form& f);
+  static bool general_equal(const exact& a, const exact& b);  ///< == when either is in the general form
   static bool to_fast(const std::map<radical, cln::cl_RA>& terms, fast_form& out);
   friend exact rational(long p, long q);
   void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can
