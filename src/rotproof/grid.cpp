@@ -154,7 +154,10 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
     classes.reserve(points.size() / parts / 2 + 16);
     for (const std::size_t i : members[part]) {
       auto [it, inserted] = seen.emplace(i, classes.size());
-      if (inserted) classes.push_back({&points[i].matrix, {}});
+      if (inserted) {
+        classes.push_back({&points[i].matrix, {}});
+        classes.back().triples.reserve(2);  // the two triples of a regular orientation, in one allocation
+      }
       classes[it->second].triples.push_back(points[i].degrees);
     }
     for (matrix_class& c : classes) std::sort(c.triples.begin(), c.triples.end());
