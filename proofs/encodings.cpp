@@ -145,15 +145,13 @@ certificate prove_encodings(const proof_input& in) {
   const polynomial_matrix rotation(in.rotation, in.sym);
   const std::shared_ptr<const grid_classes> grouped = shared_classes(in.rotation, in.sym, in.table.step);
   const std::vector<std::string>& printed = grouped->printed();
-  // The grid theorem printed each distinct matrix already: an orientation whose matrix is its
-  // angles' grid matrix (every one, unless the table is wrong) reuses that text.
+  // The grid theorem printed each distinct matrix already, and an orientation that passed its
+  // checks has its angles' grid matrix (check_orientation compared them), whose class is
+  // printed the same: called for passed orientations only, it reuses that text unread.
   const auto append_matrix = [&](std::string& out, const orientation& o) {
     if (const std::optional<std::size_t> index = grouped->index_of(o.angles)) {
-      const std::size_t k = grouped->class_of(*index);
-      if (*grouped->classes()[k].matrix == o.matrix) {
-        out += printed[k];
-        return;
-      }
+      out += printed[grouped->class_of(*index)];
+      return;
     }
     append_to(out, o.matrix);
   };
