@@ -49,7 +49,7 @@ class worker_pool {
   // Runs job on the calling thread and on up to `helpers` pool threads (fewer when no more can
   // be made), returning once every thread that started it has finished; false, without running
   // anything, when another job is under way.
-  bool run(std::size_t helpers, const std::function<void()>& job) {
+  bool run(std::size_t helpers, const std::function<void()>& job, const std::function<void()>& first = {}) {
     std::unique_lock<std::mutex> lock(mutex_);
     if (job_ != nullptr) return false;
     try {
@@ -62,11 +62,20 @@ class worker_pool {
     seats_ = helpers;
     lock.unlock();
     wake_.notify_all();
+    std::exception_ptr first_failure;
+    if (first) {
+      try {
+        first();
+      } catch (...) {
+        first_failure = std::current_exception();  // the helpers still need to be waited for
+      }
+    }
     job();
     lock.lock();
     seats_ = 0;  // a helper not yet awake stays out: the chunks are all taken by now
     finished_.wait(lock, [this] { return running_ == 0; });
     job_ = nullptr;
+    if (first_failure) std::rethrow_exception(first_failure);
     return true;
   }
 
@@ -106,9 +115,33 @@ thread_local bool inside_parallel_body = false;
 }  // namespace
 
 void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function<void(std::size_t)>& body) {
+  parallel_for_after({}, n, min_per_thread, body);
+}
+
+void parallel_for_after(const std::function<void()>& first, std::size_t n, std::size_t min_per_thread,
+                        const std::function<void(std::size_t)>& body) {
   const std::size_t threads = std::min(thread_budget(), std::max<std::size_t>(1, n / std::max<std::size_t>(1, min_per_thread)));
+  // On this thread alone: first, then every index, and first's exception (if any) after them.
+  const auto serially = [&](const std::function<void()>& all) {
+    std::exception_ptr first_failure;
+    if (first) {
+      try {
+        first();
+      } catch (...) {
+        first_failure = std::current_exception();
+      }
+    }
+    try {
+      all();
+    } catch (...) {
+      if (!first_failure) throw;
+    }
+    if (first_failure) std::rethrow_exception(first_failure);
+  };
   if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    serially([&] {
+      for (std::size_t i = 0; i < n; ++i) body(i);
+    });
     return;
   }
   // Threads take chunks from a shared counter rather than one fixed block each: the work per
@@ -147,7 +180,7 @@ void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function
     inside_parallel_body = outer;
   };
   // Nested or concurrent calls (the pool is busy) run on this thread alone.
-  if (inside_parallel_body || !worker_pool::instance().run(threads - 1, job)) job();
+  if (inside_parallel_body || !worker_pool::instance().run(threads - 1, job, first)) serially(job);
   if (failure) std::rethrow_exception(failure);
 }
 

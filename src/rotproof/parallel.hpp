@@ -19,4 +19,13 @@ namespace rotproof {
 /// finished.
 void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function<void(std::size_t)>& body);
 
+/// parallel_for(n, min_per_thread, body), except that the calling thread first runs first()
+/// while the helper threads already take chunks of body, and then joins them; returns once
+/// both are done. For work that only the calling thread may do (anything touching GiNaC),
+/// which would otherwise leave the other cores idle beside it. first runs exactly once, also
+/// when body runs on this thread alone; an exception from first is rethrown once body has
+/// finished (and wins over one from body), and body's indices all still run.
+void parallel_for_after(const std::function<void()>& first, std::size_t n, std::size_t min_per_thread,
+                        const std::function<void(std::size_t)>& body);
+
 }  // namespace rotproof

@@ -53,8 +53,6 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   // Shared with the theorems of a prove run, which read the same classes.
   const std::shared_ptr<const grid_classes> grouped = shared_classes(r, sym, step);
   const std::vector<grid_point>& points = grouped->points();
-  // Singular where det(J^T J) vanishes at the exact angles.
-  vanishing_test singular(exact_polynomial(jacobian_gram_determinant(r, sym), sym));
 
   orientation_table table;
   table.convention_name = conv.passive ? conv.name + ", passive" : conv.name;
@@ -84,8 +82,12 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   ranked_angles.reserve(classes.size());
   for (const auto& entry : order) ranked_angles.push_back(angles[entry.second]);
   from_euler_each(conv, ranked_angles, [&table](std::size_t rank) -> quaternion& { return table.orientations[rank].q; });
-  // The encodings are exact arithmetic only, one orientation each: spread over the cores.
-  parallel_for(classes.size(), 64, [&](std::size_t rank) {
+  // Singular where det(J^T J) vanishes at the exact angles. Its derivation is GiNaC work, for
+  // this thread alone: done here while the other cores start on the encodings, which are exact
+  // arithmetic only, one orientation each.
+  std::optional<vanishing_test> singular;
+  const auto derive_singular_test = [&] { singular.emplace(exact_polynomial(jacobian_gram_determinant(r, sym), sym)); };
+  parallel_for_after(derive_singular_test, classes.size(), 64, [&](std::size_t rank) {
     const std::size_t i = order[rank].second;
     orientation& o = table.orientations[rank];
     o.index = static_cast<int>(rank + 1);
@@ -95,7 +97,7 @@ orientation_table build_orientation_table(const convention& conv, int step) {
     o.matrix = *classes[i].matrix;
     o.combinations = classes[i].triples;
   });
-  for (orientation& o : table.orientations) o.singular = singular(o.combinations.front());  // caches, so on this thread only
+  for (orientation& o : table.orientations) o.singular = (*singular)(o.combinations.front());  // caches, so on this thread only
   if (step == 90) add_group_structure(table);
   return table;
 }

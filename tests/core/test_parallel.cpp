@@ -1,6 +1,6 @@
 /// @file
-/// parallel_for: every index exactly once, the same results on one thread as on all, and
-/// exceptions carried back to the caller.
+/// parallel_for and parallel_for_after: every index exactly once, the same results on one thread
+/// as on all, and exceptions carried back to the caller.
 #include "rotproof/exact.hpp"
 #include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 using namespace rotproof;
@@ -96,4 +97,43 @@ TEST_CASE("parallel_for: helper threads are kept and reused from call to call", 
   }
   CHECK(threads_seen.load() >= 1);
   CHECK(threads_seen.load() <= 4);
+}
+
+TEST_CASE("parallel_for_after: first once on the calling thread, every index once, on any thread count", "[parallel]") {
+  for (const char* threads : {"1", "4"}) {
+    const thread_cap cap(threads);
+    INFO("ROTPROOF_THREADS=" << threads);
+    const std::thread::id caller = std::this_thread::get_id();
+    int firsts = 0;
+    bool first_on_caller = false;
+    std::vector<std::atomic<int>> visits(3000);
+    parallel_for_after(
+        [&] {
+          ++firsts;
+          first_on_caller = std::this_thread::get_id() == caller;
+        },
+        visits.size(), 1, [&](std::size_t i) { visits[i].fetch_add(1); });
+    REQUIRE(firsts == 1);
+    REQUIRE(first_on_caller);
+    for (const auto& v : visits) REQUIRE(v.load() == 1);
+  }
+}
+
+TEST_CASE("parallel_for_after: first's exception comes back once every index has run", "[parallel]") {
+  for (const char* threads : {"1", "4"}) {
+    const thread_cap cap(threads);
+    INFO("ROTPROOF_THREADS=" << threads);
+    std::vector<std::atomic<int>> visits(3000);
+    const auto count = [&](std::size_t i) { visits[i].fetch_add(1); };
+    REQUIRE_THROWS_WITH(parallel_for_after([] { throw std::runtime_error("first failed"); }, visits.size(), 1, count),
+                        "first failed");
+    for (const auto& v : visits) REQUIRE(v.load() == 1);
+    // first's failure wins over the body's, and without one the body's comes back.
+    const auto fail_at_5 = [](std::size_t i) {
+      if (i == 5) throw std::runtime_error("body failed");
+    };
+    REQUIRE_THROWS_WITH(parallel_for_after([] { throw std::runtime_error("first failed"); }, 100, 1, fail_at_5),
+                        "first failed");
+    REQUIRE_THROWS_WITH(parallel_for_after([] {}, 100, 1, fail_at_5), "body failed");
+  }
 }
