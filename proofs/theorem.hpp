@@ -30,7 +30,20 @@ proof_input make_proof_input(const convention& conv, int step = 90);
 struct theorem {
   std::string name;  ///< command-line name, e.g. "orthogonality"
   certificate (*prove)(const proof_input&);
+  /// Reads neither table of the input (symbolic work, on the calling thread): may be proven
+  /// while the tables are still being built (prove_on_genuine_input).
+  bool before_tables = false;
 };
+
+/// The certificates of the chosen theorems (in that order) on make_proof_input(conv, step),
+/// and that input. The theorems marked before_tables run on this thread while the other cores
+/// build the table (GiNaC work would otherwise leave them idle), the others once it is made;
+/// each certificate is the one t.prove(make_proof_input(conv, step)) gives.
+struct proven_input {
+  proof_input input;
+  std::vector<certificate> certificates;
+};
+proven_input prove_on_genuine_input(const convention& conv, int step, const std::vector<const theorem*>& chosen);
 
 /// Every theorem, in the order `rotproof prove` runs them.
 const std::vector<theorem>& all_theorems();

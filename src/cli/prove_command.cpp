@@ -41,14 +41,14 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
 }
 
 int run_prove(const prove_options& options) {
-  const proof_input input = make_proof_input(options.convention.resolve(), options.step);
-  std::vector<certificate> certificates;
+  std::vector<const theorem*> chosen;
   std::vector<std::string> ran;
   for (const theorem& t : all_theorems()) {
     if (!options.theorem.empty() && options.theorem != t.name) continue;
-    certificates.push_back(t.prove(input));
+    chosen.push_back(&t);
     ran.push_back(t.name);
   }
+  const auto [input, certificates] = prove_on_genuine_input(options.convention.resolve(), options.step, chosen);
   if (options.emit == "maxima") {
     // The script restates the claims of the theorems just run, from the same input.
     emit(options.output, maxima_script(make_maxima_input(input, ran)));

@@ -47,7 +47,9 @@ void add_group_structure(orientation_table& table) {
 
 }  // namespace
 
-orientation_table build_orientation_table(const convention& conv, int step) {
+orientation_table build_orientation_table(const convention& conv, int step) { return build_orientation_table(conv, step, {}); }
+
+orientation_table build_orientation_table(const convention& conv, int step, const std::function<void()>& beside) {
   const angle_symbols sym = make_angle_symbols(conv);
   const GiNaC::matrix r = rotation_matrix(conv, sym);
   // Shared with the theorems of a prove run, which read the same classes.
@@ -83,11 +85,14 @@ orientation_table build_orientation_table(const convention& conv, int step) {
   for (const auto& entry : order) ranked_angles.push_back(angles[entry.second]);
   from_euler_each(conv, ranked_angles, [&table](std::size_t rank) -> quaternion& { return table.orientations[rank].q; });
   // Singular where det(J^T J) vanishes at the exact angles. Its derivation is GiNaC work, for
-  // this thread alone: done here while the other cores start on the encodings, which are exact
-  // arithmetic only, one orientation each.
+  // this thread alone (as is the caller's beside): done here while the other cores start on
+  // the encodings, which are exact arithmetic only, one orientation each.
   std::optional<vanishing_test> singular;
-  const auto derive_singular_test = [&] { singular.emplace(exact_polynomial(jacobian_gram_determinant(r, sym), sym)); };
-  parallel_for_after(derive_singular_test, classes.size(), 64, [&](std::size_t rank) {
+  const auto on_this_thread = [&] {
+    singular.emplace(exact_polynomial(jacobian_gram_determinant(r, sym), sym));
+    if (beside) beside();
+  };
+  parallel_for_after(on_this_thread, classes.size(), 64, [&](std::size_t rank) {
     const std::size_t i = order[rank].second;
     orientation& o = table.orientations[rank];
     o.index = static_cast<int>(rank + 1);

@@ -5,6 +5,8 @@
 #include "rotproof/convention.hpp"
 #include "rotproof/orientation_table.hpp"
 
+#include <functional>
+
 namespace rotproof {
 
 /// The distinct orientations of the grid with the given step, each with canonical angles,
@@ -15,5 +17,11 @@ namespace rotproof {
 /// Precondition: step is a multiple of 15 that divides 360 (else std::invalid_argument). Only
 /// step 90 gives a group; its table also carries the composition table and conjugacy classes.
 orientation_table build_orientation_table(const convention& conv, int step = 90);
+
+/// The same, running beside() once on this thread while the other cores compute the
+/// orientations' encodings: for work that only this thread may do (GiNaC) and that does not
+/// need the table, which would otherwise leave those cores idle. An exception from beside is
+/// rethrown, and no table returned, once the encodings are done.
+orientation_table build_orientation_table(const convention& conv, int step, const std::function<void()>& beside);
 
 }  // namespace rotproof

@@ -67,3 +67,63 @@ TEST_CASE("theorems: the surviving combination at the poles is derived per conve
   const certificate s = prove_singularities(make_proof_input(find_convention("zyz")));
   CHECK(s.steps[1].result == "-8*c2^2 + 8");  // 8 sin^2(beta), reduced
 }
+
+namespace {
+
+bool same_certificate(const certificate& x, const certificate& y) {
+  if (x.name != y.name || x.statement != y.statement || x.method != y.method || x.outcome != y.outcome ||
+      x.counterexample != y.counterexample || x.steps.size() != y.steps.size())
+    return false;
+  for (std::size_t i = 0; i < x.steps.size(); ++i)
+    if (x.steps[i].description != y.steps[i].description || x.steps[i].result != y.steps[i].result) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("theorems: proven while the tables are built, each certificate is the one proven on its own", "[proofs]") {
+  for (const char* name : {"heading-attitude-bank", "extrinsic-XYX", "ZXZ"}) {
+    for (const int step : {90, 45}) {
+      INFO(name << " step " << step);
+      const convention conv = find_convention(name);
+      std::vector<const theorem*> chosen;
+      for (const theorem& t : all_theorems()) chosen.push_back(&t);
+      const proven_input together = prove_on_genuine_input(conv, step, chosen);
+      const proof_input alone = make_proof_input(conv, step);
+      REQUIRE(together.certificates.size() == chosen.size());
+      for (std::size_t k = 0; k < chosen.size(); ++k) {
+        INFO(chosen[k]->name);
+        CHECK(same_certificate(together.certificates[k], chosen[k]->prove(alone)));
+      }
+      CHECK(together.input.table.orientations.size() == alone.table.orientations.size());
+      // The comparison can fail: another theorem's certificate differs.
+      CHECK_FALSE(same_certificate(together.certificates[0], chosen[1]->prove(alone)));
+    }
+  }
+  // One theorem chosen, early or late: its certificate alone.
+  for (const char* only : {"orthogonality", "encodings"}) {
+    const proven_input one = prove_on_genuine_input(heading_attitude_bank(), 90, {find_theorem(only)});
+    REQUIRE(one.certificates.size() == 1);
+    CHECK(one.certificates[0].name == only);
+    CHECK(one.certificates[0].outcome == verdict::proven);
+  }
+}
+
+TEST_CASE("theorems: those proven before the tables exist do not read them", "[proofs]") {
+  // Marked before_tables, a theorem sees the input with both tables still empty: on such an
+  // input it must give the certificate it gives on the whole one.
+  const proof_input whole = make_proof_input(find_convention("YXY"), 45);
+  proof_input without_tables = whole;
+  without_tables.table = orientation_table{};
+  without_tables.quarter_turns = orientation_table{};
+  int early = 0;
+  for (const theorem& t : all_theorems()) {
+    if (!t.before_tables) continue;
+    ++early;
+    INFO(t.name);
+    CHECK(same_certificate(t.prove(without_tables), t.prove(whole)));
+  }
+  CHECK(early == 5);
+  // And the check can fail: the encodings theorem reads the table.
+  CHECK_FALSE(same_certificate(prove_encodings(without_tables), prove_encodings(whole)));
+}
