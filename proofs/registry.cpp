@@ -16,8 +16,14 @@ proof_input input_with_tables_beside(const convention& conv, int step, const std
   in.product = rotation_matrix(conv, in.sym);
   in.closed_form = stated_closed_form(conv, in.sym);
   in.rotation = in.product;
-  in.table = build_orientation_table(conv, step, [&] { beside(in); });
-  in.quarter_turns = step == 90 ? in.table : build_orientation_table(conv, 90);
+  // The quarter-turn table (a grid of 64) is built there too, on this thread, when it is not
+  // the table itself.
+  orientation_table quarter_turns;
+  in.table = build_orientation_table(conv, step, [&] {
+    beside(in);
+    if (step != 90) quarter_turns = build_orientation_table(conv, 90);
+  });
+  in.quarter_turns = step == 90 ? in.table : std::move(quarter_turns);
   return in;
 }
 

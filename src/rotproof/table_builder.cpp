@@ -70,8 +70,10 @@ orientation_table build_orientation_table(const convention& conv, int step, cons
   // its final place (orientations are large; building and then sorting them moved each again).
   // Picked among the triples that reach each matrix (integers only; the encodings theorem
   // checks that they rebuild it); decoded from the matrix when the grid lacks them.
+  // Meanwhile this thread makes room for the orientations (9 MB at step 15, value-initialised:
+  // a millisecond that would leave the other cores idle).
   std::vector<std::array<int, 3>> angles(classes.size());
-  parallel_for(classes.size(), 64, [&](std::size_t i) {
+  parallel_for_after([&] { table.orientations.resize(classes.size()); }, classes.size(), 64, [&](std::size_t i) {
     const std::optional<std::array<int, 3>> picked = canonical_among(classes[i].triples, conv);
     angles[i] = picked ? *picked : to_canonical_angles(*classes[i].matrix, conv);
   });
@@ -79,7 +81,6 @@ orientation_table build_orientation_table(const convention& conv, int step, cons
   order.reserve(classes.size());
   for (std::size_t i = 0; i < classes.size(); ++i) order.emplace_back(table_key(angles[i]), i);
   std::sort(order.begin(), order.end());
-  table.orientations.resize(classes.size());
   std::vector<std::array<int, 3>> ranked_angles;
   ranked_angles.reserve(classes.size());
   for (const auto& entry : order) ranked_angles.push_back(angles[entry.second]);
