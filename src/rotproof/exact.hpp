@@ -107,10 +107,10 @@ class exact {
   exact inverse() const;
 
   /// Inline because the grid's grouping and the theorems compare hundreds of thousands of
-  /// entries: equal bytes are the same fast form or a share of the same term map; otherwise two
+  /// entries: equal words are the same fast form or a share of the same term map; otherwise two
   /// fast forms differ, and only a value in the general form needs a closer look.
   friend bool operator==(const exact& a, const exact& b) {
-    if (std::memcmp(&a.fast_value_, &b.fast_value_, sizeof(fast_form)) == 0) return true;
+    if (a.fast_value_ == b.fast_value_) return true;
     if (a.fast() && b.fast()) return false;
     return general_equal(a, b);
   }
@@ -129,9 +129,14 @@ class exact {
   struct fast_form {
     std::array<std::int64_t, 8> num{};
     std::int64_t den = 1;
-    friend bool operator==(const fast_form& a, const fast_form& b) { return a.den == b.den && a.num == b.num; }
+    /// Word by word, without branches or a call to memcmp (which std::array's == makes): the
+    /// printing caches and the grid's grouping compare fast forms hundreds of thousands of times.
+    friend bool operator==(const fast_form& a, const fast_form& b) {
+      std::uint64_t differ = static_cast<std::uint64_t>(a.den ^ b.den);
+      for (std::size_t k = 0; k < 8; ++k) differ |= static_cast<std::uint64_t>(a.num[k] ^ b.num[k]);
+      return differ == 0;
+    }
   };
-  static_assert(sizeof(fast_form) == 9 * sizeof(std::int64_t), "operator== compares fast forms as bytes: no padding");
   struct fast_form_hash {
     std::size_t operator()(const fast_form& f) const;
   };

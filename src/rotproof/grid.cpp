@@ -116,7 +116,9 @@ std::optional<std::size_t> grid_classes::index_of(const std::array<int, 3>& degr
     if (turns[i] % step_ != 0) return std::nullopt;
     index = index * n + static_cast<std::size_t>(turns[i] / step_);
   }
-  if (index >= grid_->size() || (*grid_)[index].degrees != turns) return std::nullopt;
+  if (index >= grid_->size()) return std::nullopt;
+  const std::array<int, 3>& found = (*grid_)[index].degrees;  // compared in place: no memcmp call
+  if (found[0] != turns[0] || found[1] != turns[1] || found[2] != turns[2]) return std::nullopt;
   return index;
 }
 
