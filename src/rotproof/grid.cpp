@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <list>
 #include <mutex>
-#include <unordered_map>
 #include <stdexcept>
 #include <string>
 
@@ -147,20 +147,38 @@ std::vector<matrix_class> distinct_matrices(const std::vector<grid_point>& point
   for (std::size_t i = 0; i < points.size(); ++i) members[hashes[i] % parts].push_back(i);
   std::array<std::vector<matrix_class>, parts> grouped;
   parallel_for(parts, 1, [&](std::size_t part) {
-    const auto hash = [&hashes](std::size_t i) { return hashes[i]; };
-    const auto equal = [&points](std::size_t i, std::size_t j) { return points[i].matrix == points[j].matrix; };
-    std::unordered_map<std::size_t, std::size_t, decltype(hash), decltype(equal)> seen(points.size() / parts, hash, equal);
+    const std::vector<std::size_t>& mine = members[part];
     std::vector<matrix_class>& classes = grouped[part];
     // Off the singular set every orientation is reached twice ((a, b, c) and its mirror
     // triple), so about half the points are distinct: room for them at once.
-    classes.reserve(points.size() / parts / 2 + 16);
-    for (const std::size_t i : members[part]) {
-      auto [it, inserted] = seen.emplace(i, classes.size());
-      if (inserted) {
-        classes.push_back({&points[i].matrix, {}});
-        classes.back().triples.reserve(2);  // the two triples of a regular orientation, in one allocation
+    classes.reserve(mine.size() / 2 + 16);
+    std::vector<std::size_t> first_point;  // of each class, whose hash it has
+    first_point.reserve(mine.size() / 2 + 16);
+    // Open addressing over a power of two of slots at most half full, each holding a class'
+    // number + 1 (0 = free): no node per point to allocate and chase, as a std::unordered_map
+    // made (15,000 allocations at step 15). Probed from the hash's high bits: its low bits
+    // chose the part.
+    std::size_t capacity = 16;
+    while (capacity < 2 * mine.size()) capacity *= 2;
+    std::vector<std::uint32_t> slots(capacity, 0);
+    const std::size_t mask = capacity - 1;
+    for (const std::size_t i : mine) {
+      std::size_t slot = static_cast<std::size_t>((hashes[i] * 0x9E3779B97F4A7C15ULL) >> 32) & mask;
+      for (;; slot = (slot + 1) & mask) {
+        if (slots[slot] == 0) {
+          slots[slot] = static_cast<std::uint32_t>(classes.size() + 1);
+          classes.push_back({&points[i].matrix, {}});
+          classes.back().triples.reserve(2);  // the two triples of a regular orientation, in one allocation
+          classes.back().triples.push_back(points[i].degrees);
+          first_point.push_back(i);
+          break;
+        }
+        const std::size_t k = slots[slot] - 1;
+        if (hashes[first_point[k]] == hashes[i] && *classes[k].matrix == points[i].matrix) {
+          classes[k].triples.push_back(points[i].degrees);
+          break;
+        }
       }
-      classes[it->second].triples.push_back(points[i].degrees);
     }
     for (matrix_class& c : classes) std::sort(c.triples.begin(), c.triples.end());
   });
