@@ -2,9 +2,10 @@
 # loading the 28 shared libraries GiNaC, CLN and cairo pull in costs about 10 ms per start on
 # the reference machine against 1-3 ms for a static binary (tests/bench/README.md), which is
 # most of a step-90 run. The libraries stay static archives either way; only executables
-# change, and the installed CMake package still links GiNaC as its consumers find it. Static PIE
-# needs the archives built as position-independent code, as Debian builds them; elsewhere a
-# relocation error at link time means configuring with -DROTPROOF_STATIC=OFF.
+# change, and the installed CMake package still links GiNaC as its consumers find it. The
+# archives must hold position-independent code, as Debian builds them (ours are built so too,
+# for the installed package's consumers, which Debian links as PIE); elsewhere a relocation
+# error at link time means configuring with -DROTPROOF_STATIC=OFF.
 option(ROTPROOF_STATIC "Link executables statically (default on; ignored with sanitizers or fuzzing)" ON)
 # What this configuration does, without touching the cached choice: a directory configured once
 # with sanitizers and then without them links statically again.
@@ -17,12 +18,17 @@ if(ROTPROOF_SANITIZE OR ROTPROOF_FUZZ)
 endif()
 
 if(ROTPROOF_LINK_STATIC)
-  # Static PIE rather than plain -static: its start files leave exceptions to the .eh_frame_hdr
-  # lookup table (which both compilers omit from static links unless asked), whereas plain
-  # -static registers every frame entry, and the first exception thrown (CLI11 throws to end
-  # parsing) then sorts them all: about 8 ms for this binary.
+  # Plain -static, not -static-pie: a static PIE relocates itself at every start (15,700
+  # relocations, writing into 47 pages of .data.rel.ro and more), which was about a fifth of
+  # start-up here; a step-15 table run went 28.9 -> 26.0 ms and conventions 8.5 -> 7.1 ms
+  # (tests/bench/README.md). The code stays position-independent all the same.
+  # --eh-frame-hdr: the sorted lookup table of frame entries, which both compilers omit from
+  # static links unless asked. The start files of plain -static register every frame entry
+  # instead, and the first exception thrown (--help, --version, any error) then sorts them all
+  # (about 4 ms for this binary): rotproof_static_start (below) leaves them unregistered, so
+  # that the unwinder uses the table, as it does in a static PIE.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-static-pie>
+  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-static>
                    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-Wl,--eh-frame-hdr>)
 endif()
 
@@ -56,6 +62,14 @@ endfunction()
 # (libjemalloc-dev) with transparent huge pages (src/cli/jemalloc_options.cpp says why), whole,
 # so that its malloc replaces glibc's; other builds keep the default allocator.
 add_library(rotproof_allocator INTERFACE)
+# rotproof_static_start: the no-op registration of frame entries (src/cli/static_unwind.cpp),
+# put in place of libgcc's by the linker; every executable that links rotproof_allocator gets it.
+add_library(rotproof_static_start INTERFACE)
+if(ROTPROOF_LINK_STATIC)
+  target_sources(rotproof_static_start INTERFACE ${PROJECT_SOURCE_DIR}/src/cli/static_unwind.cpp)
+  target_link_options(rotproof_static_start INTERFACE -Wl,--wrap=__register_frame_info -Wl,--wrap=__deregister_frame_info)
+  target_link_libraries(rotproof_allocator INTERFACE rotproof_static_start)
+endif()
 if(ROTPROOF_LINK_STATIC)
   find_library(ROTPROOF_JEMALLOC NAMES libjemalloc_pic.a)
   if(NOT ROTPROOF_JEMALLOC)
