@@ -2,10 +2,9 @@
 # loading the 28 shared libraries GiNaC, CLN and cairo pull in costs about 10 ms per start on
 # the reference machine against 1-3 ms for a static binary (tests/bench/README.md), which is
 # most of a step-90 run. The libraries stay static archives either way; only executables
-# change, and the installed CMake package still links GiNaC as its consumers find it. The
-# archives must hold position-independent code, as Debian builds them (ours are built so too,
-# for the installed package's consumers, which Debian links as PIE); elsewhere a relocation
-# error at link time means configuring with -DROTPROOF_STATIC=OFF.
+# change, and the installed CMake package still links GiNaC as its consumers find it. Our own
+# archives stay position-independent code for that package's consumers, which Debian links as
+# PIE.
 option(ROTPROOF_STATIC "Link executables statically (default on; ignored with sanitizers or fuzzing)" ON)
 # What this configuration does, without touching the cached choice: a directory configured once
 # with sanitizers and then without them links statically again.

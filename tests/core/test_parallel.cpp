@@ -10,6 +10,9 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <mutex>
+#include <set>
 #include <cstdlib>
 #include <stdexcept>
 #include <thread>
@@ -135,5 +138,18 @@ TEST_CASE("parallel_for_after: first's exception comes back once every index has
     REQUIRE_THROWS_WITH(parallel_for_after([] { throw std::runtime_error("first failed"); }, 100, 1, fail_at_5),
                         "first failed");
     REQUIRE_THROWS_WITH(parallel_for_after([] {}, 100, 1, fail_at_5), "body failed");
+  }
+  // Nor do those failures leave the pool busy: the next call still has its helper (slow
+  // indices, so that the caller cannot take them all before it wakes).
+  if (std::thread::hardware_concurrency() >= 2) {
+    const thread_cap cap("2");
+    std::mutex guard;
+    std::set<std::thread::id> threads;
+    parallel_for(200, 1, [&](std::size_t) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      const std::lock_guard<std::mutex> lock(guard);
+      threads.insert(std::this_thread::get_id());
+    });
+    CHECK(threads.size() == 2);
   }
 }

@@ -93,9 +93,12 @@ TEST_CASE("theorems: proven while the tables are built, each certificate is the 
       REQUIRE(together.certificates.size() == chosen.size());
       for (std::size_t k = 0; k < chosen.size(); ++k) {
         INFO(chosen[k]->name);
+        CHECK(together.certificates[k].outcome == verdict::proven);
         CHECK(same_certificate(together.certificates[k], chosen[k]->prove(alone)));
       }
       CHECK(together.input.table.orientations.size() == alone.table.orientations.size());
+      CHECK(together.input.quarter_turns.orientations.size() == 24);
+      CHECK(together.input.quarter_turns.composition == alone.quarter_turns.composition);
       // The comparison can fail: another theorem's certificate differs.
       CHECK_FALSE(same_certificate(together.certificates[0], chosen[1]->prove(alone)));
     }
