@@ -19,13 +19,13 @@ endif()
 if(ROTPROOF_LINK_STATIC)
   # Plain -static, not -static-pie: a static PIE relocates itself at every start (15,700
   # relocations, writing into 47 pages of .data.rel.ro and more), which was about a fifth of
-  # start-up here; a step-15 table run went 28.9 -> 26.0 ms and conventions 8.5 -> 7.1 ms
+  # start-up here; a step-15 table run went 32.3 -> 29.9 ms and conventions 9.5 -> 7.1 ms
   # (tests/bench/README.md). The code stays position-independent all the same.
   # --eh-frame-hdr: the sorted lookup table of frame entries, which both compilers omit from
   # static links unless asked. The start files of plain -static register every frame entry
   # instead, and the first exception thrown (--help, --version, any error) then sorts them all
-  # (about 4 ms for this binary): rotproof_static_start (below) leaves them unregistered, so
-  # that the unwinder uses the table, as it does in a static PIE.
+  # (about 4 ms for this binary): rotproof_allocator (below) leaves them unregistered, so that
+  # the unwinder uses the table, as it does in a static PIE.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-static>
                    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-Wl,--eh-frame-hdr>)
@@ -60,16 +60,12 @@ endfunction()
 # rotproof_allocator: what an executable links for its allocator. Static builds take jemalloc
 # (libjemalloc-dev) with transparent huge pages (src/cli/jemalloc_options.cpp says why), whole,
 # so that its malloc replaces glibc's; other builds keep the default allocator.
+# Static builds also get, through it, the no-op registration of frame entries that the linker
+# puts in place of libgcc's (src/cli/static_unwind.cpp; see the link options above).
 add_library(rotproof_allocator INTERFACE)
-# rotproof_static_start: the no-op registration of frame entries (src/cli/static_unwind.cpp),
-# put in place of libgcc's by the linker; every executable that links rotproof_allocator gets it.
-add_library(rotproof_static_start INTERFACE)
 if(ROTPROOF_LINK_STATIC)
-  target_sources(rotproof_static_start INTERFACE ${PROJECT_SOURCE_DIR}/src/cli/static_unwind.cpp)
-  target_link_options(rotproof_static_start INTERFACE -Wl,--wrap=__register_frame_info -Wl,--wrap=__deregister_frame_info)
-  target_link_libraries(rotproof_allocator INTERFACE rotproof_static_start)
-endif()
-if(ROTPROOF_LINK_STATIC)
+  target_sources(rotproof_allocator INTERFACE ${PROJECT_SOURCE_DIR}/src/cli/static_unwind.cpp)
+  target_link_options(rotproof_allocator INTERFACE -Wl,--wrap=__register_frame_info -Wl,--wrap=__deregister_frame_info)
   find_library(ROTPROOF_JEMALLOC NAMES libjemalloc_pic.a)
   if(NOT ROTPROOF_JEMALLOC)
     message(FATAL_ERROR "ROTPROOF_STATIC: libjemalloc_pic.a not found; install libjemalloc-dev "

@@ -7,8 +7,8 @@
 // (-Wl,--wrap=__register_frame_info and __deregister_frame_info, cmake/rotproof_static.cmake),
 // so that nothing is registered and the unwinder finds each entry in the sorted table that
 // -Wl,--eh-frame-hdr builds at link time, through dl_iterate_phdr, as it does in a static PIE.
-// Linked only into the static executables; tests/cli checks that errors and --help still exit
-// as documented.
+// Linked into the static executables that take rotproof_allocator (rotproof and the test
+// programs); tests/cli checks that errors, --help and --version still exit as documented.
 extern "C" {
 // NOLINTNEXTLINE(bugprone-reserved-identifier,readability-identifier-naming): names the linker asks for
 void __wrap___register_frame_info(const void* /*begin*/, void* /*object*/) {}

@@ -345,9 +345,8 @@ bool exact::is_zero() const {
 }
 
 bool exact::general_equal(const exact& a, const exact& b) {
-  if (a.fast() != b.fast()) return false;  // each value has one representation
-  if (!a.fast()) return a.general() == b.general();
-  return a.fast_value_ == b.fast_value_;
+  // Each value has one representation: a fast form never equals a general one.
+  return !a.fast() && !b.fast() && a.general() == b.general();
 }
 
 bool representation_less(const exact& a, const exact& b) {

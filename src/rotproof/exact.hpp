@@ -141,7 +141,7 @@ class exact {
     std::size_t operator()(const fast_form& f) const;
   };
   static const std::string& printed(const fast_form& f);
-  static bool general_equal(const exact& a, const exact& b);  ///< == when either is in the general form
+  static bool general_equal(const exact& a, const exact& b);  ///< == once the fast forms differ
   static bool to_fast(const std::map<radical, cln::cl_RA>& terms, fast_form& out);
   friend exact rational(long p, long q);
   void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can

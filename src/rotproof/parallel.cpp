@@ -46,10 +46,10 @@ class worker_pool {
     for (std::thread& t : threads_) t.join();
   }
 
-  // Runs job on the calling thread and on up to `helpers` pool threads (fewer when no more can
-  // be made), returning once every thread that started it has finished; false, without running
-  // anything, when another job is under way.
-  bool run(std::size_t helpers, const std::function<void()>& job, const std::function<void()>& first = {}) {
+  // Runs job on up to `helpers` pool threads (fewer when no more can be made) and `caller` on
+  // the calling thread, returning once every helper that started job has finished, and then
+  // rethrowing what caller threw; false, without running anything, when another job is under way.
+  bool run(std::size_t helpers, const std::function<void()>& job, const std::function<void()>& caller) {
     std::unique_lock<std::mutex> lock(mutex_);
     if (job_ != nullptr) return false;
     try {
@@ -62,20 +62,17 @@ class worker_pool {
     seats_ = helpers;
     lock.unlock();
     wake_.notify_all();
-    std::exception_ptr first_failure;
-    if (first) {
-      try {
-        first();
-      } catch (...) {
-        first_failure = std::current_exception();  // the helpers still need to be waited for
-      }
+    std::exception_ptr caller_failure;
+    try {
+      caller();
+    } catch (...) {
+      caller_failure = std::current_exception();  // the helpers still need to be waited for
     }
-    job();
     lock.lock();
     seats_ = 0;  // a helper not yet awake stays out: the chunks are all taken by now
     finished_.wait(lock, [this] { return running_ == 0; });
     job_ = nullptr;
-    if (first_failure) std::rethrow_exception(first_failure);
+    if (caller_failure) std::rethrow_exception(caller_failure);
     return true;
   }
 
@@ -179,8 +176,10 @@ void parallel_for_after(const std::function<void()>& first, std::size_t n, std::
     run_chunks();
     inside_parallel_body = outer;
   };
-  // Nested or concurrent calls (the pool is busy) run on this thread alone.
-  if (inside_parallel_body || !worker_pool::instance().run(threads - 1, job, first)) serially(job);
+  // This thread runs first, then joins the helpers on job; nested or concurrent calls (the
+  // pool is busy) run both on this thread alone.
+  const std::function<void()> on_this_thread = [&] { serially(job); };
+  if (inside_parallel_body || !worker_pool::instance().run(threads - 1, job, on_this_thread)) on_this_thread();
   if (failure) std::rethrow_exception(failure);
 }
 
