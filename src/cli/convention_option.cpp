@@ -6,9 +6,12 @@
 
 namespace rotproof::cli {
 
-void add_convention_options(CLI::App* sub, convention_choice& choice) {
+void add_convention_options(CLI::App* sub, convention_choice& choice, bool accepts_all) {
   const CLI::Validator known(
-      [](std::string& spelling) -> std::string {
+      [accepts_all](std::string& spelling) -> std::string {
+        if (spelling == convention_choice::every_convention) {
+          return accepts_all ? "" : "'all' is for prove and table; name one convention here (rotproof conventions lists them)";
+        }
         try {
           find_convention(spelling);
           return "";
@@ -18,7 +21,8 @@ void add_convention_options(CLI::App* sub, convention_choice& choice) {
       },
       "CONVENTION");
   sub->add_option("--convention", choice.spelling,
-                  "Euler convention (default heading-attitude-bank); any spelling `rotproof conventions` lists")
+                  std::string("Euler convention (default heading-attitude-bank); any spelling `rotproof conventions` lists") +
+                      (accepts_all ? ", or all: each of the 24 in turn, in that list's order" : ""))
       ->type_name("NAME")
       ->check(known);
   sub->add_flag("--passive", choice.passive, "Frame rotations: use the transposed (passive) matrices");

@@ -3,6 +3,7 @@
 #include "conventions_command.hpp"
 #include "detect_command.hpp"
 #include "exit_codes.hpp"
+#include "failure.hpp"
 #include "handout_command.hpp"
 #include "prove_command.hpp"
 #include "table_command.hpp"
@@ -29,7 +30,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);  // zero is reported below, more clearly than CLI11 would
   app.footer(std::string(exit_code_help) +
              "\nEnvironment: ROTPROOF_THREADS=N caps the threads that prove, table and handout use for exact\n"
-             "work (one per core by default); the output is the same for every N.\n");
+             "work (one per core by default; with --convention all, the worker processes); the output\n"
+             "is the same for every N.\n");
 
   // One entry per subcommand: its parsed options live here, its run function is bound to them.
   prove_options prove;
@@ -65,15 +67,8 @@ int main(int argc, char** argv) {
   try {
     for (const auto& [sub, run] : commands)
       if (sub->parsed()) return run();
-  } catch (const usage_error& e) {
-    std::cerr << "rotproof: " << e.what() << "\nRun with --help for more information.\n";
-    return exit_usage;
-  } catch (const std::runtime_error& e) {
-    std::cerr << "rotproof: " << e.what() << "\n";
-    return exit_io;
-  } catch (const std::exception& e) {
-    std::cerr << "rotproof: internal error: " << e.what() << "\n";
-    return exit_internal;
+  } catch (...) {
+    return report_current_exception();
   }
   std::cerr << "rotproof: a subcommand is required (see rotproof --help)\nRun with --help for more information.\n";
   return exit_usage;

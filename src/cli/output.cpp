@@ -4,8 +4,6 @@
 
 #include "exit_codes.hpp"
 
-#include "report/atomic_file.hpp"
-
 #include <unistd.h>
 
 #include <cstdio>
@@ -24,25 +22,35 @@
 
 namespace rotproof::cli {
 
-namespace {
-
-void emit_views(const std::string& path, const std::vector<std::string_view>& pieces) {
-  if (path.empty() || path == "-") {
-    std::cout.flush();  // anything written through the stream goes first
-    if (!std::cout || write_pieces(STDOUT_FILENO, pieces) != 0) throw std::runtime_error("cannot write to standard output");
-    return;
-  }
-  write_file_atomically(path, pieces);
+output_destination::output_destination(const std::string& path) {
+  if (!path.empty() && path != "-") file_.emplace(path);
 }
 
-}  // namespace
+int output_destination::fd() const noexcept { return file_ ? file_->fd() : STDOUT_FILENO; }
+
+void output_destination::write(const std::vector<std::string_view>& pieces) {
+  if (file_) {
+    file_->write(pieces);
+    return;
+  }
+  std::cout.flush();  // anything written through the stream goes first
+  if (!std::cout || write_pieces(STDOUT_FILENO, pieces) != 0) throw std::runtime_error("cannot write to standard output");
+}
+
+void output_destination::commit() {
+  if (file_) file_->commit();
+}
 
 void emit(const std::string& path, const std::string& content) {
-  emit_views(path, {content});
+  output_destination out(path);
+  out.write({content});
+  out.commit();
 }
 
 void emit(const std::string& path, const std::vector<std::string>& pieces) {
-  emit_views(path, std::vector<std::string_view>(pieces.begin(), pieces.end()));
+  output_destination out(path);
+  out.write(std::vector<std::string_view>(pieces.begin(), pieces.end()));
+  out.commit();
 }
 
 int end_process(int code) {

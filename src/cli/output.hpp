@@ -2,10 +2,28 @@
 /// Where a subcommand's text goes: standard output, or a file replaced atomically.
 #pragma once
 
+#include "report/atomic_file.hpp"
+
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rotproof::cli {
+
+/// Output written in parts, possibly by forked children sharing fd(): standard output when path
+/// is empty or "-", else a file_replacement of path that appears only on commit(). Throws
+/// std::runtime_error naming the path (or standard output) when it cannot be written.
+class output_destination {
+ public:
+  explicit output_destination(const std::string& path);
+  int fd() const noexcept;
+  void write(const std::vector<std::string_view>& pieces);
+  void commit();
+
+ private:
+  std::optional<file_replacement> file_;  // empty: standard output
+};
 
 /// Writes content to stdout when path is empty or "-", else atomically to path.
 /// Throws std::runtime_error naming the path when the file cannot be written.

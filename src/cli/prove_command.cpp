@@ -2,6 +2,7 @@
 /// The prove subcommand.
 #include "prove_command.hpp"
 
+#include "every_convention.hpp"
 #include "exit_codes.hpp"
 #include "output.hpp"
 #include "report/certificate_json.hpp"
@@ -9,6 +10,9 @@
 #include "report/maxima_script.hpp"
 #include "maxima_input.hpp"
 #include "theorem.hpp"
+
+#include <algorithm>
+#include <stdexcept>
 
 namespace rotproof::cli {
 
@@ -32,13 +36,55 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
                   "maxima -q -r 'batchload(\"FILE\")$' </dev/null. Not with --format")
       ->check(CLI::IsMember({"maxima"}))
       ->excludes(format);
-  add_convention_options(sub, options.convention);
+  add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
   add_output_option(sub, options.output);
   sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
-              "2 bad command line, 3 the output file could not be written.\n");
+              "2 bad command line, 3 the output file could not be written.\n"
+              "With --convention all: each convention's certificates in turn, as text headed\n"
+              "\"convention: ID\" and a last line counting the conventions fully proven, or as a JSON\n"
+              "array of the single-convention objects with \"convention\" added; exit 1 when any\n"
+              "theorem of any convention is refuted or undecided.\n");
   return sub;
 }
+
+namespace {
+
+// Every convention's certificates: text sections headed "convention: ID", or a JSON array of
+// the single-convention objects, each with "convention" first.
+int prove_every_convention(const prove_options& options, const std::vector<const theorem*>& chosen) {
+  const bool json = options.format == "json";
+  part_framing framing;
+  framing.opening = json ? "[\n" : "";
+  framing.separator = json ? ",\n" : "\n";
+  framing.closing = [json](const std::vector<int>& codes) {
+    if (json) return std::string("\n]\n");
+    const auto proven = static_cast<std::size_t>(std::count(codes.begin(), codes.end(), exit_ok));
+    return "\n" + std::to_string(codes.size()) + " conventions: " + std::to_string(proven) +
+           " with every theorem proven, " + std::to_string(codes.size() - proven) +
+           " with a theorem refuted or undecided\n";
+  };
+  return write_every_convention(options.convention.passive, options.output, framing, [&](const convention& conv) {
+    const auto [input, certificates] = prove_on_genuine_input(conv, options.step, chosen);
+    convention_part part;
+    for (const certificate& c : certificates)
+      if (c.outcome != verdict::proven) part.code = exit_refuted;
+    if (json) {
+      std::string object = certificates_to_json(certificates);
+      // The object opens with "{\n" and closes with "}\n": splice the name in, drop the newline.
+      if (object.rfind("{\n", 0) != 0 || object.back() != '\n') throw std::logic_error("certificates_to_json(): unexpected shape");
+      object.pop_back();
+      // An id is letters, '-', ',' and ' ': nothing JSON escapes.
+      part.pieces.push_back("{\n  \"convention\": \"" + conv.full_id() + "\",\n" + object.substr(2));
+    } else {
+      part.pieces = certificates_to_text_pieces(certificates);
+      part.pieces.insert(part.pieces.begin(), "convention: " + conv.full_id() + "\n\n");
+    }
+    return part;
+  });
+}
+
+}  // namespace
 
 int run_prove(const prove_options& options) {
   std::vector<const theorem*> chosen;
@@ -47,6 +93,10 @@ int run_prove(const prove_options& options) {
     if (!options.theorem.empty() && options.theorem != t.name) continue;
     chosen.push_back(&t);
     ran.push_back(t.name);
+  }
+  if (options.convention.all()) {
+    if (!options.emit.empty()) throw usage_error("--emit maxima writes the script of one convention: name it with --convention");
+    return end_process(prove_every_convention(options, chosen));
   }
   const auto [input, certificates] = prove_on_genuine_input(options.convention.resolve(), options.step, chosen);
   if (options.emit == "maxima") {

@@ -2,6 +2,7 @@
 /// The table subcommand.
 #include "table_command.hpp"
 
+#include "every_convention.hpp"
 #include "exit_codes.hpp"
 #include "output.hpp"
 #include "report/table_csv.hpp"
@@ -9,6 +10,8 @@
 #include "report/table_latex.hpp"
 #include "report/table_markdown.hpp"
 #include "rotproof/table_builder.hpp"
+
+#include <stdexcept>
 
 namespace rotproof::cli {
 
@@ -18,14 +21,45 @@ CLI::App* setup_table(CLI::App& app, table_options& options) {
                "quaternions, axis-angle pairs, canonical angles and the combinations reaching each");
   sub->add_option("--format", options.format, "Output format: md, json, csv or tex (default md)")
       ->check(CLI::IsMember({"md", "json", "csv", "tex"}));
-  add_convention_options(sub, options.convention);
+  add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
   add_output_option(sub, options.output);
-  sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
+  sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n"
+              "With --convention all (md or json): every convention's table in turn, the Markdown\n"
+              "documents one after another, or a JSON array of the single-convention objects.\n");
   return sub;
 }
 
+namespace {
+
+int table_every_convention(const table_options& options) {
+  const bool json = options.format == "json";
+  if (!json && options.format != "md")
+    throw usage_error("--convention all writes md or json; for " + options.format + " name one convention");
+  part_framing framing;
+  framing.opening = json ? "[\n" : "";
+  framing.separator = json ? ",\n" : "\n";
+  framing.closing = [json](const std::vector<int>&) { return std::string(json ? "\n]\n" : ""); };
+  return write_every_convention(options.convention.passive, options.output, framing, [&](const convention& conv) {
+    const orientation_table table = build_orientation_table(conv, options.step);
+    convention_part part;
+    if (json) {
+      part.pieces = table_to_json_pieces(table);
+      // The object ends with "}\n": the array's separator or closing follows the brace.
+      while (!part.pieces.empty() && part.pieces.back().empty()) part.pieces.pop_back();
+      if (part.pieces.empty() || part.pieces.back().back() != '\n') throw std::logic_error("table_to_json_pieces(): unexpected shape");
+      part.pieces.back().pop_back();
+    } else {
+      part.pieces.push_back(table_to_markdown(table));
+    }
+    return part;
+  });
+}
+
+}  // namespace
+
 int run_table(const table_options& options) {
+  if (options.convention.all()) return end_process(table_every_convention(options));
   const orientation_table table = build_orientation_table(options.convention.resolve(), options.step);
   if (options.format == "json") {
     emit(options.output, table_to_json_pieces(table));

@@ -46,19 +46,11 @@ int create_temporary(const std::string& path, std::string& temporary) {
 
 // A device or pipe (/dev/null, /dev/stdout, a FIFO) cannot be replaced by renaming a file over
 // it, and must not be: it is written in place.
-bool write_to_special_file(const std::string& path, const std::vector<std::string_view>& pieces) {
+bool is_special_file(const std::string& path) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) return false;
   if (S_ISDIR(info.st_mode)) fail(path, EISDIR);
-  if (S_ISREG(info.st_mode)) return false;
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0) fail(path, errno);
-  if (const int error = write_pieces(fd, pieces); error != 0) {
-    ::close(fd);
-    fail(path, error);
-  }
-  if (::close(fd) != 0) fail(path, errno);
-  return true;
+  return !S_ISREG(info.st_mode);
 }
 
 // The file a symbolic link names, so that the rename replaces the target, not the link.
@@ -103,26 +95,52 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   write_file_atomically(path, std::vector<std::string_view>{content});
 }
 
-void write_file_atomically(const std::string& requested_path, const std::vector<std::string_view>& pieces) {
-  if (write_to_special_file(requested_path, pieces)) return;
-  const std::string path = resolve_link(requested_path);
-  std::string temporary;
-  int fd = create_temporary(path, temporary);
-  if (fd < 0) fail(path, errno);
+file_replacement::file_replacement(const std::string& requested_path) {
+  if (is_special_file(requested_path)) {
+    path_ = requested_path;
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) fail(path_, errno);
+    return;
+  }
+  path_ = resolve_link(requested_path);
+  fd_ = create_temporary(path_, temporary_);
+  if (fd_ < 0) fail(path_, errno);
+}
 
-  auto abandon = [&](int error) {
-    if (fd >= 0) ::close(fd);
-    ::unlink(temporary.c_str());
-    fail(path, error);
-  };
+file_replacement::~file_replacement() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!temporary_.empty()) ::unlink(temporary_.c_str());
+}
 
-  if (const int error = write_pieces(fd, pieces); error != 0) abandon(error);
+void file_replacement::abandon(int error) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!temporary_.empty()) ::unlink(temporary_.c_str());
+  temporary_.clear();
+  fail(path_, error);
+}
+
+void file_replacement::write(const std::vector<std::string_view>& pieces) {
+  if (fd_ < 0) fail(path_, EBADF);
+  if (const int error = write_pieces(fd_, pieces); error != 0) abandon(error);
+}
+
+void file_replacement::commit() {
+  if (fd_ < 0) fail(path_, EBADF);
   // Without fsync a crash right after the rename could leave path naming an empty file.
-  if (::fsync(fd) != 0) abandon(errno);
-  const int closed = ::close(fd);
-  fd = -1;
+  if (!temporary_.empty() && ::fsync(fd_) != 0) abandon(errno);
+  const int closed = ::close(fd_);
+  fd_ = -1;
   if (closed != 0) abandon(errno);
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) abandon(errno);
+  if (temporary_.empty()) return;
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) abandon(errno);
+  temporary_.clear();
+}
+
+void write_file_atomically(const std::string& path, const std::vector<std::string_view>& pieces) {
+  file_replacement file(path);
+  file.write(pieces);
+  file.commit();
 }
 
 }  // namespace rotproof

@@ -16,6 +16,10 @@
 namespace rotproof {
 namespace {
 
+std::atomic<std::size_t> thread_cap{0};  // set_thread_cap's; 0: none
+
+}  // namespace
+
 std::size_t thread_budget() {
   std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
   if (const char* cap = std::getenv("ROTPROOF_THREADS")) {
@@ -23,8 +27,13 @@ std::size_t thread_budget() {
     const long value = std::strtol(cap, &end, 10);
     if (end != cap && *end == '\0' && value > 0) threads = std::min(threads, static_cast<std::size_t>(value));
   }
+  if (const std::size_t cap = thread_cap.load(std::memory_order_relaxed); cap > 0) threads = std::min(threads, cap);
   return threads;
 }
+
+void set_thread_cap(std::size_t cap) { thread_cap.store(cap, std::memory_order_relaxed); }
+
+namespace {
 
 // Helper threads kept for the whole run and reused by every parallel_for: a step-15 prove
 // made a dozen threads one after the other, each paying for its creation and starting with

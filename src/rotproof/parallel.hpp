@@ -7,6 +7,14 @@
 
 namespace rotproof {
 
+/// The threads parallel_for may use: one per core, capped by ROTPROOF_THREADS (when set to a
+/// positive number) and by set_thread_cap.
+std::size_t thread_budget();
+
+/// Caps thread_budget() in this process from now on (0 lifts the cap): for a process that
+/// shares the cores with others doing the same kind of work.
+void set_thread_cap(std::size_t cap);
+
 /// Calls body(i) for every i in [0, n), in chunks of consecutive indices shared out among up
 /// to as many threads as the machine has cores (ROTPROOF_THREADS, when set to a positive number, caps that), each
 /// thread taking at least min_per_thread items so that small jobs stay on one thread.

@@ -1,4 +1,7 @@
 # CLI tests: one CTest test per case of cli_test.sh.
-foreach(case help version usage-errors prove-all prove-one prove-json table-json output-file full-stdout conventions convention-options steps threads)
+foreach(case help version usage-errors prove-all prove-one prove-json table-json output-file full-stdout conventions convention-options steps threads convention-all)
   add_test(NAME cli:${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rotproof> ${case})
 endforeach()
+
+# The forked workers behind --convention all, fed jobs that fail on purpose.
+rotproof_catch_test(cli_worker_tests SOURCES test_ordered_children.cpp LIBS rotproof_cli_workers)

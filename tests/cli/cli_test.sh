@@ -142,6 +142,31 @@ PY
       [ -s "$tmp/one" ] || fail "rotproof $cmd wrote nothing"
     done
     ;;
+  convention-all)
+    # --convention all is the 24 single runs, byte for byte, in `rotproof conventions` order.
+    python3 "$(dirname "$0")/check_convention_all.py" "$bin" 90 || fail "prove/table --convention all at step 90"
+    python3 "$(dirname "$0")/check_convention_all.py" "$bin" 45 --passive || fail "--convention all --passive at step 45"
+    # The same bytes with one worker as with one per core.
+    run 0 prove --convention all --step 30 --format json; mv "$tmp/out" "$tmp/all"
+    ROTPROOF_THREADS=1 "$bin" prove --convention all --step 30 --format json >"$tmp/one" || fail "one worker failed"
+    cmp -s "$tmp/all" "$tmp/one" || fail "prove --convention all: one worker and several differ"
+    # A file appears whole or not at all; stdout that cannot be written is exit 3.
+    run 0 table --convention all --format json -o "$tmp/t.json"
+    [ ! -s "$tmp/out" ] || fail "-o also wrote to stdout"
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d) == 24 and all(t["distinct"] == 24 for t in d)' "$tmp/t.json" \
+      || fail "table --convention all -o: not 24 tables of 24"
+    run 3 table --convention all -o "$tmp/missing-dir/t.md"; err_has "$tmp/missing-dir/t.md"
+    "$bin" prove --convention all >/dev/full 2>"$tmp/err"; status=$?
+    [ "$status" -eq 3 ] || fail "prove --convention all >/dev/full exited $status, expected 3"; err_has "standard output"
+    [ -z "$(ls "$tmp" | grep -v -e '^out$' -e '^err$' -e '^all$' -e '^one$' -e '^t.json$')" ] || fail "stray files: $(ls "$tmp")"
+    # What all cannot do is a usage error, with nothing written.
+    run 2 table --convention all --format csv; err_has "md or json"
+    run 2 prove --convention all --emit maxima; err_has "one convention"
+    run 2 handout --convention all; err_has "'all' is for prove and table"
+    run 2 validate --convention all; err_has "'all' is for prove and table"
+    [ ! -s "$tmp/out" ] || fail "a usage error wrote to stdout"
+    run 0 prove --help; out_has "or all: each of the 24"; out_has "With --convention all"
+    ;;
   *)
     fail "unknown test case"
     ;;

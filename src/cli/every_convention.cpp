@@ -1,0 +1,69 @@
+/// @file
+/// write_every_convention: the parts in forked children, written in order to one destination.
+#include "every_convention.hpp"
+
+#include "exit_codes.hpp"
+#include "ordered_children.hpp"
+#include "output.hpp"
+
+#include "rotproof/parallel.hpp"
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <string_view>
+#include <utility>
+
+namespace rotproof::cli {
+
+int write_every_convention(bool passive, const std::string& output, const part_framing& framing,
+                           const std::function<convention_part(const convention&)>& make_part) {
+  std::vector<convention> conventions;
+  for (const convention& c : all_conventions()) conventions.push_back(find_convention(c.id, passive));
+
+  output_destination out(output);
+  out.write({framing.opening});
+  const std::size_t workers = thread_budget();
+  std::cout.flush();
+  std::fflush(nullptr);  // each child would otherwise write what is still buffered again
+  const std::vector<int> codes = run_ordered_in_children(
+      conventions.size(), workers,
+      [&](std::size_t index) {
+        // The workers already keep the cores busy: more threads in each would only take turns
+        // with the others.
+        set_thread_cap(1);
+        convention_part part = make_part(conventions[index]);
+        if (index > 0) part.pieces.insert(part.pieces.begin(), framing.separator);
+        return job_output{std::move(part.pieces), part.code};
+      },
+      [&](const std::vector<std::string>& pieces) { out.write(std::vector<std::string_view>(pieces.begin(), pieces.end())); });
+
+  int code = exit_ok;
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    if (codes[i] == exit_ok || codes[i] == exit_refuted) {
+      code = std::max(code, codes[i]);
+      continue;
+    }
+    if (codes[i] == 128 + SIGPIPE) {
+      // What a single run does when its reader goes away: end quietly, by the same signal.
+      std::signal(SIGPIPE, SIG_DFL);
+      std::raise(SIGPIPE);
+    }
+    if (codes[i] < 0) {
+      std::cerr << "rotproof: " << conventions[i].full_id() << " was not computed\n";
+      return exit_internal;
+    }
+    if (codes[i] > 128) {
+      std::cerr << "rotproof: the process computing " << conventions[i].full_id() << " ended by signal "
+                << codes[i] - 128 << "\n";
+      return exit_internal;
+    }
+    return codes[i];  // the child has said why
+  }
+  out.write({framing.closing(codes)});
+  out.commit();
+  return code;
+}
+
+}  // namespace rotproof::cli

@@ -1,0 +1,251 @@
+/// @file
+/// run_ordered_in_children: forked workers sharing a job counter and a written counter (futex-waited), each reporting to the parent over a socket.
+#include "ordered_children.hpp"
+
+#include "exit_codes.hpp"
+#include "failure.hpp"
+
+#include <linux/futex.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/socket.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace rotproof::cli {
+namespace {
+
+// Why processes and not threads: the jobs are GiNaC computations, and GiNaC's reference counts
+// are not thread-safe; each worker has its own copy of every object. Why a few long-lived
+// workers and not a process per job: a freshly forked process pays for every page it touches
+// (its own, and each page of the parent's it writes to); a step-15 table took 80-120 ms as a
+// worker's first job against about 30 ms as a later one, which reuses the memory freed by the
+// job before. Why jobs are taken, not dealt out: the two cores of the reference machine run
+// the same job at 33 and 51 ms.
+
+// Shared by the parent and every worker (an anonymous shared mapping made before the forks).
+// The atomics are lock-free and address-free, so they work across processes.
+struct shared_state {
+  std::atomic<std::uint32_t> next_job;  // the next job to take
+  std::atomic<std::uint32_t> written;   // jobs 0 .. written - 1 are written
+  std::atomic<std::uint32_t> stop;      // the first failed job (n: none); nothing from it on is written
+  std::atomic<std::uint32_t> changes;   // bumped after written or stop changes; the futex word
+};
+static_assert(std::atomic<std::uint32_t>::is_always_lock_free);
+static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t));
+
+void announce_change(shared_state& state) {
+  state.changes.fetch_add(1);
+  ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&state.changes), FUTEX_WAKE, INT_MAX, nullptr, nullptr, 0);
+}
+
+void lower_stop(shared_state& state, std::uint32_t index) {
+  std::uint32_t current = state.stop.load();
+  while (index < current && !state.stop.compare_exchange_weak(current, index)) {}
+  announce_change(state);
+}
+
+// Blocks until job `index` may be written (true) or never will be (false).
+bool await_turn(shared_state& state, std::uint32_t index) {
+  for (;;) {
+    const std::uint32_t seen = state.changes.load();
+    if (state.stop.load() <= index) return false;
+    if (state.written.load() == index) return true;
+    // Sleeps only while nothing has changed since `seen`: no wake-up is lost.
+    ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&state.changes), FUTEX_WAIT, seen, nullptr, nullptr, 0);
+  }
+}
+
+// What a worker tells the parent, in this order per job: taken, then written or failed.
+enum class event : std::int32_t { taken, written, failed };
+struct message {
+  event kind;
+  std::uint32_t index;
+  std::int32_t code;
+};
+
+bool read_fully(int fd, void* data, std::size_t size) {
+  std::size_t got = 0;
+  while (got < size) {
+    const ssize_t r = ::read(fd, static_cast<char*>(data) + got, size - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    got += static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+void tell(int fd, event kind, std::size_t index, int code) {
+  const message m{kind, static_cast<std::uint32_t>(index), static_cast<std::int32_t>(code)};
+  ssize_t put = 0;
+  do put = ::send(fd, &m, sizeof m, MSG_NOSIGNAL);  // a few bytes into a socket: whole or not at all
+  while (put < 0 && errno == EINTR);
+}
+
+bool is_result(int code) { return code == exit_ok || code == exit_refuted; }
+
+[[noreturn]] void run_worker(std::size_t n, shared_state& state, int parent_fd,
+                             const std::function<job_output(std::size_t)>& job,
+                             const std::function<void(const std::vector<std::string>&)>& write) {
+  std::deque<std::pair<std::size_t, job_output>> held;  // finished, not yet written; by index
+  int failure = exit_ok;
+  std::size_t failed_index = n;
+  // Writes the held outputs whose turn has come; with wait, also waits for the turns.
+  const auto write_held = [&](bool wait) {
+    while (!held.empty()) {
+      const auto index = static_cast<std::uint32_t>(held.front().first);
+      if (!wait && state.written.load() != index) return;
+      if (!await_turn(state, index)) std::_Exit(exit_ok);  // an earlier job failed: nothing more goes out
+      try {
+        write(held.front().second.pieces);
+      } catch (...) {
+        const int code = report_current_exception();
+        tell(parent_fd, event::failed, index, code);
+        lower_stop(state, index);
+        std::_Exit(code);
+      }
+      tell(parent_fd, event::written, index, held.front().second.code);
+      held.pop_front();
+      state.written.store(index + 1);
+      announce_change(state);
+    }
+  };
+  for (;;) {
+    write_held(false);
+    const std::uint32_t index = state.next_job.fetch_add(1);
+    if (index >= n || index >= state.stop.load()) break;
+    tell(parent_fd, event::taken, index, 0);
+    job_output output;
+    try {
+      output = job(index);
+    } catch (...) {
+      output.code = report_current_exception();
+    }
+    if (std::fflush(nullptr) != 0 && output.code == exit_ok) output.code = exit_io;
+    if (!is_result(output.code)) {
+      failure = output.code;
+      failed_index = index;
+      lower_stop(state, index);  // no one starts or writes anything after it ...
+      break;
+    }
+    held.emplace_back(index, std::move(output));
+  }
+  write_held(true);  // ... but what came before it is still written
+  if (failure != exit_ok) {
+    tell(parent_fd, event::failed, failed_index, failure);
+    std::_Exit(failure);
+  }
+  std::_Exit(exit_ok);
+}
+
+struct worker {
+  pid_t pid = 0;
+  int fd = -1;                      // the parent's end of the worker's socket; -1 once it has ended
+  std::vector<std::size_t> taken;   // jobs it took and has not written
+};
+
+}  // namespace
+
+std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
+                                         const std::function<job_output(std::size_t)>& job,
+                                         const std::function<void(const std::vector<std::string>&)>& write) {
+  std::vector<int> codes(n, -1);
+  if (n == 0) return codes;
+  if (n >= UINT32_MAX) throw std::logic_error("run_ordered_in_children(): too many jobs");
+  workers = std::clamp<std::size_t>(workers, 1, n);
+
+  void* mapping = ::mmap(nullptr, sizeof(shared_state), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (mapping == MAP_FAILED) throw std::logic_error(std::string("cannot share memory with the workers: ") + std::strerror(errno));
+  auto& state = *new (mapping) shared_state{{0}, {0}, {static_cast<std::uint32_t>(n)}, {0}};
+
+  std::vector<worker> pool(workers);
+  for (std::size_t w = 0; w < workers; ++w) {
+    int pair[2];
+    const bool made = ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) == 0;
+    const pid_t pid = made ? ::fork() : -1;
+    if (pid == 0) {
+      ::close(pair[0]);
+      for (const worker& other : pool)
+        if (other.fd >= 0) ::close(other.fd);
+      run_worker(n, state, pair[1], job, write);
+    }
+    if (pid < 0) {
+      const int error = errno;
+      if (made) ::close(pair[0]), ::close(pair[1]);
+      if (w == 0) {
+        ::munmap(mapping, sizeof(shared_state));
+        throw std::logic_error(std::string("cannot start a worker process: ") + std::strerror(error));
+      }
+      pool.resize(w);  // fewer workers than asked: they share out all the jobs anyway
+      break;
+    }
+    ::close(pair[1]);
+    pool[w].pid = pid;
+    pool[w].fd = pair[0];
+  }
+
+  // Until every worker has ended: note what each reports; at a worker's end, a job it took and
+  // did not write is where the run failed.
+  std::size_t running = pool.size();
+  std::size_t failed = n;
+  while (running > 0) {
+    std::vector<pollfd> watched;
+    std::vector<worker*> owner;
+    for (worker& w : pool) {
+      if (w.fd < 0) continue;
+      watched.push_back({w.fd, POLLIN, 0});
+      owner.push_back(&w);
+    }
+    if (::poll(watched.data(), watched.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      for (worker* w : owner) ::kill(w->pid, SIGKILL);  // cannot watch them: stop them rather than wait blind
+    }
+    for (std::size_t k = 0; k < watched.size(); ++k) {
+      if (watched[k].revents == 0) continue;
+      worker& w = *owner[k];
+      message m{};
+      if (read_fully(w.fd, &m, sizeof m) && m.index < n) {
+        if (m.kind == event::taken) {
+          w.taken.push_back(m.index);
+        } else {
+          w.taken.erase(std::remove(w.taken.begin(), w.taken.end(), m.index), w.taken.end());
+          codes[m.index] = m.code;
+          if (m.kind == event::failed) failed = std::min<std::size_t>(failed, m.index);
+        }
+        continue;
+      }
+      ::close(w.fd);
+      w.fd = -1;
+      --running;
+      int status = 0;
+      while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {}
+      if (w.taken.empty()) continue;
+      const std::size_t lost = *std::min_element(w.taken.begin(), w.taken.end());
+      if (codes[lost] == -1 || is_result(codes[lost]))
+        codes[lost] = WIFSIGNALED(status) ? 128 + WTERMSIG(status) : exit_internal;
+      failed = std::min(failed, lost);
+      lower_stop(state, static_cast<std::uint32_t>(lost));  // the others must not wait for it
+    }
+  }
+  ::munmap(mapping, sizeof(shared_state));
+  for (std::size_t i = failed + 1; i < n; ++i) codes[i] = -1;
+  return codes;
+}
+
+}  // namespace rotproof::cli
