@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string_view>
 #include <utility>
 
@@ -22,8 +23,8 @@ int write_every_convention(bool passive, const std::string& output, const part_f
   std::vector<convention> conventions;
   for (const convention& c : all_conventions()) conventions.push_back(find_convention(c.id, passive));
 
-  output_destination out(output);
-  out.write({framing.opening});
+  std::optional<output_destination> out(std::in_place, output);
+  out->write({framing.opening});
   const std::size_t workers = thread_budget();
   std::cout.flush();
   std::fflush(nullptr);  // each child would otherwise write what is still buffered again
@@ -37,7 +38,7 @@ int write_every_convention(bool passive, const std::string& output, const part_f
         if (index > 0) part.pieces.insert(part.pieces.begin(), framing.separator);
         return job_output{std::move(part.pieces), part.code};
       },
-      [&](const std::vector<std::string>& pieces) { out.write(std::vector<std::string_view>(pieces.begin(), pieces.end())); });
+      [&](const std::vector<std::string>& pieces) { out->write(std::vector<std::string_view>(pieces.begin(), pieces.end())); });
 
   int code = exit_ok;
   for (std::size_t i = 0; i < codes.size(); ++i) {
@@ -45,6 +46,7 @@ int write_every_convention(bool passive, const std::string& output, const part_f
       code = std::max(code, codes[i]);
       continue;
     }
+    out.reset();  // a temporary file is removed: nothing is left half-written
     if (codes[i] == 128 + SIGPIPE) {
       // What a single run does when its reader goes away: end quietly, by the same signal.
       std::signal(SIGPIPE, SIG_DFL);
@@ -55,14 +57,15 @@ int write_every_convention(bool passive, const std::string& output, const part_f
       return exit_internal;
     }
     if (codes[i] > 128) {
-      std::cerr << "rotproof: the process computing " << conventions[i].full_id() << " ended by signal "
-                << codes[i] - 128 << "\n";
+      // The worker may have finished this convention and died on a later one before writing it.
+      std::cerr << "rotproof: a worker process ended by signal " << codes[i] - 128 << " before "
+                << conventions[i].full_id() << " was written\n";
       return exit_internal;
     }
-    return codes[i];  // the child has said why
+    return codes[i];  // the worker, or run_ordered_in_children, has said why
   }
-  out.write({framing.closing(codes)});
-  out.commit();
+  out->write({framing.closing(codes)});
+  out->commit();
   return code;
 }
 

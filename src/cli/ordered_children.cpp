@@ -9,6 +9,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -100,9 +101,8 @@ void tell(int fd, event kind, std::size_t index, int code) {
 
 bool is_result(int code) { return code == exit_ok || code == exit_refuted; }
 
-[[noreturn]] void run_worker(std::size_t n, shared_state& state, int parent_fd,
-                             const std::function<job_output(std::size_t)>& job,
-                             const std::function<void(const std::vector<std::string>&)>& write) {
+void work(std::size_t n, shared_state& state, int parent_fd, const std::function<job_output(std::size_t)>& job,
+          const std::function<void(const std::vector<std::string>&)>& write) {
   std::deque<std::pair<std::size_t, job_output>> held;  // finished, not yet written; by index
   int failure = exit_ok;
   std::size_t failed_index = n;
@@ -120,10 +120,12 @@ bool is_result(int code) { return code == exit_ok || code == exit_refuted; }
         lower_stop(state, index);
         std::_Exit(code);
       }
-      tell(parent_fd, event::written, index, held.front().second.code);
-      held.pop_front();
+      // The counter first: the parent, told, forgets the job, and could not hand its turn on
+      // if this process died in between.
       state.written.store(index + 1);
       announce_change(state);
+      tell(parent_fd, event::written, index, held.front().second.code);
+      held.pop_front();
     }
   };
   for (;;) {
@@ -137,7 +139,10 @@ bool is_result(int code) { return code == exit_ok || code == exit_refuted; }
     } catch (...) {
       output.code = report_current_exception();
     }
-    if (std::fflush(nullptr) != 0 && output.code == exit_ok) output.code = exit_io;
+    if (std::fflush(nullptr) != 0 && is_result(output.code)) {
+      std::fputs("rotproof: cannot flush the output streams\n", stderr);
+      output.code = exit_io;
+    }
     if (!is_result(output.code)) {
       failure = output.code;
       failed_index = index;
@@ -151,6 +156,20 @@ bool is_result(int code) { return code == exit_ok || code == exit_refuted; }
     tell(parent_fd, event::failed, failed_index, failure);
     std::_Exit(failure);
   }
+}
+
+// A worker never returns into the code of the parent it is a copy of.
+[[noreturn]] void run_worker(pid_t parent, std::size_t n, shared_state& state, int parent_fd,
+                             const std::function<job_output(std::size_t)>& job,
+                             const std::function<void(const std::vector<std::string>&)>& write) {
+  // Ends with the parent (killed, say), rather than go on writing where no one waits for it.
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) std::_Exit(exit_internal);
+  try {
+    work(n, state, parent_fd, job, write);
+  } catch (...) {
+    std::fputs("rotproof: internal error in a worker process\n", stderr);
+    std::_Exit(exit_internal);
+  }
   std::_Exit(exit_ok);
 }
 
@@ -158,6 +177,7 @@ struct worker {
   pid_t pid = 0;
   int fd = -1;                      // the parent's end of the worker's socket; -1 once it has ended
   std::vector<std::size_t> taken;   // jobs it took and has not written
+  bool said_failed = false;         // it reported a failed job (and then ends with its code)
 };
 
 }  // namespace
@@ -174,6 +194,13 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
   if (mapping == MAP_FAILED) throw std::logic_error(std::string("cannot share memory with the workers: ") + std::strerror(errno));
   auto& state = *new (mapping) shared_state{{0}, {0}, {static_cast<std::uint32_t>(n)}, {0}};
 
+  // waitpid must see the workers end: a parent that ignores SIGCHLD would have them reaped unseen.
+  struct sigaction child_signal {}, saved_child_signal {};
+  child_signal.sa_handler = SIG_DFL;
+  ::sigemptyset(&child_signal.sa_mask);
+  ::sigaction(SIGCHLD, &child_signal, &saved_child_signal);
+
+  const pid_t parent = ::getpid();
   std::vector<worker> pool(workers);
   for (std::size_t w = 0; w < workers; ++w) {
     int pair[2];
@@ -183,12 +210,13 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
       ::close(pair[0]);
       for (const worker& other : pool)
         if (other.fd >= 0) ::close(other.fd);
-      run_worker(n, state, pair[1], job, write);
+      run_worker(parent, n, state, pair[1], job, write);
     }
     if (pid < 0) {
       const int error = errno;
       if (made) ::close(pair[0]), ::close(pair[1]);
       if (w == 0) {
+        ::sigaction(SIGCHLD, &saved_child_signal, nullptr);
         ::munmap(mapping, sizeof(shared_state));
         throw std::logic_error(std::string("cannot start a worker process: ") + std::strerror(error));
       }
@@ -200,11 +228,40 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
     pool[w].fd = pair[0];
   }
 
-  // Until every worker has ended: note what each reports; at a worker's end, a job it took and
-  // did not write is where the run failed.
-  std::size_t running = pool.size();
   std::size_t failed = n;
-  while (running > 0) {
+  // A worker has ended (its socket is closed): a job it took and did not write is where the run
+  // failed; with none, a worker that ended badly may have died between taking a job and saying
+  // so, and the first job not written is the one the others must not wait for.
+  const auto end_of = [&](worker& w) {
+    ::close(w.fd);
+    w.fd = -1;
+    int status = 0;
+    pid_t waited = 0;
+    do waited = ::waitpid(w.pid, &status, 0);
+    while (waited < 0 && errno == EINTR);
+    w.pid = 0;
+    if (w.said_failed) return;  // what it took after the job it reported is past the failure
+    const bool ended_well = waited > 0 && WIFEXITED(status) && WEXITSTATUS(status) == exit_ok;
+    std::size_t lost = n;
+    if (!w.taken.empty()) lost = *std::min_element(w.taken.begin(), w.taken.end());
+    else if (!ended_well) lost = state.written.load();
+    // From `stop` on nothing is written anyway, for a failure that its worker (or this
+    // function, for one killed) records: a worker that quit for it has nothing to add.
+    if (lost >= n || lost >= state.stop.load()) return;
+    if (codes[lost] == -1 || is_result(codes[lost])) {
+      if (waited > 0 && WIFSIGNALED(status)) {
+        codes[lost] = 128 + WTERMSIG(status);
+      } else {
+        codes[lost] = exit_internal;
+        std::fprintf(stderr, "rotproof: a worker process ended before job %zu of %zu was written\n", lost + 1, n);
+      }
+    }
+    failed = std::min(failed, lost);
+    lower_stop(state, static_cast<std::uint32_t>(lost));  // the others must not wait for it
+  };
+
+  // Until every worker has ended: note what each reports.
+  for (;;) {
     std::vector<pollfd> watched;
     std::vector<worker*> owner;
     for (worker& w : pool) {
@@ -212,37 +269,35 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
       watched.push_back({w.fd, POLLIN, 0});
       owner.push_back(&w);
     }
+    if (watched.empty()) break;
     if (::poll(watched.data(), watched.size(), -1) < 0) {
       if (errno == EINTR) continue;
-      for (worker* w : owner) ::kill(w->pid, SIGKILL);  // cannot watch them: stop them rather than wait blind
+      // Cannot watch them: stop them rather than wait blind.
+      for (worker* w : owner) ::kill(w->pid, SIGKILL);
+      for (worker* w : owner) end_of(*w);
+      break;
     }
     for (std::size_t k = 0; k < watched.size(); ++k) {
       if (watched[k].revents == 0) continue;
       worker& w = *owner[k];
       message m{};
-      if (read_fully(w.fd, &m, sizeof m) && m.index < n) {
-        if (m.kind == event::taken) {
-          w.taken.push_back(m.index);
-        } else {
-          w.taken.erase(std::remove(w.taken.begin(), w.taken.end(), m.index), w.taken.end());
-          codes[m.index] = m.code;
-          if (m.kind == event::failed) failed = std::min<std::size_t>(failed, m.index);
-        }
+      if (!read_fully(w.fd, &m, sizeof m) || m.index >= n) {
+        end_of(w);
         continue;
       }
-      ::close(w.fd);
-      w.fd = -1;
-      --running;
-      int status = 0;
-      while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {}
-      if (w.taken.empty()) continue;
-      const std::size_t lost = *std::min_element(w.taken.begin(), w.taken.end());
-      if (codes[lost] == -1 || is_result(codes[lost]))
-        codes[lost] = WIFSIGNALED(status) ? 128 + WTERMSIG(status) : exit_internal;
-      failed = std::min(failed, lost);
-      lower_stop(state, static_cast<std::uint32_t>(lost));  // the others must not wait for it
+      if (m.kind == event::taken) {
+        w.taken.push_back(m.index);
+        continue;
+      }
+      w.taken.erase(std::remove(w.taken.begin(), w.taken.end(), m.index), w.taken.end());
+      codes[m.index] = m.code;
+      if (m.kind == event::failed) {
+        failed = std::min<std::size_t>(failed, m.index);
+        w.said_failed = true;
+      }
     }
   }
+  ::sigaction(SIGCHLD, &saved_child_signal, nullptr);
   ::munmap(mapping, sizeof(shared_state));
   for (std::size_t i = failed + 1; i < n; ++i) codes[i] = -1;
   return codes;

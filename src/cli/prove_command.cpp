@@ -40,7 +40,8 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
   add_step_option(sub, options.step);
   add_output_option(sub, options.output);
   sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
-              "2 bad command line, 3 the output file could not be written.\n"
+              "2 bad command line, 3 the output file could not be written, 4 internal error (with\n"
+              "--convention all also: a worker process died).\n"
               "With --convention all: each convention's certificates in turn, as text headed\n"
               "\"convention: ID\" and a last line counting the conventions fully proven, or as a JSON\n"
               "array of the single-convention objects with \"convention\" added; exit 1 when any\n"

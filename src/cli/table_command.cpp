@@ -24,7 +24,8 @@ CLI::App* setup_table(CLI::App& app, table_options& options) {
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
   add_output_option(sub, options.output);
-  sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n"
+  sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written,\n"
+              "4 internal error (with --convention all also: a worker process died).\n"
               "With --convention all (md or json): every convention's table in turn, the Markdown\n"
               "documents one after another, or a JSON array of the single-convention objects.\n");
   return sub;

@@ -159,6 +159,18 @@ PY
     "$bin" prove --convention all >/dev/full 2>"$tmp/err"; status=$?
     [ "$status" -eq 3 ] || fail "prove --convention all >/dev/full exited $status, expected 3"; err_has "standard output"
     [ -z "$(ls "$tmp" | grep -v -e '^out$' -e '^err$' -e '^all$' -e '^one$' -e '^t.json$')" ] || fail "stray files: $(ls "$tmp")"
+    # A reader that goes away ends the run quietly by SIGPIPE, as for one convention.
+    "$bin" prove --convention all | head -c 1 >/dev/null
+    status=${PIPESTATUS[0]}
+    [ "$status" -eq 141 ] || fail "prove --convention all | head exited $status, expected 141 (SIGPIPE)"
+    # A worker killed (here by the file-size limit, SIGXFSZ) is exit 4; the old file stays, no temporary file is left.
+    echo "old content" >"$tmp/keep.json"
+    (ulimit -c 0; ulimit -f 8; "$bin" table --convention all --format json -o "$tmp/keep.json") 2>"$tmp/err"; status=$?
+    [ "$status" -eq 4 ] || fail "table --convention all over the file-size limit exited $status, expected 4"
+    err_has "ended by signal"
+    [ "$(cat "$tmp/keep.json")" = "old content" ] || fail "a failed --convention all run changed the -o file"
+    rm "$tmp/keep.json"
+    [ -z "$(ls "$tmp" | grep -v -e '^out$' -e '^err$' -e '^all$' -e '^one$' -e '^t.json$')" ] || fail "stray files: $(ls "$tmp")"
     # What all cannot do is a usage error, with nothing written.
     run 2 table --convention all --format csv; err_has "md or json"
     run 2 prove --convention all --emit maxima; err_has "one convention"

@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -89,17 +90,44 @@ TEST_CASE("ordered children: an exception stops the run after the jobs before it
 }
 
 TEST_CASE("ordered children: a worker killed by a signal is reported with it", "[cli][workers]") {
+  const auto job = [](std::size_t i) {
+    uneven_pause(i);
+    if (i == 6) ::raise(SIGKILL);
+    return job_output{{std::to_string(i) + "\n"}, 0};
+  };
+  SECTION("one worker: everything before the job it died in is written") {
+    shared_file out;
+    const std::vector<int> codes = run_ordered_in_children(8, 1, job, writer_to(out));
+    CHECK(out.text() == numbers(0, 6));
+    CHECK(codes == std::vector<int>{0, 0, 0, 0, 0, 0, 128 + SIGKILL, -1});
+  }
+  SECTION("two workers: the dead one may have held finished jobs, which are lost with it") {
+    shared_file out;
+    const std::vector<int> codes = run_ordered_in_children(8, 2, job, writer_to(out));
+    const auto failed = static_cast<std::size_t>(std::find(codes.begin(), codes.end(), 128 + SIGKILL) - codes.begin());
+    REQUIRE(failed <= 6);
+    CHECK(out.text() == numbers(0, failed));
+    std::vector<int> expected(8, -1);
+    std::fill(expected.begin(), expected.begin() + static_cast<std::ptrdiff_t>(failed), 0);
+    expected[failed] = 128 + SIGKILL;
+    CHECK(codes == expected);
+  }
+}
+
+TEST_CASE("ordered children: a worker that fails still writes the jobs it finished before", "[cli][workers]") {
+  // Job 0 is slow, so the other worker finishes job 1 (not yet its turn) and then fails job 2:
+  // it must wait for job 0 to be written, write job 1, and only then end.
   shared_file out;
   const std::vector<int> codes = run_ordered_in_children(
-      8, 2,
+      5, 2,
       [](std::size_t i) {
-        uneven_pause(i);
-        if (i == 6) ::raise(SIGKILL);
+        if (i == 0) ::usleep(60000);
+        if (i == 2) throw std::runtime_error("job 2 fails on purpose");
         return job_output{{std::to_string(i) + "\n"}, 0};
       },
       writer_to(out));
-  CHECK(out.text() == numbers(0, 6));
-  CHECK(codes == std::vector<int>{0, 0, 0, 0, 0, 0, 128 + SIGKILL, -1});
+  CHECK(out.text() == numbers(0, 2));
+  CHECK(codes == std::vector<int>{0, 0, rotproof::cli::exit_io, -1, -1});
 }
 
 TEST_CASE("ordered children: a failed write and an error code are failures too", "[cli][workers]") {
