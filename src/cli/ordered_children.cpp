@@ -47,6 +47,10 @@ struct shared_state {
   std::atomic<std::uint32_t> written;   // jobs 0 .. written - 1 are written
   std::atomic<std::uint32_t> stop;      // the first failed job (n: none); nothing from it on is written
   std::atomic<std::uint32_t> changes;   // bumped after written or stop changes; the futex word
+  // Followed in the mapping by n std::atomic<std::int32_t>: job i's code, stored before written
+  // passes i, so that the parent knows every written job's code even if its worker died before
+  // saying it.
+  std::atomic<std::int32_t>* codes() { return reinterpret_cast<std::atomic<std::int32_t>*>(this + 1); }
 };
 static_assert(std::atomic<std::uint32_t>::is_always_lock_free);
 static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t));
@@ -116,12 +120,13 @@ void work(std::size_t n, shared_state& state, int parent_fd, const std::function
         write(held.front().second.pieces);
       } catch (...) {
         const int code = report_current_exception();
+        lower_stop(state, index);  // before telling, as for a failed job: the others stop waiting
         tell(parent_fd, event::failed, index, code);
-        lower_stop(state, index);
         std::_Exit(code);
       }
-      // The counter first: the parent, told, forgets the job, and could not hand its turn on
-      // if this process died in between.
+      // The code and the counter first: the parent, told, forgets the job, and could not hand
+      // its turn on if this process died in between.
+      state.codes()[index].store(held.front().second.code);
       state.written.store(index + 1);
       announce_change(state);
       tell(parent_fd, event::written, index, held.front().second.code);
@@ -134,11 +139,15 @@ void work(std::size_t n, shared_state& state, int parent_fd, const std::function
     if (index >= n || index >= state.stop.load()) break;
     tell(parent_fd, event::taken, index, 0);
     job_output output;
+    bool moot = false;
     try {
       output = job(index);
     } catch (...) {
-      output.code = report_current_exception();
+      // Quietly when an earlier job has failed: that failure is the one to report.
+      moot = index >= state.stop.load();
+      if (!moot) output.code = report_current_exception();
     }
+    if (moot) break;
     if (std::fflush(nullptr) != 0 && is_result(output.code)) {
       std::fputs("rotproof: cannot flush the output streams\n", stderr);
       output.code = exit_io;
@@ -185,14 +194,16 @@ struct worker {
 std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
                                          const std::function<job_output(std::size_t)>& job,
                                          const std::function<void(const std::vector<std::string>&)>& write) {
-  std::vector<int> codes(n, -1);
-  if (n == 0) return codes;
+  if (n == 0) return {};
   if (n >= UINT32_MAX) throw std::logic_error("run_ordered_in_children(): too many jobs");
   workers = std::clamp<std::size_t>(workers, 1, n);
 
-  void* mapping = ::mmap(nullptr, sizeof(shared_state), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  const std::size_t mapped = sizeof(shared_state) + n * sizeof(std::atomic<std::int32_t>);
+  void* mapping = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (mapping == MAP_FAILED) throw std::logic_error(std::string("cannot share memory with the workers: ") + std::strerror(errno));
   auto& state = *new (mapping) shared_state{{0}, {0}, {static_cast<std::uint32_t>(n)}, {0}};
+  for (std::size_t i = 0; i < n; ++i) new (state.codes() + i) std::atomic<std::int32_t>(-1);
+  std::fflush(nullptr);  // or each worker would write what is still buffered once more
 
   // waitpid must see the workers end: a parent that ignores SIGCHLD would have them reaped unseen.
   struct sigaction child_signal {}, saved_child_signal {};
@@ -217,7 +228,7 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
       if (made) ::close(pair[0]), ::close(pair[1]);
       if (w == 0) {
         ::sigaction(SIGCHLD, &saved_child_signal, nullptr);
-        ::munmap(mapping, sizeof(shared_state));
+        ::munmap(mapping, mapped);
         throw std::logic_error(std::string("cannot start a worker process: ") + std::strerror(error));
       }
       pool.resize(w);  // fewer workers than asked: they share out all the jobs anyway
@@ -228,7 +239,9 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
     pool[w].fd = pair[0];
   }
 
-  std::size_t failed = n;
+  // failures[i]: the failure code reported for job i, or made up here for a job lost with its
+  // worker; -1 for none.
+  std::vector<int> failures(n, -1);
   // A worker has ended (its socket is closed): a job it took and did not write is where the run
   // failed; with none, a worker that ended badly may have died between taking a job and saying
   // so, and the first job not written is the one the others must not wait for.
@@ -240,23 +253,19 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
     do waited = ::waitpid(w.pid, &status, 0);
     while (waited < 0 && errno == EINTR);
     w.pid = 0;
-    if (w.said_failed) return;  // what it took after the job it reported is past the failure
     const bool ended_well = waited > 0 && WIFEXITED(status) && WEXITSTATUS(status) == exit_ok;
-    std::size_t lost = n;
-    if (!w.taken.empty()) lost = *std::min_element(w.taken.begin(), w.taken.end());
-    else if (!ended_well) lost = state.written.load();
-    // From `stop` on nothing is written anyway, for a failure that its worker (or this
-    // function, for one killed) records: a worker that quit for it has nothing to add.
-    if (lost >= n || lost >= state.stop.load()) return;
-    if (codes[lost] == -1 || is_result(codes[lost])) {
-      if (waited > 0 && WIFSIGNALED(status)) {
-        codes[lost] = 128 + WTERMSIG(status);
-      } else {
-        codes[lost] = exit_internal;
-        std::fprintf(stderr, "rotproof: a worker process ended before job %zu of %zu was written\n", lost + 1, n);
-      }
+    if (w.said_failed || ended_well) {
+      // It ended on its own: after the failure it reported (and stop is below what it still
+      // held), or because of someone else's; either way nothing of it is lost. Lowering stop
+      // again is for a worker that said it failed and died before lowering it.
+      for (std::size_t i = 0; i < n; ++i)
+        if (failures[i] != -1) lower_stop(state, static_cast<std::uint32_t>(i));
+      return;
     }
-    failed = std::min(failed, lost);
+    std::size_t lost = state.written.load();
+    if (!w.taken.empty()) lost = std::max(lost, *std::min_element(w.taken.begin(), w.taken.end()));
+    if (lost >= n) return;
+    if (failures[lost] == -1) failures[lost] = WIFSIGNALED(status) ? 128 + WTERMSIG(status) : exit_internal;
     lower_stop(state, static_cast<std::uint32_t>(lost));  // the others must not wait for it
   };
 
@@ -273,6 +282,7 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
     if (::poll(watched.data(), watched.size(), -1) < 0) {
       if (errno == EINTR) continue;
       // Cannot watch them: stop them rather than wait blind.
+      std::fprintf(stderr, "rotproof: cannot watch the worker processes: %s\n", std::strerror(errno));
       for (worker* w : owner) ::kill(w->pid, SIGKILL);
       for (worker* w : owner) end_of(*w);
       break;
@@ -290,16 +300,29 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
         continue;
       }
       w.taken.erase(std::remove(w.taken.begin(), w.taken.end(), m.index), w.taken.end());
-      codes[m.index] = m.code;
       if (m.kind == event::failed) {
-        failed = std::min<std::size_t>(failed, m.index);
+        failures[m.index] = m.code;
         w.said_failed = true;
       }
     }
   }
+
+  // The written counter is the truth: jobs before it were written (their codes are in the
+  // mapping), the one at it failed (with the first failure reported or made up), none after.
+  std::vector<int> codes(n, -1);
+  const std::size_t written = state.written.load();
+  for (std::size_t i = 0; i < written && i < n; ++i) codes[i] = state.codes()[i].load();
+  if (written < n) {
+    const auto first = std::find_if(failures.begin(), failures.end(), [](int code) { return code != -1; });
+    if (first != failures.end()) {
+      codes[written] = *first;
+    } else {
+      codes[written] = exit_internal;
+      std::fprintf(stderr, "rotproof: a worker process ended before job %zu of %zu was written\n", written + 1, n);
+    }
+  }
   ::sigaction(SIGCHLD, &saved_child_signal, nullptr);
-  ::munmap(mapping, sizeof(shared_state));
-  for (std::size_t i = failed + 1; i < n; ++i) codes[i] = -1;
+  ::munmap(mapping, mapped);
   return codes;
 }
 

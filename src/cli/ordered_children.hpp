@@ -21,13 +21,15 @@ struct job_output {
 /// A worker holds a finished job's output until the jobs before it are written, and goes on
 /// with the next job meanwhile.
 ///
-/// Returns each job's exit code: its code; what report_current_exception() returned for an
-/// exception from job or write; 128 + the signal when its worker was killed by one; -1 for a
-/// job not run, or not written, because of an earlier failure. Codes 0 and 1 are results (a
-/// verdict); any other is a failure: every job before the failed one is still written, none
-/// after it. Each worker is a copy of this process made by fork(), which copies only the
-/// calling thread: call this before this process starts any thread, with its stdio buffers
-/// flushed. Throws std::logic_error when the workers cannot be started.
+/// Returns each job's exit code. Codes 0 and 1 are results (a verdict); any other is a
+/// failure: an exception from job or write (what report_current_exception() returned for it),
+/// another code returned by job, or a worker killed (128 + the signal). After a failure no job
+/// is started or written past the failed one, and every job before it is still written. The
+/// written jobs have their codes; the first job not written has the failure's code (when a
+/// worker is killed, that can be a job it had finished and not yet written); the ones after it
+/// have -1. Each worker is a copy of this process made by fork(), which copies only the calling
+/// thread: call this before this process starts any thread. Throws std::logic_error when no
+/// worker can be started.
 std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
                                          const std::function<job_output(std::size_t index)>& job,
                                          const std::function<void(const std::vector<std::string>& pieces)>& write);
