@@ -61,9 +61,7 @@ int prove_every_convention(const prove_options& options, const std::vector<const
   framing.closing = [json](const std::vector<int>& codes) {
     if (json) return std::string("\n]\n");
     const auto proven = static_cast<std::size_t>(std::count(codes.begin(), codes.end(), exit_ok));
-    return "\n" + std::to_string(codes.size()) + " conventions: " + std::to_string(proven) +
-           " with every theorem proven, " + std::to_string(codes.size() - proven) +
-           " with a theorem refuted or undecided\n";
+    return "\n" + conventions_summary_line(codes.size(), proven) + "\n";
   };
   return write_every_convention(options.convention.passive, options.output, framing, [&](const convention& conv) {
     const auto [input, certificates] = prove_on_genuine_input(conv, options.step, chosen);

@@ -90,6 +90,13 @@ std::string summary_line(const std::vector<certificate>& certificates) {
          count(verdict::refuted) + " refuted, " + count(verdict::undecided) + " undecided";
 }
 
+std::string conventions_summary_line(std::size_t conventions, std::size_t fully_proven) {
+  fully_proven = std::min(fully_proven, conventions);
+  return std::to_string(conventions) + (conventions == 1 ? " convention: " : " conventions: ") +
+         std::to_string(fully_proven) + " with every theorem proven, " + std::to_string(conventions - fully_proven) +
+         " with a theorem refuted or undecided";
+}
+
 std::vector<std::string> certificates_to_text_pieces(const std::vector<certificate>& certificates) {
   // Pieces of at most 512 steps (plain strings, so any thread may build any): at step 15 the
   // grid and encodings certificates hold 13,824 and 6,384 steps, and with one piece per

@@ -21,4 +21,9 @@ std::vector<std::string> certificates_to_text_pieces(const std::vector<certifica
 /// "8 theorems: 8 proven, 0 refuted, 0 undecided" (no newline).
 std::string summary_line(const std::vector<certificate>& certificates);
 
+/// The last line of `prove --convention all`: "24 conventions: 23 with every theorem proven, 1
+/// with a theorem refuted or undecided" (no newline), from the conventions' count and how many
+/// of them had every theorem proven.
+std::string conventions_summary_line(std::size_t conventions, std::size_t fully_proven);
+
 }  // namespace rotproof

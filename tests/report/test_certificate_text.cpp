@@ -38,6 +38,14 @@ TEST_CASE("summary_line: counts each verdict", "[report][certificate]") {
   CHECK(summary_line(eight) == "8 theorems: 5 proven, 2 refuted, 1 undecided");
 }
 
+TEST_CASE("conventions_summary_line: counts the conventions fully proven and the others", "[report][certificate]") {
+  CHECK(rotproof::conventions_summary_line(24, 24) ==
+        "24 conventions: 24 with every theorem proven, 0 with a theorem refuted or undecided");
+  CHECK(rotproof::conventions_summary_line(24, 21) ==
+        "24 conventions: 21 with every theorem proven, 3 with a theorem refuted or undecided");
+  CHECK(rotproof::conventions_summary_line(1, 0) == "1 convention: 0 with every theorem proven, 1 with a theorem refuted or undecided");
+}
+
 TEST_CASE("certificates_to_text: exact layout", "[report][certificate]") {
   const std::vector<certificate> certificates{text_certificate("orthogonality", verdict::proven),
                                               text_certificate("determinant", verdict::refuted, "heading = 90: det = -1")};
