@@ -10,13 +10,23 @@
 
 #include <algorithm>
 #include <csignal>
-#include <cstdio>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
 namespace rotproof::cli {
+
+part_framing json_array_framing() {
+  return {"[\n", ",\n", [](const std::vector<int>&) { return std::string("\n]\n"); }};
+}
+
+void drop_final_newline(std::vector<std::string>& pieces, const char* source) {
+  while (!pieces.empty() && pieces.back().empty()) pieces.pop_back();
+  if (pieces.empty() || pieces.back().back() != '\n') throw std::logic_error(std::string(source) + ": unexpected shape");
+  pieces.back().pop_back();
+}
 
 int write_every_convention(bool passive, const std::string& output, const part_framing& framing,
                            const std::function<convention_part(const convention&)>& make_part) {
@@ -25,11 +35,8 @@ int write_every_convention(bool passive, const std::string& output, const part_f
 
   std::optional<output_destination> out(std::in_place, output);
   out->write({framing.opening});
-  const std::size_t workers = thread_budget();
-  std::cout.flush();
-  std::fflush(nullptr);  // each child would otherwise write what is still buffered again
   const std::vector<int> codes = run_ordered_in_children(
-      conventions.size(), workers,
+      conventions.size(), thread_budget(),
       [&](std::size_t index) {
         // The workers already keep the cores busy: more threads in each would only take turns
         // with the others.
@@ -51,10 +58,6 @@ int write_every_convention(bool passive, const std::string& output, const part_f
       // What a single run does when its reader goes away: end quietly, by the same signal.
       std::signal(SIGPIPE, SIG_DFL);
       std::raise(SIGPIPE);
-    }
-    if (codes[i] < 0) {
-      std::cerr << "rotproof: " << conventions[i].full_id() << " was not computed\n";
-      return exit_internal;
     }
     if (codes[i] > 128) {
       // The worker may have finished this convention and died on a later one before writing it.

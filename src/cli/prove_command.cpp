@@ -55,26 +55,24 @@ namespace {
 // the single-convention objects, each with "convention" first.
 int prove_every_convention(const prove_options& options, const std::vector<const theorem*>& chosen) {
   const bool json = options.format == "json";
-  part_framing framing;
-  framing.opening = json ? "[\n" : "";
-  framing.separator = json ? ",\n" : "\n";
-  framing.closing = [json](const std::vector<int>& codes) {
-    if (json) return std::string("\n]\n");
-    const auto proven = static_cast<std::size_t>(std::count(codes.begin(), codes.end(), exit_ok));
-    return "\n" + conventions_summary_line(codes.size(), proven) + "\n";
-  };
+  const part_framing framing = json ? json_array_framing()
+                                    : part_framing{"", "\n", [](const std::vector<int>& codes) {
+                                                     const auto proven = static_cast<std::size_t>(
+                                                         std::count(codes.begin(), codes.end(), exit_ok));
+                                                     return "\n" + conventions_summary_line(codes.size(), proven) + "\n";
+                                                   }};
   return write_every_convention(options.convention.passive, options.output, framing, [&](const convention& conv) {
     const auto [input, certificates] = prove_on_genuine_input(conv, options.step, chosen);
     convention_part part;
     for (const certificate& c : certificates)
       if (c.outcome != verdict::proven) part.code = exit_refuted;
     if (json) {
-      std::string object = certificates_to_json(certificates);
-      // The object opens with "{\n" and closes with "}\n": splice the name in, drop the newline.
-      if (object.rfind("{\n", 0) != 0 || object.back() != '\n') throw std::logic_error("certificates_to_json(): unexpected shape");
-      object.pop_back();
-      // An id is letters, '-', ',' and ' ': nothing JSON escapes.
+      const std::string object = certificates_to_json(certificates);
+      // The object opens with "{\n": splice the name in after the brace. An id is letters, '-',
+      // ',' and ' ': nothing JSON escapes.
+      if (object.rfind("{\n", 0) != 0) throw std::logic_error("certificates_to_json(): unexpected shape");
       part.pieces.push_back("{\n  \"convention\": \"" + conv.full_id() + "\",\n" + object.substr(2));
+      drop_final_newline(part.pieces, "certificates_to_json()");
     } else {
       part.pieces = certificates_to_text_pieces(certificates);
       part.pieces.insert(part.pieces.begin(), "convention: " + conv.full_id() + "\n\n");

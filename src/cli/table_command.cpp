@@ -11,8 +11,6 @@
 #include "report/table_markdown.hpp"
 #include "rotproof/table_builder.hpp"
 
-#include <stdexcept>
-
 namespace rotproof::cli {
 
 CLI::App* setup_table(CLI::App& app, table_options& options) {
@@ -37,19 +35,14 @@ int table_every_convention(const table_options& options) {
   const bool json = options.format == "json";
   if (!json && options.format != "md")
     throw usage_error("--convention all writes md or json; for " + options.format + " name one convention");
-  part_framing framing;
-  framing.opening = json ? "[\n" : "";
-  framing.separator = json ? ",\n" : "\n";
-  framing.closing = [json](const std::vector<int>&) { return std::string(json ? "\n]\n" : ""); };
+  const part_framing framing =
+      json ? json_array_framing() : part_framing{"", "\n", [](const std::vector<int>&) { return std::string(); }};
   return write_every_convention(options.convention.passive, options.output, framing, [&](const convention& conv) {
     const orientation_table table = build_orientation_table(conv, options.step);
     convention_part part;
     if (json) {
       part.pieces = table_to_json_pieces(table);
-      // The object ends with "}\n": the array's separator or closing follows the brace.
-      while (!part.pieces.empty() && part.pieces.back().empty()) part.pieces.pop_back();
-      if (part.pieces.empty() || part.pieces.back().back() != '\n') throw std::logic_error("table_to_json_pieces(): unexpected shape");
-      part.pieces.back().pop_back();
+      drop_final_newline(part.pieces, "table_to_json_pieces()");
     } else {
       part.pieces.push_back(table_to_markdown(table));
     }
