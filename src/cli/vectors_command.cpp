@@ -19,6 +19,9 @@ CLI::App* setup_vectors(CLI::App& app, vectors_options& options) {
       ->check(CLI::Range(0L, 100000000L));
   sub->add_option("--seed", options.seed, "Seed of the random triples (default 1); the same seed gives the same file")
       ->type_name("K");
+  sub->add_flag("--stress", options.stress,
+                "Also the rows where decoders break (middle angle 1e-1 ... 1e-9 degrees from each pole, at the poles, "
+                "half turns, the 24 signed permutations, near the identity), and a first column 'family' on every row");
   sub->add_option("--format", options.format, "Output: csv or jsonl (default csv)")->check(CLI::IsMember({"csv", "jsonl"}));
   add_output_option(sub, options.output);
   sub->footer("Numbers have 17 significant digits; jsonl adds the exact values of grid rows as strings.\n"
@@ -33,6 +36,7 @@ int run_vectors(const vectors_options& options) {
   request.random = options.random;
   request.seed = options.seed;
   request.jsonl = options.format == "jsonl";
+  request.stress = options.stress;
   emit(options.output, validate::make_vectors(request));
   return exit_ok;
 }

@@ -1,5 +1,5 @@
 /// @file
-/// `rotproof vectors [--convention C] [--step S] [--random N --seed K] [--format csv|jsonl]
+/// `rotproof vectors [--convention C] [--step S] [--random N --seed K] [--stress] [--format csv|jsonl]
 /// [-o FILE]`: test vectors to feed another implementation.
 #pragma once
 
@@ -17,6 +17,7 @@ struct vectors_options {
   int step = 90;
   long random = 0;
   std::uint64_t seed = 1;
+  bool stress = false;
   std::string format = "csv";
   std::string output;
 };

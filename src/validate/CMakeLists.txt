@@ -17,9 +17,11 @@ add_library(rotproof_validate
   checker.cpp
   detect.cpp
   diagnosis.cpp
+  euler_decode.cpp
   fast_rotation.cpp
   precise.cpp
   validation.cpp
+  stress_vectors.cpp
   vectors.cpp
   verdict_report.cpp)
 add_library(rotproof::validate ALIAS rotproof_validate)

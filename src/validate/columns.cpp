@@ -36,31 +36,61 @@ schema make_schema(const std::vector<std::string>& names, const angle_naming& na
   schema out;
   out.column_names = names;
   out.angle_names = naming.names;
+  // Columns that no fixed name, angle name or ignored name claims: the angles by position
+  // (detect, or validate's fallback), else an error.
+  std::vector<std::size_t> unknown;
+  bool named_angle = false;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    if (name.empty()) throw input_error(line, static_cast<long>(i) + 1, "empty column name");
+    const bool known = fixed_slot(name) >= 0 || name == "family" ||
+                       std::find(ignored.begin(), ignored.end(), name) != ignored.end();
+    const bool angle = !naming.any_names && std::find(naming.names.begin(), naming.names.end(), name) != naming.names.end();
+    named_angle = named_angle || angle;
+    if (!known && !angle) unknown.push_back(i);
+  }
+  const bool by_position =
+      naming.any_names || (naming.by_position_fallback && !named_angle && unknown.size() == 3);
+  if (!by_position && !unknown.empty()) {
+    const std::size_t i = unknown.front();
+    std::string why = "unknown column '" + names[i] + "' (expected " + naming.names[0] + ", " + naming.names[1] + ", " +
+                      naming.names[2] + ", m00 ... m22 or m00 ... m33, qw qx qy qz, axis_x axis_y axis_z angle, family";
+    if (naming.by_position_fallback)
+      why += named_angle ? "; some angle columns have the convention's names, so the others cannot be taken by position"
+                         : "; " + std::to_string(unknown.size()) +
+                               " columns have no known name, so the three angles cannot be taken by position";
+    throw input_error(line, static_cast<long>(i) + 1, why + "; --angle-columns A,B,C names them)");
+  }
+  out.angles_by_position = by_position && !naming.any_names;
+
   std::array<long, slot_count> column_of{};  // 1-based column of each slot, 0 when absent
+  long family_column = 0;
   int next_angle = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string& name = names[i];
     const long column = static_cast<long>(i) + 1;
-    if (name.empty()) throw input_error(line, column, "empty column name");
     int s = fixed_slot(name);
+    if (s < 0 && name == "family") {
+      if (family_column != 0)
+        throw input_error(line, column, "column 'family' appears twice (first in column " + std::to_string(family_column) + ")");
+      family_column = column;
+      out.has_family = true;
+      out.slot_of_column.push_back(slot_family);
+      continue;
+    }
     if (s < 0 && std::find(ignored.begin(), ignored.end(), name) != ignored.end()) {
       out.slot_of_column.push_back(-1);
       continue;
     }
-    if (s < 0 && !naming.any_names) {
+    if (s < 0 && !by_position) {
       for (int a = 0; a < 3; ++a)
         if (name == naming.names[static_cast<std::size_t>(a)]) s = slot_angle0 + a;
     }
-    if (s < 0 && naming.any_names) {
+    if (s < 0) {  // by position: one of the unknown columns
       if (next_angle == 3)
         throw input_error(line, column, "unknown column '" + name + "': three angle columns were already found");
       out.angle_names[static_cast<std::size_t>(next_angle)] = name;
       s = slot_angle0 + next_angle++;
-    }
-    if (s < 0) {
-      throw input_error(line, column,
-                        "unknown column '" + name + "' (expected " + naming.names[0] + ", " + naming.names[1] + ", " +
-                            naming.names[2] + ", m00 ... m22 or m00 ... m33, qw qx qy qz, axis_x axis_y axis_z angle)");
     }
     if (column_of[static_cast<std::size_t>(s)] != 0)
       throw input_error(line, column, "column '" + name + "' appears twice (first in column " +

@@ -22,10 +22,15 @@ enum slot : int {
 };
 constexpr int matrix_slot(int r, int c) { return slot_m00 + 4 * r + c; }
 
-/// The values of one data row, by slot; line is the row's line in the file.
+/// slot_of_column's mark for the text column "family" (which stress family a vectors row is in).
+constexpr int slot_family = -2;
+
+/// The values of one data row, by slot; line is the row's line in the file. family views the
+/// row's "family" field in the input text: valid only while its block is being checked.
 struct row {
   long line = 0;
   std::array<double, slot_count> v{};
+  std::string_view family;
 };
 
 /// The name of a slot as written in a header: "heading", "m01", "qw", "axis_x", "angle".
@@ -40,6 +45,8 @@ struct schema {
   int matrix_size = 0;                     ///< 0, 3 or 4
   bool has_quaternion = false;
   bool has_axis_angle = false;
+  bool has_family = false;                 ///< a "family" text column (vectors --stress)
+  bool angles_by_position = false;         ///< angles were the three columns of no other role
   /// How many representations a row carries (angles, matrix, quaternion, axis-angle).
   int representations() const {
     return int{has_angles} + int{matrix_size != 0} + int{has_quaternion} + int{has_axis_angle};
@@ -48,12 +55,17 @@ struct schema {
 
 /// How angle columns are recognised.
 struct angle_naming {
-  std::array<std::string, 3> names;  ///< the convention's angle names (validate)
+  std::array<std::string, 3> names;  ///< the convention's angle names, or the columns the user named
   bool any_names = false;            ///< detect: the three columns that are no other role, in file order
+  /// validate: when no column carries one of `names`, the three columns of no other role, in
+  /// file order, are the angles (as detect takes them); off when the user named the columns.
+  bool by_position_fallback = false;
 };
 
 /// Maps header names to slots. Throws input_error(line, column) for an unknown or repeated
 /// name, a group with some members missing (naming the first missing one), or no usable group.
+/// With by_position_fallback, unknown names are the angles only when there are exactly three
+/// of them and no column has an angle name; any other unknown name is an error at its column.
 /// ignored: names accepted and skipped (JSONL's "exact" object).
 schema make_schema(const std::vector<std::string>& names, const angle_naming& naming, long line,
                    const std::vector<std::string>& ignored = {});

@@ -32,6 +32,18 @@ long count_fields(std::string_view line) {
   throw input_error(line_number, 0, "wrong number of fields: " + counts);
 }
 
+// A text field up to the next comma, spaces and one pair of quotes around it removed; p is left
+// at the comma or end. Labels hold no commas, so quoting only ever wraps the whole field.
+std::string_view text_field(const char*& p, const char* end) {
+  const char* start = p;
+  while (p != end && *p != ',') ++p;
+  std::string_view text(start, static_cast<std::size_t>(p - start));
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
+  if (text.size() >= 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, text.size() - 2);
+  return text;
+}
+
 }  // namespace
 
 std::vector<std::string> split_csv_header(std::string_view line, long line_number) {
@@ -67,6 +79,10 @@ void parse_csv_row(std::string_view line, long line_number, const schema& s, row
       ++p;  // the comma
     }
     const int slot = s.slot_of_column[i];
+    if (slot == slot_family) {
+      r.family = text_field(p, end);
+      continue;
+    }
     double value = 0;
     // Fast path: a bare finite number right up to the comma; anything else (spaces, quotes,
     // '+', errors) goes through parse_number_field.

@@ -168,6 +168,11 @@ void jsonl_parser::parse(std::string_view line, long line_number, row& r, bool u
     if (seen[column]) throw input_error(line_number, key_column, "key '" + std::string(key) + "' appears twice");
     seen[column] = 1;
     const int slot = schema_->slot_of_column[column];
+    if (slot == slot_family) {
+      if (v.kind != json_value::string) throw input_error(line_number, v.column, "expected a string (family)");
+      r.family = v.text;
+      return;
+    }
     if (slot < 0) return;  // an ignored member ("exact"), optional
     ++found;
     double value = 0;

@@ -5,6 +5,7 @@
 #include "rotproof/grid.hpp"
 #include "validate/fast_rotation.hpp"
 #include "validate/precise.hpp"
+#include "validate/stress_vectors.hpp"
 
 #include <fmt/format.h>
 
@@ -51,12 +52,14 @@ std::string make_vectors(const vectors_request& request) {
   std::string out;
   const auto& names = conv.angle_names;
   if (!request.jsonl) {
+    if (request.stress) out += "family,";
     out += names[0] + "," + names[1] + "," + names[2];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) out += fmt::format(",m{}{}", r, c);
     out += ",qw,qx,qy,qz\n";
   }
-  const auto write_row = [&](const std::array<double, 3>& angles, const mat3& m, quat q, const lattice_entry* exact) {
+  const auto write_row = [&](std::string_view family, const std::array<double, 3>& angles, const mat3& m, quat q,
+                             const lattice_entry* exact) {
     canonical_sign(q);
     bool negated = false;
     if (exact != nullptr) {
@@ -64,6 +67,7 @@ std::string make_vectors(const vectors_request& request) {
         if (q[i] != exact->q[i]) negated = true;
     }
     if (!request.jsonl) {
+      if (request.stress) out += std::string(family) + ",";
       out += num(angles[0]) + "," + num(angles[1]) + "," + num(angles[2]);
       for (double v : m) out += "," + num(v);
       for (double v : q) out += "," + num(v);
@@ -71,7 +75,8 @@ std::string make_vectors(const vectors_request& request) {
       return;
     }
     static const char* const qn[4] = {"qw", "qx", "qy", "qz"};
-    out += fmt::format("{{\"{}\": {}, \"{}\": {}, \"{}\": {}", names[0], num(angles[0]), names[1], num(angles[1]),
+    out += request.stress ? fmt::format("{{\"family\": \"{}\", ", family) : "{";
+    out += fmt::format("\"{}\": {}, \"{}\": {}, \"{}\": {}", names[0], num(angles[0]), names[1], num(angles[1]),
                        names[2], num(angles[2]));
     for (std::size_t i = 0; i < 9; ++i) out += fmt::format(", \"m{}{}\": {}", i / 3, i % 3, num(m[i]));
     for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", qn[i], num(q[i]));
@@ -88,14 +93,27 @@ std::string make_vectors(const vectors_request& request) {
   const lattice_cache cache(conv);
   for (const std::array<int, 3>& t : grid_triples(request.step)) {
     const lattice_entry& e = cache.get(t);
-    write_row({static_cast<double>(t[0]), static_cast<double>(t[1]), static_cast<double>(t[2])}, e.m, e.q, &e);
+    write_row("grid", {static_cast<double>(t[0]), static_cast<double>(t[1]), static_cast<double>(t[2])}, e.m, e.q, &e);
   }
   for (long i = 0; i < request.random; ++i) {
     const std::array<double, 3> a = random_angles(request.seed, i, conv.is_proper_euler());
     mat3 m{};
     quat q{};
     correctly_rounded_reference(conv, true, a, m, q);
-    write_row(a, m, q, nullptr);
+    write_row("random", a, m, q, nullptr);
+  }
+  if (!request.stress) return out;
+  for (const stress_case& c : stress_cases(conv)) {
+    std::array<int, 3> lattice{};
+    if (on_lattice(c.degrees, lattice)) {
+      const lattice_entry& e = cache.get(lattice);
+      write_row(c.family, c.degrees, e.m, e.q, &e);
+      continue;
+    }
+    mat3 m{};
+    quat q{};
+    correctly_rounded_reference(conv, true, c.degrees, m, q);
+    write_row(c.family, c.degrees, m, q, nullptr);
   }
   return out;
 }

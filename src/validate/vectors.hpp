@@ -17,13 +17,15 @@ struct vectors_request {
   long random = 0;          ///< then this many random triples in the canonical ranges
   std::uint64_t seed = 1;   ///< the random triples depend on the seed only (splitmix64)
   bool jsonl = false;       ///< JSON Lines (with the exact strings of grid rows) instead of CSV
+  bool stress = false;      ///< then the stress families, and a "family" column on every row
 };
 
 /// The vectors as text: CSV with a header (angles by the convention's names, m00 ... m22,
 /// qw qx qy qz) or JSON Lines with the same keys and, for grid rows, an "exact" object of the
 /// exact values as strings. Numbers have 17 significant digits: grid values are the exact
 /// values rounded to nearest, random ones are computed in CLN at 40 digits and rounded.
-/// The quaternion has its canonical sign (first non-zero of w, x, y, z positive).
+/// The quaternion has its canonical sign (first non-zero of w, x, y, z positive). With stress,
+/// the first column (key) "family" says grid, random or the stress family (stress_vectors.hpp).
 std::string make_vectors(const vectors_request& request);
 
 /// The seed's i-th random angle triple in degrees (first and third in [-180, 180), middle in
