@@ -10,7 +10,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <limits>
 #include <exception>
 #include <iostream>
 #include <thread>
@@ -23,21 +26,41 @@ unsigned default_threads(unsigned requested) {
   return cores == 0 ? 1 : cores;
 }
 
-progress_bar::progress_bar(long long input_size) {
+progress_bar::progress_bar(long long input_size, bool on_terminal) : total_(input_size) {
   // Only worth showing for inputs that take a noticeable time (about 0.1 s per 50 MB).
-  active = input_size > (64LL << 20) && ::isatty(2) != 0;
+  active_ = on_terminal && input_size > (64LL << 20);
+  start_ = std::chrono::steady_clock::now();
 }
-progress_bar::~progress_bar() {
-  if (active && last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
+progress_bar::~progress_bar() { clear(); }
+
+void progress_bar::clear() {
+  if (!shown_) return;
+  std::cerr << "\r\033[K" << std::flush;
+  shown_ = false;
 }
-void progress_bar::update(double fraction) {
-  if (!active) return;
+
+std::string progress_bar::line(double fraction, long long total, double seconds) {
   const int percent = static_cast<int>(fraction * 100);
-  if (percent == last_percent) return;
-  last_percent = percent;
   const int filled = percent / 5;
-  std::cerr << "\rrotproof: [" << std::string(static_cast<std::size_t>(filled), '#')
-            << std::string(static_cast<std::size_t>(20 - filled), ' ') << "] " << percent << "%" << std::flush;
+  const double mb = 1e6, done = fraction * static_cast<double>(total);
+  std::string text = "rotproof: [" + std::string(static_cast<std::size_t>(filled), '#') +
+                     std::string(static_cast<std::size_t>(20 - filled), ' ') + "] " + std::to_string(percent) + "%  " +
+                     fmt::format("{:.0f}/{:.0f} MB", done / mb, static_cast<double>(total) / mb);
+  if (seconds > 0 && done > 0) {
+    const double rate = done / seconds;
+    text += fmt::format("  {:.0f} MB/s  {:.1f} s left", rate / mb, (static_cast<double>(total) - done) / rate);
+  }
+  return text;
+}
+
+void progress_bar::update(double fraction) {
+  if (!active_) return;
+  const int percent = static_cast<int>(fraction * 100);
+  if (percent == last_percent_ && shown_) return;
+  last_percent_ = percent;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::cerr << "\r\033[K" << line(fraction, total_, seconds) << std::flush;
+  shown_ = true;
 }
 
 namespace {
@@ -56,8 +79,17 @@ CLI::App* setup_validate(CLI::App& app, validate_options& options) {
   add_convention_options(sub, options.convention);
   sub->add_option("--angles", options.angles, "Angle unit of the angle columns and the axis-angle angle (default deg)")
       ->check(CLI::IsMember({"deg", "rad"}));
+  sub->add_option("--angle-columns", options.angle_columns,
+                  "The angle columns, in the convention's order (default: by the convention's names, or else the "
+                  "three columns of no other role, in file order)")
+      ->delimiter(',')
+      ->expected(3)
+      ->type_name("A,B,C");
   sub->add_option("--tolerance", options.tolerance,
-                  "Absolute tolerance per entry (default 1e-9; float32 output needs 1e-6)")
+                  "Every entry within T of a true rotation (default 1e-9; float32 output needs 1e-6). Comparisons "
+                  "allow T per entry; orthogonality, determinant and norms allow what entries within T of a rotation "
+                  "can give: (M^T M)_ij 2 sqrt(3) T + 3 T^2, det 3 sqrt(3) T + 18 T^2 + 18 sqrt(3) T^3, |q| 2 T, "
+                  "|axis| sqrt(3) T, R(q) against the matrix (1 + 4 sqrt(2)) T + 4 T^2")
       ->type_name("T")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
@@ -73,10 +105,23 @@ CLI::App* setup_validate(CLI::App& app, validate_options& options) {
   sub->add_flag("--canonical", options.canonical,
                 "Angles outside the canonical ranges, or another free angle at a singularity, fail (default: notes)");
   sub->add_option("--format", options.format, "Output: text or json (default text)")->check(CLI::IsMember({"text", "json"}));
+  sub->add_option("--show", options.show, "Text: the failing rows listed in detail, a count or all (default 10); the "
+                                          "causes and the summary cover every row")
+      ->type_name("N|all")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text == "all") return "";
+            if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos && text.size() < 16) return "";
+            return "--show takes a count or 'all', not '" + text + "'";
+          },
+          "N|all"));
   sub->add_option("--threads", options.threads, "Worker threads (default: one per core)")->type_name("N");
   sub->footer(
       "Columns by name: the convention's angle names (heading attitude bank by default), m00 ... m22 (or m00 ... m33),\n"
-      "qw qx qy qz, axis_x axis_y axis_z angle. The header is line 1.\n"
+      "qw qx qy qz, axis_x axis_y axis_z angle, and family (a text label, as vectors --stress writes). When no column\n"
+      "has an angle name, the three columns of no other role are the angles, in file order (said in a note).\n"
+      "The header is line 1. A failing row gets the causes that explain every one of its failures; then the file's\n"
+      "causes with their counts, and the failing rows by family.\n"
       "Exit status: 0 every row passed, 1 some row failed, 2 bad input or bad command line.\n");
   return sub;
 }
@@ -89,14 +134,25 @@ int run_validate(const validate_options& options) {
   request.options.tolerance = options.tolerance;
   request.options.canonical = options.canonical;
   request.threads = default_threads(options.threads);
-  progress_bar bar(file_size(options.input));
-  if (bar.active) request.progress = [&bar](double f) { bar.update(f); };
+  if (!options.angle_columns.empty()) {
+    request.angle_columns = {options.angle_columns[0], options.angle_columns[1], options.angle_columns[2]};
+    request.angles_named = true;
+  }
+  progress_bar bar(file_size(options.input), ::isatty(2) != 0);
+  if (bar.active()) request.progress = [&bar](double f) { bar.update(f); };
+  // A line written to the bar's terminal would land after the bar's text: clear the bar first.
+  const bool output_on_terminal = bar.active() && ::isatty(1) != 0;
 
-  validate::verdict_writer writer(std::cout, options.format == "json", request.options, options.input);
+  const long show = options.show == "all" ? std::numeric_limits<long>::max() : std::stol(options.show);
+  validate::verdict_writer writer(std::cout, options.format == "json", request.options, options.input, show);
   try {
     const validate::validation_summary summary = validate::run_validation(
-        request, [&](const validate::schema&, validate::input_format) { writer.begin(); },
-        [&](const validate::row_outcome& o) { writer.row(o); });
+        request, [&](const validate::schema& s, validate::input_format) { writer.begin(s); },
+        [&](const validate::row_outcome& o) {
+          if (output_on_terminal) bar.clear();
+          writer.row(o);
+        });
+    if (output_on_terminal) bar.clear();
     writer.end(summary);
     std::cout.flush();
     return summary.failed == 0 ? exit_ok : exit_refuted;

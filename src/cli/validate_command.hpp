@@ -1,13 +1,16 @@
 /// @file
-/// `rotproof validate FILE|- [--convention C] [--angles deg|rad] [--tolerance T] [--canonical]
-/// [--format text|json]`: checks another program's rotations row by row.
+/// `rotproof validate FILE|- [--convention C] [--angles deg|rad] [--angle-columns A,B,C]
+/// [--tolerance T] [--canonical] [--show N|all] [--format text|json]`: checks another
+/// program's rotations row by row.
 #pragma once
 
 #include "convention_option.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <string>
+#include <vector>
 
 namespace rotproof::cli {
 
@@ -19,6 +22,8 @@ struct validate_options {
   bool canonical = false;
   std::string format = "text";   ///< text or json
   unsigned threads = 0;          ///< 0: one per core
+  std::vector<std::string> angle_columns;  ///< empty: by the convention's names, else by position
+  std::string show = "10";       ///< failing rows shown in detail in text: a count or "all"
 };
 
 CLI::App* setup_validate(CLI::App& app, validate_options& options);
@@ -28,13 +33,26 @@ int run_validate(const validate_options& options);
 /// The thread count for --threads 0 (one per core).
 unsigned default_threads(unsigned requested);
 
-/// A progress bar on stderr, only when stderr is a terminal and the input is large.
-struct progress_bar {
-  explicit progress_bar(long long input_size);
+/// A progress bar on stderr, only when stderr is a terminal and the input is large: the
+/// fraction done, the megabytes done of the total, the rate and the time left. clear() takes it
+/// off the terminal before a line of output is written there; the next update redraws it.
+class progress_bar {
+ public:
+  progress_bar(long long input_size, bool on_terminal);
   ~progress_bar();
   void update(double fraction);
-  bool active = false;
-  int last_percent = -1;
+  void clear();
+  bool active() const { return active_; }
+  /// The bar's text for `done` of `total` bytes after `seconds`:
+  /// "rotproof: [#####               ] 25%  310/1240 MB  620 MB/s  1.5 s left".
+  static std::string line(double fraction, long long total, double seconds);
+
+ private:
+  bool active_ = false;
+  bool shown_ = false;
+  long long total_ = 0;
+  int last_percent_ = -1;
+  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace rotproof::cli

@@ -14,9 +14,13 @@ set(ROTPROOF_VALIDATE_READER_SOURCES
 add_library(rotproof_validate
   ${ROTPROOF_VALIDATE_READER_SOURCES}
   block_reader.cpp
+  cause_summary.cpp
+  causes.cpp
   checker.cpp
   detect.cpp
   diagnosis.cpp
+  diagnosis_pole.cpp
+  diagnosis_rounding.cpp
   euler_decode.cpp
   fast_rotation.cpp
   precise.cpp

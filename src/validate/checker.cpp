@@ -52,16 +52,63 @@ std::string item_name(check_kind kind, int item, const std::array<std::string, 3
   return "?";
 }
 
-namespace {
+double allowed_error(check_kind kind, double tolerance) {
+  return detail::allowed_error_in<double, detail::double_math>(kind, tolerance);
+}
 
-struct double_math {
-  static double from_double(double x) { return x; }
-  static double radians(double x, bool degrees) { return degrees ? x * degrees_to_radians : x; }
-  static double sin(double x) { return std::sin(x); }
-  static double cos(double x) { return std::cos(x); }
-  static double sqrt(double x) { return std::sqrt(x); }
-  static double abs(double x) { return std::fabs(x); }
-};
+double tolerance_to_pass(check_kind kind, double error) {
+  if (!(error > 0)) return error == 0 ? 0.0 : error;  // 0, or NaN as it is
+  const double r3 = std::sqrt(3.0);
+  switch (kind) {
+    // Roots of the quadratics, written without the cancellation of sqrt(1 + x) - 1.
+    case check_kind::matrix_orthogonal: return error / (r3 * (std::sqrt(1 + error) + 1));  // 3 t^2 + 2 sqrt(3) t = error
+    case check_kind::quaternion_norm: return error / 2;
+    case check_kind::axis_norm: return error / r3;
+    case check_kind::quaternion_vs_matrix: {
+      const double b = 1 + 4 * std::sqrt(2.0);
+      return 2 * error / (std::sqrt(b * b + 16 * error) + b);  // 4 t^2 + b t = error
+    }
+    case check_kind::matrix_determinant: {
+      // Newton on the convex, increasing cubic from t = error / (3 sqrt 3), which lies above
+      // the root: the iterates fall monotonically onto it.
+      double t = error / (3 * r3);
+      for (int i = 0; i < 60; ++i) {
+        const double f = 3 * r3 * t + 18 * t * t + 18 * r3 * t * t * t - error;
+        const double next = t - f / (3 * r3 + 36 * t + 54 * r3 * t * t);
+        if (!(next < t)) break;
+        t = next;
+      }
+      return t;
+    }
+    default: return error;
+  }
+}
+
+namespace detail {
+
+double required_tolerance(const row& r, const schema& s, const fast_convention& fc, bool degrees) {
+  angle_reference<double> ref;
+  if (s.has_angles) {
+    std::array<double, 3> a{r.v[0], r.v[1], r.v[2]};
+    if (degrees)
+      for (double& x : a) x *= degrees_to_radians;
+    if (s.matrix_size != 0) ref.m = matrix_from_angles(fc, a);
+    if (s.has_quaternion || s.has_axis_angle) ref.q = quaternion_from_angles(fc, a);
+  }
+  check_list<double> checks;
+  compute_checks<double, double_math>(r, s, degrees, s.has_angles ? &ref : nullptr, checks);
+  double needed = 0;
+  for (int i = 0; i < checks.size; ++i) {
+    const auto& c = checks.items[static_cast<std::size_t>(i)];
+    const double t = tolerance_to_pass(c.kind, c.error);
+    if (!(t <= needed)) needed = t;  // NaN sticks
+  }
+  return needed;
+}
+
+}  // namespace detail
+
+namespace {
 
 // Interval ends of the canonical ranges. In radians the comparisons use the doubles nearest
 // pi and pi/2, which lie just below them with no other double in between, so a <= pi is
@@ -77,7 +124,10 @@ struct row_checker::impl {
   check_options options;
   fast_convention fc;
   lattice_cache cache;
-  impl(const schema& sc, const check_options& o) : s(sc), options(o), fc(make_fast_convention(o.conv)), cache(o.conv) {}
+  std::array<double, 13> allowed{};  // per check_kind at the tolerance
+  impl(const schema& sc, const check_options& o) : s(sc), options(o), fc(make_fast_convention(o.conv)), cache(o.conv) {
+    for (std::size_t k = 0; k < allowed.size(); ++k) allowed[k] = allowed_error(static_cast<check_kind>(k), o.tolerance);
+  }
 
   void canonical_notes(const row& r, row_outcome& out) const;
 };
@@ -91,7 +141,8 @@ void row_checker::impl::canonical_notes(const row& r, row_outcome& out) const {
   const bool proper = options.conv.is_proper_euler();
   const auto note = [&](check_kind kind, int i, const std::string& text, double expected, double error) {
     if (options.canonical) {
-      out.failures.push_back(failure{kind, item_name(kind, i, names), expected, "", r.v[static_cast<std::size_t>(i)], error});
+      out.failures.push_back(
+          failure{kind, item_name(kind, i, names), expected, "", r.v[static_cast<std::size_t>(i)], error, options.tolerance});
     } else {
       out.notes.push_back(text);
     }
@@ -156,13 +207,16 @@ row_outcome row_checker::check(const row& r) const {
   }
 
   detail::check_list<double> checks;
-  detail::compute_checks<double, double_math>(r, s, o.degrees, s.has_angles ? &ref : nullptr, checks);
+  checks.allowed = impl_->allowed;
+  detail::compute_checks<double, detail::double_math>(r, s, o.degrees, s.has_angles ? &ref : nullptr, checks);
   std::array<bool, 56> pass{};
   bool close = false;
   for (int i = 0; i < checks.size; ++i) {
     const auto& c = checks.items[static_cast<std::size_t>(i)];
-    pass[static_cast<std::size_t>(i)] = c.error <= o.tolerance;
-    close = close || !(std::fabs(c.error - o.tolerance) > c.bound);  // NaN-safe
+    pass[static_cast<std::size_t>(i)] = c.error <= c.allowed;
+    // The allowed error is itself rounded (a few operations, sqrt 3): 8 ulps of it.
+    const double slack = c.bound + 8 * detail::unit_roundoff * c.allowed;
+    close = close || !(std::fabs(c.error - c.allowed) > slack);  // NaN-safe
   }
   if (close) {
     // The double verdict could be rotproof's rounding: decide in CLN instead.
@@ -174,7 +228,7 @@ row_outcome row_checker::check(const row& r) const {
     const auto& c = checks.items[static_cast<std::size_t>(i)];
     if (c.error > out.max_error) out.max_error = c.error;
     if (pass[static_cast<std::size_t>(i)]) continue;
-    failure f{c.kind, item_name(c.kind, c.item, s.angle_names), c.expected, "", c.found, c.error};
+    failure f{c.kind, item_name(c.kind, c.item, s.angle_names), c.expected, "", c.found, c.error, c.allowed};
     switch (c.kind) {
       case check_kind::matrix_orthogonal:
         f.expected_exact = c.item / 3 == c.item % 3 ? "1" : "0";
@@ -207,7 +261,8 @@ row_outcome row_checker::check(const row& r) const {
   if (s.has_angles) impl_->canonical_notes(r, out);
   if (s.matrix_size == 4)
     out.translation = r.v[matrix_slot(0, 3)] != 0 || r.v[matrix_slot(1, 3)] != 0 || r.v[matrix_slot(2, 3)] != 0;
-  if (out.failed()) out.cause = diagnose(r, s, o);
+  if (!r.family.empty()) out.family = r.family;
+  if (out.failed()) out.causes = diagnose(r, s, o, out.failures);
   return out;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "rotproof/convention.hpp"
+#include "validate/causes.hpp"
 #include "validate/columns.hpp"
 
 #include <array>
@@ -39,6 +40,19 @@ struct check_options {
   bool canonical = false;   ///< notes on ranges and free angles become failures
 };
 
+/// The one meaning of the tolerance T: every entry of each representation within T of a true
+/// rotation. A check passes when its error is at most allowed_error(kind, T), the largest error
+/// that entries within T of a rotation R can give (F = R^T E with |E_ij| <= T has
+/// |F_ij| <= sqrt(3) T, since a column of R has 1-norm at most sqrt(3)):
+///   (M^T M)_ij - delta_ij = F_ij + F_ji + (E^T E)_ij    -> 2 sqrt(3) T + 3 T^2
+///   det M - 1 = tr F + (principal 2x2 minors of F) + det F -> 3 sqrt(3) T + 18 T^2 + 18 sqrt(3) T^3
+///   |q| - 1 for a quaternion within T of a unit one       -> 2 T;  |axis| - 1 -> sqrt(3) T
+///   R(q) - M, q and M each within T of the same rotation  -> (1 + 4 sqrt(2)) T + 4 T^2
+///   every comparison of an entry with a reference         -> T
+double allowed_error(check_kind kind, double tolerance);
+/// The smallest tolerance at which an error passes: the inverse of allowed_error.
+double tolerance_to_pass(check_kind kind, double error);
+
 /// One failed check of one row.
 struct failure {
   check_kind kind;
@@ -47,6 +61,7 @@ struct failure {
   std::string expected_exact;  ///< exact value when known ("sqrt(2)/2"), else empty
   double found = 0;
   double error = 0;
+  double allowed = 0;          ///< allowed_error(kind, tolerance)
 };
 
 /// What one row gave: its failures (empty when it passed), notes, and the likely cause.
@@ -55,7 +70,8 @@ struct row_outcome {
   double max_error = 0;            ///< largest error over every check of the row
   std::vector<failure> failures;
   std::vector<std::string> notes;  ///< non-canonical angles (not failures unless --canonical)
-  std::string cause;               ///< the likely cause of the failures, when one explains them
+  std::vector<cause> causes;       ///< each cause that explains every failure of the row (diagnosis.hpp)
+  std::string family;              ///< the row's "family" field, when the file has one
   bool precise = false;            ///< a verdict was close: decided in CLN at high precision
   bool translation = false;        ///< 4x4 with a non-zero translation column (reported, not judged)
   bool failed() const { return !failures.empty(); }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "validate/checks.hpp"
+#include "validate/fast_rotation.hpp"
 #include "validate/rotation_math.hpp"
 
 #include <array>
@@ -22,17 +23,56 @@ struct check_value {
   T expected;
   T found;
   T error;
-  double bound;  ///< double path: |computed error - true error| <= bound
+  T allowed;     ///< allowed_error(kind, tolerance): the check passes when error <= allowed
+  double bound;  ///< double path: |computed error - true error| and |computed - true allowed| <= bound
+};
+
+/// allowed_error (checks.hpp) in the checks' number type. Math: sqrt.
+template <class T, class Math>
+T allowed_error_in(check_kind kind, const T& t) {
+  switch (kind) {
+    case check_kind::matrix_orthogonal: return 2 * Math::sqrt(T(3)) * t + 3 * t * t;
+    case check_kind::matrix_determinant: {
+      const T r3 = Math::sqrt(T(3));
+      return 3 * r3 * t + 18 * t * t + 18 * r3 * t * t * t;
+    }
+    case check_kind::quaternion_norm: return 2 * t;
+    case check_kind::axis_norm: return Math::sqrt(T(3)) * t;
+    case check_kind::quaternion_vs_matrix: return (1 + 4 * Math::sqrt(T(2))) * t + 4 * t * t;
+    default: return t;
+  }
+}
+
+/// The double arithmetic of the fast path.
+struct double_math {
+  static double from_double(double x) { return x; }
+  static double radians(double x, bool degrees) { return degrees ? x * degrees_to_radians : x; }
+  static double sin(double x) { return std::sin(x); }
+  static double cos(double x) { return std::cos(x); }
+  static double sqrt(double x) { return std::sqrt(x); }
+  static double abs(double x) { return std::fabs(x); }
 };
 
 template <class T>
 struct check_list {
   std::array<check_value<T>, 56> items;
   int size = 0;
+  std::array<T, 13> allowed{};  ///< per check_kind, at the run's tolerance (set_allowed)
   void add(check_kind kind, int item, const T& expected, const T& found, const T& error, double bound) {
-    items[static_cast<std::size_t>(size++)] = check_value<T>{kind, item, expected, found, error, bound};
+    items[static_cast<std::size_t>(size++)] =
+        check_value<T>{kind, item, expected, found, error, allowed[static_cast<std::size_t>(kind)], bound};
   }
 };
+
+template <class T, class Math>
+void set_allowed(check_list<T>& list, const T& tolerance) {
+  for (std::size_t k = 0; k < list.allowed.size(); ++k)
+    list.allowed[k] = allowed_error_in<T, Math>(static_cast<check_kind>(k), tolerance);
+}
+
+/// The smallest tolerance at which every numeric check of r passes, in double with the
+/// convention fc (no lattice references, no CLN): diagnosis asks it of altered copies of a row.
+double required_tolerance(const row& r, const schema& s, const fast_convention& fc, bool degrees);
 
 /// The reference a row's angles give (when it has angles).
 template <class T>

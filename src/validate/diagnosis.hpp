@@ -1,20 +1,22 @@
 /// @file
-/// The likely cause of a failing row: the mistake that, made on the reference, gives exactly
-/// the values found (within the tolerance). For diagnosis only: no verdict depends on it.
+/// The likely causes of a failing row: each hypothesis is applied to the row (or to the
+/// convention it is read with), and kept only when the altered row passes every check at the
+/// tolerance. For diagnosis only: no verdict depends on it.
 #pragma once
 
+#include "validate/causes.hpp"
 #include "validate/checks.hpp"
 #include "validate/columns.hpp"
 
-#include <string>
+#include <vector>
 
 namespace rotproof::validate {
 
-/// Each cause that explains the row, "; "-separated, or "" when none does. Tried: the
-/// transposed matrix or conjugate quaternion (active and passive mixed up), the same axes in
-/// reversed order (intrinsic read as extrinsic), another of the 24 conventions, degrees read
-/// as radians or the reverse, a reflection, a uniform scale, a quaternion in (x, y, z, w)
-/// order, angles snapped at a pole by a tolerance-based decoder.
-std::string diagnose(const row& r, const schema& s, const check_options& options);
+/// Each cause that explains every numeric failure of the row, nearest mistakes first; empty
+/// when none does, or when the failures are only --canonical ones. A hypothesis speaks only of
+/// representations the row has; a row failing only validity gets only validity causes
+/// (reflection, scale, not normalised, rounded or float32 output).
+std::vector<cause> diagnose(const row& r, const schema& s, const check_options& options,
+                            const std::vector<failure>& failures);
 
 }  // namespace rotproof::validate

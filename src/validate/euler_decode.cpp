@@ -73,16 +73,23 @@ std::array<double, 3> angles_from_matrix(const fast_convention& conv, const mat3
 }
 
 std::array<double, 3> angles_from_matrix_third_zero(const fast_convention& conv, const mat3& m) {
-  const sequence s = sequence_of(conv);
   const auto e = [&](int r, int c) { return entry(conv, m, r, c); };
-  const double p = s.parity;
-  // With the third angle 0, M = Ri(a) Rj(b) and its column j is Ri(a) e_j = cos a e_j + sin a (e_i x e_j).
-  const int across = s.proper ? s.l : s.k;  // e_i x e_j = p e_across
-  const double a = std::atan2(p * e(across, s.j), e(s.j, s.j));
   const pole_entry pe = pole_entry_of(conv);
   const double v = std::fmax(-1.0, std::fmin(1.0, pe.sign * m[pe.index]));
-  const double b = s.proper ? std::acos(v) : std::asin(v);
-  return in_convention_order(s, a, b, 0.0);
+  const double b = sequence_of(conv).proper ? std::acos(v) : std::asin(v);
+  // With the convention's third angle 0, M = R1(a) R2(b) (intrinsic) or R2(b) R1(a)
+  // (extrinsic), R1 about axis i and R2 about j; e_i x e_j = p e_across.
+  const int i = conv.axes[0], j = conv.axes[1], across = 3 - i - j;
+  const double p = (j - i + 3) % 3 == 1 ? 1.0 : -1.0;
+  double a = 0;
+  if (conv.intrinsic) {
+    // Column j is R1(a) e_j = cos a e_j + p sin a e_across.
+    a = std::atan2(p * e(across, j), e(j, j));
+  } else {
+    // Row j is e_j^T R1(a) = cos a e_j^T - p sin a e_across^T.
+    a = std::atan2(-p * e(j, across), e(j, j));
+  }
+  return {a, b, 0.0};
 }
 
 }  // namespace rotproof::validate

@@ -24,8 +24,9 @@ pole_entry pole_entry_of(const fast_convention& conv);
 /// Precondition: m is a rotation (within rounding).
 std::array<double, 3> angles_from_matrix(const fast_convention& conv, const mat3& m);
 
-/// The decode a pole test gives once it declares m singular: the middle from the pole entry,
-/// the third forced to 0, the first from the entries that then hold first +- third.
+/// The decode a pole test gives once it declares m singular: the middle from the pole entry
+/// (asin or acos, as such decoders do), the convention's third angle forced to 0, the first
+/// from the entries that then hold first +- third.
 std::array<double, 3> angles_from_matrix_third_zero(const fast_convention& conv, const mat3& m);
 
 }  // namespace rotproof::validate

@@ -177,6 +177,7 @@ void precise_checks(const row& r, const schema& s, const check_options& options,
       }
     }
     detail::check_list<cln::cl_R> precise;
+    detail::set_allowed<cln::cl_R, cln_math>(precise, tolerance);
     detail::compute_checks<cln::cl_R, cln_math>(r, s, options.degrees, s.has_angles ? &ref : nullptr, precise);
     // Floats carry about `digits` digits; a margin of 10^(8 - digits) is far above their error.
     const cln::cl_R margin = cln::expt(cln::cl_RA(10), 8 - digits);
@@ -184,11 +185,12 @@ void precise_checks(const row& r, const schema& s, const check_options& options,
     values.size = precise.size;
     for (int i = 0; i < precise.size; ++i) {
       const auto& p = precise.items[static_cast<std::size_t>(i)];
-      const cln::cl_R gap = p.error - tolerance;
-      if (!is_rational(p.error) && cln::abs(gap) <= margin && !last) decided = false;
+      const cln::cl_R gap = p.error - p.allowed;
+      if (!is_rational(gap) && cln::abs(gap) <= margin && !last) decided = false;
       pass[static_cast<std::size_t>(i)] = !cln::plusp(gap);
-      values.items[static_cast<std::size_t>(i)] = detail::check_value<double>{
-          p.kind, p.item, cln::double_approx(p.expected), cln::double_approx(p.found), cln::double_approx(p.error), 0};
+      values.items[static_cast<std::size_t>(i)] =
+          detail::check_value<double>{p.kind, p.item, cln::double_approx(p.expected), cln::double_approx(p.found),
+                                      cln::double_approx(p.error), cln::double_approx(p.allowed), 0};
     }
     if (decided) return;
   }

@@ -53,7 +53,7 @@ bool on_lattice(const std::array<double, 3>& degrees, std::array<int, 3>& out);
 
 /// Recomputes every check of a row in CLN (inputs read as the exact rationals of their
 /// doubles; lattice references exact, others at 40, 80, ... 640 digits) and decides each
-/// against the tolerance. values gets the precise values rounded to double; pass[i] the verdict
+/// against its allowed error. values gets the precise values rounded to double; pass[i] the verdict
 /// of values.items[i]. lattice: the row's triple when on the lattice, else nullptr.
 void precise_checks(const row& r, const schema& s, const check_options& options, const lattice_cache& cache,
                     const std::array<int, 3>* lattice, detail::check_list<double>& values, std::array<bool, 56>& pass);

@@ -42,7 +42,8 @@ std::vector<stress_case> stress_cases(const convention& conv) {
   // (pole, the inward direction): Tait-Bryan +-90, proper Euler 0 and 180.
   const std::array<std::array<double, 2>, 2> poles =
       proper ? std::array<std::array<double, 2>, 2>{{{0, 1}, {180, -1}}} : std::array<std::array<double, 2>, 2>{{{90, -1}, {-90, 1}}};
-  const std::array<std::array<double, 2>, 3> outer{{{30, 40}, {-120, 75}, {150, -160}}};
+  // On the 15-degree lattice, so that the pole rows get exact references (entries exactly 0).
+  const std::array<std::array<double, 2>, 3> outer{{{30, 45}, {-120, 75}, {150, -165}}};
   for (int k = 1; k <= 9; ++k) {
     const double distance = std::pow(10.0, -k);
     for (const auto& [pole, inward] : poles)

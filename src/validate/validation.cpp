@@ -9,6 +9,7 @@
 #include "validate/jsonl_reader.hpp"
 #include "validate/parallel_blocks.hpp"
 
+#include <algorithm>
 #include <memory>
 
 namespace rotproof::validate {
@@ -81,19 +82,31 @@ validation_summary run_validation(const validation_request& request,
                                   const std::function<void(const row_outcome&)>& sink) {
   validation_summary summary;
   std::unique_ptr<row_checker> checker;
+  bool checker_schema_has_family = false;
   input_format format = input_format::csv;
-  const row_stream stream{request.path, angle_naming{request.options.conv.angle_names, false}, request.threads,
-                          request.progress};
+  const angle_naming naming = request.angles_named ? angle_naming{request.angle_columns, false, false}
+                                                  : angle_naming{request.options.conv.angle_names, false, true};
+  const row_stream stream{request.path, naming, request.threads, request.progress};
   // Counters of one block, merged into the summary in file order.
   struct block_stats {
     long rows = 0, failed = 0, notes = 0, precise = 0, translation = 0;
     double max_error = 0;
     long max_line = 0;
+    std::vector<validation_summary::family_count> families;  // files with a family column
+  };
+  // Adds to the count of a family (a handful per file: a linear search is enough).
+  const auto tally = [](std::vector<validation_summary::family_count>& list, std::string_view family, long rows,
+                        long failed) {
+    auto it = std::find_if(list.begin(), list.end(), [&](const auto& f) { return f.family == family; });
+    if (it == list.end()) it = list.insert(list.end(), {std::string(family), 0, 0});
+    it->rows += rows;
+    it->failed += failed;
   };
   for_each_row_block(
       stream, format,
       [&](const schema& s) {
         checker = std::make_unique<row_checker>(s, request.options);
+        checker_schema_has_family = s.has_family;
         summary.matrix_size = s.matrix_size;
         if (schema_ready) schema_ready(s, format);
       },
@@ -111,9 +124,11 @@ validation_summary run_validation(const validation_request& request,
             stats.max_error = o.max_error;
             stats.max_line = o.line;
           }
+          if (checker_schema_has_family) tally(stats.families, r.family, 1, o.failed() ? 1 : 0);
           if (o.failed() || !o.notes.empty()) kept->push_back(std::move(o));
         }
-        return [kept, stats, &summary, &sink](long offset) {
+        return [kept, stats, &summary, &sink, &tally](long offset) {
+          for (const auto& f : stats.families) tally(summary.families, f.family, f.rows, f.failed);
           summary.rows += stats.rows;
           summary.failed += stats.failed;
           summary.passed += stats.rows - stats.failed;

@@ -6,9 +6,11 @@
 #include "validate/checks.hpp"
 #include "validate/columns.hpp"
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rotproof::validate {
 
@@ -24,11 +26,19 @@ struct validation_summary {
   long precise_rows = 0;       ///< rows with a verdict decided in CLN
   long translation_rows = 0;   ///< 4x4 rows with a non-zero translation column
   int matrix_size = 0;
+  /// Files with a "family" column: per family in order of first appearance, its rows and failed rows.
+  struct family_count {
+    std::string family;
+    long rows = 0, failed = 0;
+  };
+  std::vector<family_count> families;
 };
 
 struct validation_request {
   std::string path;             ///< "-" for standard input
   check_options options;
+  std::array<std::string, 3> angle_columns;  ///< with angles_named: the angle columns' names
+  bool angles_named = false;    ///< else by the convention's names, or by position when no column has one
   unsigned threads = 2;
   std::function<void(double fraction)> progress;  ///< called per block when set (regular files only)
 };

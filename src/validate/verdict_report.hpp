@@ -1,12 +1,16 @@
 /// @file
 /// Writes validate's verdicts as they come, in text or JSON: each failure with its line,
-/// check, expected (exact when known), found and error; the likely cause; notes; a summary.
+/// check, expected (exact when known), found and error; the likely causes; notes; then the
+/// file's causes at a glance, failing rows by family, and a summary.
 #pragma once
 
+#include "validate/cause_summary.hpp"
 #include "validate/checks.hpp"
+#include "validate/columns.hpp"
 #include "validate/input_error.hpp"
 #include "validate/validation.hpp"
 
+#include <limits>
 #include <ostream>
 #include <string>
 
@@ -14,10 +18,12 @@ namespace rotproof::validate {
 
 class verdict_writer {
  public:
-  /// json: one JSON document ({"convention", "tolerance", "failures": [...], "notes": [...],
-  /// "summary": {...}}) streamed as rows come; else text lines.
-  verdict_writer(std::ostream& out, bool json, const check_options& options, std::string input_name);
-  void begin();
+  /// json: one JSON document ({"input", "convention", "angles", "tolerance", "failures": [...],
+  /// "notes": [...], "causes": [...], "unexplained": {...}, "families": [...], "summary": {...}})
+  /// streamed as rows come; else text lines, the first `show_rows` failing rows in detail.
+  verdict_writer(std::ostream& out, bool json, const check_options& options, std::string input_name,
+                 long show_rows = std::numeric_limits<long>::max());
+  void begin(const schema& s);
   void row(const row_outcome& outcome);
   void end(const validation_summary& summary);
   /// Bad input met after (or before) begin(): in JSON the document is still closed, with an
@@ -29,14 +35,22 @@ class verdict_writer {
   static constexpr long notes_in_json = 1000;
 
  private:
+  void text_row(const row_outcome& o);
+  void write_json_head();
   std::ostream& out_;
   bool json_;
   check_options options_;
   std::string input_;
+  long show_rows_;
   bool begun_ = false;
   long failures_written_ = 0;
+  long failing_rows_ = 0;
   long notes_seen_ = 0;
   std::string notes_json_;
+  cause_summary causes_;
 };
+
+/// The note validate gives when it took the angle columns by position.
+std::string angles_by_position_note(const schema& s, const convention& conv);
 
 }  // namespace rotproof::validate

@@ -106,19 +106,67 @@ TEST_CASE("an error exactly at the tolerance passes, decided exactly; one double
   CHECK(entry_failed);
 }
 
-TEST_CASE("a determinant within rounding of the tolerance is decided in exact arithmetic") {
-  // diag(1, 1, 1 + d): det - 1 = d and (M^T M)[2][2] - 1 = 2d + d^2. With the tolerance d
-  // exactly, the determinant's error is a tie (which passes), the orthogonality's is not.
-  const double tol = (1 + 1e-9) - 1;
+TEST_CASE("an orthogonality error within rounding of its allowed error is decided in exact arithmetic") {
+  // diag(1, 1, 1 + e): (M^T M)[2][2] - 1 = 2e + e^2, allowed 2 sqrt(3) T + 3 T^2. At the root
+  // e0 the double verdict is a coin toss, so CLN decides; a millionth either side is clear.
+  const double tol = 1e-9;
+  const double e0 = std::sqrt(1 + allowed_error(check_kind::matrix_orthogonal, tol)) - 1;
   const row_checker checker(make(false, 3, false), hab_options(tol));
   row r;
   r.line = 2;
-  set_matrix(r, {1, 0, 0, 0, 1, 0, 0, 0, 1 + tol});
+  set_matrix(r, {1, 0, 0, 0, 1, 0, 0, 0, 1 + e0});
+  CHECK(checker.check(r).precise);
+  set_matrix(r, {1, 0, 0, 0, 1, 0, 0, 0, 1 + e0 * (1 + 1e-6)});
   row_outcome o = checker.check(r);
-  CHECK(o.precise);
+  CHECK_FALSE(o.precise);
   REQUIRE(o.failures.size() == 1);
-  CHECK(o.failures[0].kind == check_kind::matrix_orthogonal);  // 2d + d^2 > d
-  CHECK(o.failures[0].error == Approx(2 * tol + tol * tol));
+  CHECK(o.failures[0].kind == check_kind::matrix_orthogonal);
+  CHECK(o.failures[0].allowed == Approx(2 * std::sqrt(3.0) * tol));
+  set_matrix(r, {1, 0, 0, 0, 1, 0, 0, 0, 1 + e0 * (1 - 1e-6)});
+  CHECK_FALSE(checker.check(r).failed());
+}
+
+TEST_CASE("entries within T of a rotation never fail validity at T; a little more does") {
+  // Each entry of a random rotation moved by exactly +-T (the worst case for the bounds), with
+  // a quaternion moved the same way: nothing fails. Scaled by 1 + 4T, the matrix fails.
+  for (double tol : {1e-9, 1e-7, 1e-4}) {
+    const row_checker checker(make(false, 3, true), hab_options(tol));
+    std::uint64_t state = 12345;
+    const auto next = [&] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(state >> 11) * 0x1p-53;
+    };
+    for (int i = 0; i < 2000; ++i) {
+      const row good = good_row(360 * next() - 180, 180 * next() - 90, 360 * next() - 180);
+      row r = good;
+      for (int k = 0; k < 9; ++k) r.v[static_cast<std::size_t>(slot_m00 + 4 * (k / 3) + k % 3)] += next() < 0.5 ? -tol : tol;
+      for (int k = 0; k < 4; ++k) r.v[static_cast<std::size_t>(slot_qw + k)] += next() < 0.5 ? -tol : tol;
+      const row_outcome o = checker.check(r);
+      INFO("tolerance " << tol << ", row " << i);
+      for (const failure& f : o.failures) {
+        INFO(check_name(f.kind) << " " << f.item << " error " << f.error << " allowed " << f.allowed);
+        CHECK(f.kind != check_kind::matrix_orthogonal);
+        CHECK(f.kind != check_kind::matrix_determinant);
+        CHECK(f.kind != check_kind::quaternion_norm);
+        CHECK(f.kind != check_kind::quaternion_vs_matrix);
+      }
+      row scaled = good;
+      for (int k = 0; k < 9; ++k) scaled.v[static_cast<std::size_t>(slot_m00 + 4 * (k / 3) + k % 3)] *= 1 + 4 * tol;
+      CHECK(checker.check(scaled).failed());
+    }
+  }
+}
+
+TEST_CASE("tolerance_to_pass inverts allowed_error") {
+  for (int k = 0; k < 11; ++k) {
+    const auto kind = static_cast<check_kind>(k);
+    for (double t : {1e-12, 1e-9, 1e-6, 1e-3, 0.1}) {
+      INFO(check_name(kind) << " at " << t);
+      CHECK(tolerance_to_pass(kind, allowed_error(kind, t)) == Approx(t).epsilon(1e-10));
+    }
+  }
+  CHECK(allowed_error(check_kind::matrix_vs_angles, 1e-9) == 1e-9);
+  CHECK(allowed_error(check_kind::matrix_orthogonal, 1e-9) > 3e-9);
 }
 
 TEST_CASE("validity alone: a matrix, a quaternion, a 4x4 matrix") {
@@ -130,7 +178,9 @@ TEST_CASE("validity alone: a matrix, a quaternion, a 4x4 matrix") {
   row_outcome o = m_only.check(r);
   REQUIRE(o.failed());
   CHECK(o.failures[0].kind == check_kind::matrix_determinant);
-  CHECK(o.cause.find("a reflection") == 0);
+  REQUIRE(o.causes.size() == 1);
+  CHECK(o.causes[0].kind == cause_kind::reflection);
+  CHECK(o.causes[0].text.find("a reflection") == 0);
 
   const row_checker q_only(make(false, 0, true), hab_options());
   row q;
@@ -200,11 +250,14 @@ TEST_CASE("diagnosis names the mistake that explains the row") {
   const auto cause = [&](const row& r) {
     const row_outcome o = checker.check(r);
     REQUIRE(o.failed());
-    return o.cause;
+    std::string text;
+    for (const auto& c : o.causes) text += (text.empty() ? "" : "; ") + c.text;
+    return text;
   };
   row r = good;
   set_matrix(r, transpose(matrix_of(good)));
-  CHECK(cause(r) == "the transposed matrix: active and passive mixed up (the row fits intrinsic-YZX, passive)");
+  // Only the matrix is transposed (the quaternion is right): the row does not fit the passive convention.
+  CHECK(cause(r) == "the transposed matrix: active and passive mixed up");
 
   r = good;
   set_matrix(r, matrix_from_angles(make_fast_convention(find_convention("extrinsic-yzx")),

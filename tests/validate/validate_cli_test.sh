@@ -67,7 +67,8 @@ case "$case_name" in
     } >"$tmp/f.csv"
     run 1 validate "$tmp/f.csv"
     out_has "line 3: FAIL matrix-vs-angles m12: expected -1, found 1, error 2"
-    out_has "line 3: likely cause: the transposed matrix: active and passive mixed up (the row fits intrinsic-YZX, passive)"
+    # Only the matrix is transposed; the quaternion agrees with the angles.
+    grep -qx "line 3: likely cause: the transposed matrix: active and passive mixed up" "$tmp/out" || fail "line 3's cause: $(cat "$tmp/out")"
     [ "$(grep -c "likely cause" "$tmp/out")" -eq 2 ] || fail "one cause line per failing row expected"
     out_has "line 5: FAIL quaternion-vs-angles qw: expected (sqrt(2) + sqrt(6))/4 = 0.96592582628906831, found 0, error 0.966"
     out_has "line 5: likely cause: a quaternion in (x, y, z, w) order"
@@ -77,9 +78,13 @@ case "$case_name" in
     $py - "$tmp/json" <<'PY' || fail "JSON verdicts are not what they should be"
 import json, sys
 d = json.load(open(sys.argv[1]))
-assert list(d) == ["input", "convention", "angles", "tolerance", "failures", "notes", "summary"], list(d)
+assert list(d) == ["input", "convention", "angles", "tolerance", "failures", "notes", "causes", "unexplained", "families",
+                   "summary"], list(d)
 f = d["failures"][0]
-assert list(f) == ["line", "check", "entry", "expected", "expected_exact", "found", "error", "cause"], list(f)
+assert list(f) == ["line", "check", "entry", "expected", "expected_exact", "found", "error", "allowed", "cause", "causes"], list(f)
+assert f["causes"] == ["transposed-matrix"] and f["allowed"] == 1e-9, f
+assert [(c["id"], c["rows"], c["lines"]) for c in d["causes"]] == [("transposed-matrix", 1, [3]), ("quaternion-xyzw", 1, [5])], d["causes"]
+assert d["unexplained"] == {"rows": 0, "lines": []}, d["unexplained"]
 assert (f["line"], f["check"], f["entry"], f["expected"], f["found"], f["error"]) == (3, "matrix-vs-angles", "m12", -1, 1, 2), f
 assert d["summary"] == {"rows": 4, "passed": 2, "failed": 2, "largest_error": 2, "largest_error_line": 3, "notes": 0, "precise_rows": 0}, d["summary"]
 q = [x for x in d["failures"] if x["line"] == 5 and x["entry"] == "qw"][0]
@@ -93,7 +98,7 @@ PY
     : >"$tmp/bad.csv"; check_bad "line 1: empty file (expected a header line or JSON objects)"
     echo "$header" >"$tmp/bad.csv"; check_bad "line 2: no data rows (the file has only a header)"
     printf '%s\n%s\n' "${header/m01/m0l}" "$identity" >"$tmp/bad.csv"
-    check_bad "line 1, column 5: unknown column 'm0l' (expected heading, attitude, bank, m00 ... m22 or m00 ... m33, qw qx qy qz, axis_x axis_y axis_z angle)"
+    check_bad "line 1, column 5: unknown column 'm0l' (expected heading, attitude, bank, m00 ... m22 or m00 ... m33, qw qx qy qz, axis_x axis_y axis_z angle, family; some angle columns have the convention's names, so the others cannot be taken by position; --angle-columns A,B,C names them)"
     printf '%s\n%s\n' "${header%,m22}" "0,0,0,1,0,0,0,1,0,0,0" >"$tmp/bad.csv"
     check_bad "line 1: missing column 'm22' (the matrix needs all of its columns)"
     printf '%s\n%s\n%s\n' "$header" "$identity" "0,0,0,1,0,0,0,x1,0,0,0,1" >"$tmp/bad.csv"
@@ -129,20 +134,42 @@ assert "summary" not in d and d["failures"] == [], d' "$tmp/out" || fail "valida
     out_has "rows: 2, passed: 2, failed: 0"
     ;;
   tolerance)
-    # float32 output: each entry rounded to 9 significant digits.
+    # One tolerance: entries rounded to D significant digits are within 5 10^-D of the truth,
+    # so they pass at any tolerance above that (orthogonality and determinant included) and
+    # fail below it, each failing row explained as rounded output.
     "$bin" vectors --step 15 --random 200 >"$tmp/v.csv"
-    $py - "$tmp/v.csv" "$tmp/f32.csv" <<'PY'
+    for digits in 9 8 7; do
+      $py - "$tmp/v.csv" "$tmp/r$digits.csv" "$digits" <<'PY'
 import sys
 rows = open(sys.argv[1]).read().splitlines()
+fmt = "%." + sys.argv[3] + "g"
 with open(sys.argv[2], "w") as out:
     out.write(rows[0] + "\n")
     for r in rows[1:]:
         f = r.split(",")
-        out.write(",".join(f[:3] + ["%.9g" % float(x) for x in f[3:]]) + "\n")
+        out.write(",".join(f[:3] + [fmt % float(x) for x in f[3:]]) + "\n")
 PY
-    run 1 validate "$tmp/f32.csv"
-    run 0 validate "$tmp/f32.csv" --tolerance 1e-6
+    done
+    run 0 validate "$tmp/r9.csv"  # within 5e-10 of the truth: passes at 1e-9
     out_has "rows: 14024, passed: 14024, failed: 0"
+    run 0 validate "$tmp/r7.csv" --tolerance 1e-7
+    out_has "rows: 14024, passed: 14024, failed: 0"
+    run 1 validate "$tmp/r7.csv" --tolerance 2e-8 --format json
+    $py - "$tmp/out" <<'PY' || fail "rounded rows are not all explained as rounded output"
+import json, sys
+d = json.load(open(sys.argv[1]))
+failing = {f["line"] for f in d["failures"]}
+assert len(failing) > 1000, len(failing)
+unexplained = {f["line"] for f in d["failures"] if f["causes"] != ["rounded-output"]}
+assert not unexplained, sorted(unexplained)[:10]
+assert "7 significant digits" in d["failures"][0]["cause"], d["failures"][0]["cause"]
+assert [c["id"] for c in d["causes"]] == ["rounded-output"], d["causes"]
+assert d["unexplained"]["rows"] == 0, d["unexplained"]
+PY
+    run 1 validate "$tmp/r8.csv"
+    out_has "rounded output: every value is the true one rounded to 8 significant digits"
+    out_has "more failing rows not shown"
+    [ "$(grep -c ': FAIL ' "$tmp/out")" -le 40 ] || fail "more than 10 rows listed: $(grep -c ': FAIL ' "$tmp/out") lines"
     ;;
   canonical)
     printf '%s\n%s\n%s\n' "$header" "270,0,0,0,0,-1,0,1,0,1,0,0" "0,90,30,0,-0.86602540378443865,0.5,1,0,0,0,0.5,0.86602540378443865" >"$tmp/c.csv"

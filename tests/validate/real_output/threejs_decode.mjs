@@ -20,18 +20,44 @@ if (!existsSync(threeModule)) {
 }
 const THREE = await import(pathToFileURL(threeModule).href);
 
-// A double as C's printf("%.17g") writes it, so every fixture spells numbers the same way.
+// A double as C's printf("%.17g") writes it (exact value, ties to even), so every fixture spells
+// numbers the same way. toPrecision would round ties away from zero and switch to exponents elsewhere.
 function g17(x) {
   if (Object.is(x, -0)) return '-0';
   if (x === 0) return '0';
-  const [mantissa, expText] = x.toExponential(16).split('e');
-  const exp = Number(expText);
-  if (exp < -4 || exp >= 17) {
-    const m = mantissa.includes('.') ? mantissa.replace(/0+$/, '').replace(/\.$/, '') : mantissa;
-    return `${m}e${exp < 0 ? '-' : '+'}${String(Math.abs(exp)).padStart(2, '0')}`;
+  const sign = x < 0 ? '-' : '';
+  // x = mantissa * 2^exp2 exactly, mantissa an integer below 2^53.
+  const bits = new DataView(new ArrayBuffer(8));
+  bits.setFloat64(0, Math.abs(x));
+  const hi = bits.getUint32(0), lo = bits.getUint32(4);
+  const biased = hi >>> 20;
+  let mantissa = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
+  if (biased !== 0) mantissa |= 1n << 52n;
+  const exp2 = (biased === 0 ? 1 : biased) - 1075;
+  // Exact decimal: digits * 10^exp10.
+  let digits, exp10;
+  if (exp2 >= 0) [digits, exp10] = [(mantissa << BigInt(exp2)).toString(), 0];
+  else [digits, exp10] = [(mantissa * 5n ** BigInt(-exp2)).toString(), exp2];
+  // Round to 17 significant digits, ties to even.
+  if (digits.length > 17) {
+    const dropped = digits.length - 17;
+    let kept = BigInt(digits.slice(0, 17));
+    const rest = digits.slice(17);
+    const half = '5' + '0'.repeat(rest.length - 1);
+    if (rest > half || (rest === half && kept % 2n === 1n)) kept += 1n;
+    digits = kept.toString();
+    exp10 += dropped;
+    if (digits.length > 17) [digits, exp10] = [digits.slice(0, 17), exp10 + 1];
   }
-  const fixed = x.toFixed(16 - exp);
-  return fixed.includes('.') ? fixed.replace(/0+$/, '').replace(/\.$/, '') : fixed;
+  const exponent = exp10 + digits.length - 1;  // of the leading digit
+  const significant = digits.replace(/0+$/, '');
+  if (exponent < -4 || exponent >= 17) {
+    const m = significant.length > 1 ? `${significant[0]}.${significant.slice(1)}` : significant;
+    return `${sign}${m}e${exponent < 0 ? '-' : '+'}${String(Math.abs(exponent)).padStart(2, '0')}`;
+  }
+  if (exponent < 0) return `${sign}0.${'0'.repeat(-exponent - 1)}${significant}`;
+  if (significant.length <= exponent + 1) return sign + significant + '0'.repeat(exponent + 1 - significant.length);
+  return `${sign}${significant.slice(0, exponent + 1)}.${significant.slice(exponent + 1)}`;
 }
 
 const lines = readFileSync(0, 'utf8').split('\n').filter((l) => l.length > 0);

@@ -1,0 +1,86 @@
+/// @file
+/// Decoders at and near a singularity: the middle angle snapped to the pole, the third angle
+/// forced to 0 by a pole test with a threshold, and the digits an asin or acos loses there.
+#include "validate/diagnosis_context.hpp"
+#include "validate/euler_decode.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace rotproof::validate::detail {
+namespace {
+
+// The angles' matrices agree entry by entry within the tolerance.
+bool same_matrix(const fast_convention& fc, const std::array<double, 3>& a, const std::array<double, 3>& b, double tol) {
+  const mat3 ma = matrix_from_angles(fc, a), mb = matrix_from_angles(fc, b);
+  for (std::size_t i = 0; i < 9; ++i)
+    if (!(std::fabs(ma[i] - mb[i]) <= tol)) return false;
+  return true;
+}
+
+}  // namespace
+
+void pole_causes(const diagnosis_context& c) {
+  const bool degrees = c.options.degrees;
+  const double unit = degrees ? degrees_to_radians : 1.0;  // radians per angle unit
+  const std::array<double, 3> a = radians_of(c.r, degrees);
+  const mat3 m = matrix_of(c.r);
+  const pole_entry pe = pole_entry_of(c.fc);
+  const double v = pe.sign * m[pe.index];  // sin (Tait-Bryan) or cos (proper Euler) of the matrix's middle angle
+  if (!(std::fabs(v) >= 0.99 && std::fabs(v) <= 1 + 1e-12)) return;
+  const bool proper = c.options.conv.is_proper_euler();
+  const double pole = proper ? (v > 0 ? 0.0 : M_PI) : (v > 0 ? M_PI / 2 : -M_PI / 2);
+  const std::array<double, 3> regular = angles_from_matrix(c.fc, m);  // atan2: the middle keeps its digits
+  const std::array<double, 3> forced = angles_from_matrix_third_zero(c.fc, m);
+  // The matrix itself must be right: its own regular decode passes.
+  row decoded = c.r;
+  for (std::size_t i = 0; i < 3; ++i) decoded.v[i] = regular[i] / unit;
+  if (!c.passes(decoded)) return;
+
+  const auto& names = c.s.angle_names;
+  const auto in_unit = [&](double radians) { return radians / unit; };
+  const std::string u = degrees ? " degrees" : " rad";
+  const std::string pole_text = proper ? (v > 0 ? "0" : (degrees ? "180" : "pi")) : (degrees ? (v > 0 ? "90" : "-90") : (v > 0 ? "pi/2" : "-pi/2"));
+  const double matrix_distance = std::fabs(regular[1] - pole) / degrees_to_radians;  // in degrees, for the measure
+  const std::string entry = fmt::format("m{}{}", pe.index / 3, pe.index % 3);
+  const double tol = c.options.tolerance;
+  const bool at_pole = std::fabs(a[1] - pole) <= 1e-15;
+
+  if (at_pole && c.r.v[2] == 0 && same_matrix(c.fc, a, {forced[0], pole, 0.0}, tol)) {
+    c.add(cause_kind::pole_snapped,
+          fmt::format("angles snapped at a pole: {} is {} but the matrix has {} {:.9g} ({:.3g} degrees from the pole, "
+                      "|{}| = {:.17g}); a decoder with a tolerance-based pole test put it at the pole and {} at 0",
+                      names[1], pole_text, names[1], in_unit(regular[1]), matrix_distance, entry, std::fabs(m[pe.index]),
+                      names[2]),
+          matrix_distance);
+    return;
+  }
+  if (!at_pole && c.r.v[2] == 0 && std::fabs(v) < 1 && same_matrix(c.fc, a, forced, tol)) {
+    const int k = static_cast<int>(std::floor(-std::log10(1 - std::fabs(v))));
+    c.add(cause_kind::free_angle_forced_to_zero,
+          fmt::format("{} forced to 0 near the pole: {} {:.17g}{} is {:.3g} degrees from {}, where |{}| = {:.17g} > 1 - "
+                      "1e-{}: a pole test with that threshold treats the matrix as singular (the regular decode gives {} "
+                      "{:.9g})",
+                      names[2], names[1], c.r.v[1], u, matrix_distance, pole_text, entry, std::fabs(m[pe.index]), k,
+                      names[2], in_unit(regular[2])),
+          matrix_distance);
+    return;
+  }
+  // The middle angle within 1e-4 degrees of the pole and off by what asin or acos of an entry
+  // next to +-1 loses: the row passes once its middle angle is the matrix's own.
+  const double row_distance = std::fabs(a[1] - pole) / degrees_to_radians;
+  if (!(row_distance <= 1e-4)) return;
+  row fixed = c.r;
+  fixed.v[1] = regular[1] / unit;
+  if (!c.passes(fixed)) return;
+  const double needed = required_tolerance(c.r, c.s, c.fc, degrees);
+  c.add(cause_kind::precision_lost_at_pole,
+        fmt::format("precision lost next to the singularity: {} {:.17g}{} is {:.3g} degrees from the pole {}, the "
+                    "matrix's {:.3g} (an asin or acos of an entry next to +-1 keeps about half the digits); the angles "
+                    "rebuild the matrix only to {:.2g}; {}",
+                    names[1], c.r.v[1], u, row_distance, pole_text, matrix_distance, needed, passing_tolerance(needed)),
+        row_distance);
+}
+
+}  // namespace rotproof::validate::detail
