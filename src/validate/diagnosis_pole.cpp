@@ -47,7 +47,13 @@ void pole_causes(const diagnosis_context& c) {
   const double tol = c.options.tolerance;
   const bool at_pole = std::fabs(a[1] - pole) <= 1e-15;
 
-  if (at_pole && c.r.v[2] == 0 && same_matrix(c.fc, a, {forced[0], pole, 0.0}, tol)) {
+  // A pole test that declared m singular: the third angle 0 and the first from the entries
+  // that hold first +- third there (judged with the matrix's own middle angle, so that a middle
+  // angle that also lost digits is told apart).
+  const bool forced_zero = c.r.v[2] == 0 && same_matrix(c.fc, {a[0], regular[1], 0.0}, {forced[0], regular[1], 0.0}, tol);
+  const bool middle_kept = same_matrix(c.fc, a, {a[0], regular[1], a[2]}, tol);
+  const double row_distance = std::fabs(a[1] - pole) / degrees_to_radians;
+  if (forced_zero && at_pole) {
     c.add(cause_kind::pole_snapped,
           fmt::format("angles snapped at a pole: {} is {} but the matrix has {} {:.9g} ({:.3g} degrees from the pole, "
                       "|{}| = {:.17g}); a decoder with a tolerance-based pole test put it at the pole and {} at 0",
@@ -56,20 +62,27 @@ void pole_causes(const diagnosis_context& c) {
           matrix_distance);
     return;
   }
-  if (!at_pole && c.r.v[2] == 0 && std::fabs(v) < 1 && same_matrix(c.fc, a, forced, tol)) {
-    const int k = static_cast<int>(std::floor(-std::log10(1 - std::fabs(v))));
-    c.add(cause_kind::free_angle_forced_to_zero,
-          fmt::format("{} forced to 0 near the pole: {} {:.17g}{} is {:.3g} degrees from {}, where |{}| = {:.17g} > 1 - "
-                      "1e-{}: a pole test with that threshold treats the matrix as singular (the regular decode gives {} "
-                      "{:.9g})",
-                      names[2], names[1], c.r.v[1], u, matrix_distance, pole_text, entry, std::fabs(m[pe.index]), k,
-                      names[2], in_unit(regular[2])),
-          matrix_distance);
+  // Forcing the third angle to 0 costs something only when the matrix is not at the pole
+  // within the tolerance; at the pole it is the canonical choice, and the error lies elsewhere.
+  const bool forcing_matters = !same_matrix(c.fc, {forced[0], regular[1], 0.0}, regular, tol);
+  if (forced_zero && forcing_matters) {
+    // The pole test's threshold that explains the row: |entry| > 1 - 1e-k.
+    const std::string threshold =
+        std::fabs(v) < 1 ? fmt::format("|{}| = {:.17g} > 1 - 1e-{}: a pole test with that threshold treats the matrix as "
+                                       "singular",
+                                       entry, std::fabs(m[pe.index]), static_cast<int>(std::floor(-std::log10(1 - std::fabs(v)))))
+                         : fmt::format("|{}| is 1 in double: a pole test of any threshold treats the matrix as singular", entry);
+    std::string text = fmt::format("{} forced to 0 near the pole: the matrix is {:.3g} degrees from {}, where {} (the "
+                                   "regular decode gives {} {:.9g})",
+                                   names[2], matrix_distance, pole_text, threshold, names[2], in_unit(regular[2]));
+    if (!middle_kept)
+      text += fmt::format("; {} has also lost digits: {:.3g} degrees from the pole, the matrix's {:.3g}", names[1],
+                          row_distance, matrix_distance);
+    c.add(cause_kind::free_angle_forced_to_zero, std::move(text), matrix_distance);
     return;
   }
   // The middle angle within 1e-4 degrees of the pole and off by what asin or acos of an entry
   // next to +-1 loses: the row passes once its middle angle is the matrix's own.
-  const double row_distance = std::fabs(a[1] - pole) / degrees_to_radians;
   if (!(row_distance <= 1e-4)) return;
   row fixed = c.r;
   fixed.v[1] = regular[1] / unit;

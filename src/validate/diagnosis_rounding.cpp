@@ -95,12 +95,14 @@ void rounding_causes(const diagnosis_context& c) {
 
   int significant = 0, decimals = 0;
   bool float32 = true;
+  bool long_float32 = false;  // a float32 of many digits: 0, 1 and 0.5 are floats of every program
   double largest = 0;
   for (std::size_t i = 0; i < found.size(); ++i) {
     const decimal_shape d = shape_of(found[i]);
     significant = std::max(significant, d.significant);
     decimals = std::max(decimals, d.decimals);
     float32 = float32 && static_cast<double>(static_cast<float>(found[i])) == found[i];
+    long_float32 = long_float32 || d.significant >= 6;
     largest = std::fmax(largest, std::fabs(found[i] - truth[i]));
   }
   if (!(largest <= 1e-3)) return;  // not rounding-sized (or NaN)
@@ -122,19 +124,26 @@ void rounding_causes(const diagnosis_context& c) {
     significant_fits = std::fabs(x - truth[i]) <= half_unit * 1.0001 + 1e-15;
   }
   const std::string pass = passing_tolerance(needed);
+  // Rounding to N digits leaves errors of the size of the N-th digit somewhere in a row; far
+  // smaller errors (a row of 0s and 1s next to wrong angles) are not rounding's.
+  double scale = 0;
+  for (double x : found) scale = std::fmax(scale, std::fabs(x));
+  const auto rounding_sized = [&](double half_unit) { return largest >= 0.01 * half_unit; };
+  significant_fits = significant_fits && scale > 0 &&
+                     rounding_sized(0.5 * std::pow(10.0, std::floor(std::log10(scale)) - significant + 1));
   if (significant_fits) {
     c.add(cause_kind::rounded_output,
           fmt::format("rounded output: every value is the true one rounded to {} significant digits, and agrees no "
                       "further (largest error {:.2g}); {}",
                       significant, largest, pass),
           significant);
-  } else if (decimals <= 12 && within(0.5 * std::pow(10.0, -decimals))) {
+  } else if (decimals <= 12 && within(0.5 * std::pow(10.0, -decimals)) && rounding_sized(0.5 * std::pow(10.0, -decimals))) {
     c.add(cause_kind::rounded_output,
           fmt::format("rounded output: every value is the true one rounded to {} decimal places, and agrees no further "
                       "(largest error {:.2g}); {}",
                       decimals, largest, pass),
           decimals);
-  } else if (float32 && largest <= 1e-5) {
+  } else if (float32 && long_float32 && largest <= 1e-5) {
     c.add(cause_kind::float32_output,
           fmt::format("float32 output: every value is a float32 (about 7 significant digits), the largest error {:.2g}; {}",
                       largest, pass),
