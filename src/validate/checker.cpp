@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotproof::validate {
@@ -34,15 +35,18 @@ const char* check_name(check_kind kind) {
 
 std::string item_name(check_kind kind, int item, const std::array<std::string, 3>& angle_names) {
   static const char* const q_names[4] = {"qw", "qx", "qy", "qz"};
+  // Named from tables: every failing row names its entries, and a file may fail on every row.
+  static const char* const m_names[9] = {"m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22"};
+  static const char* const bottom_names[4] = {"m30", "m31", "m32", "m33"};
   switch (kind) {
     case check_kind::matrix_orthogonal: return fmt::format("(M^T M)[{}][{}]", item / 3, item % 3);
     case check_kind::matrix_determinant: return "det";
-    case check_kind::matrix_bottom_row: return fmt::format("m3{}", item);
+    case check_kind::matrix_bottom_row: return bottom_names[item];
     case check_kind::quaternion_norm: return "|q|";
     case check_kind::axis_norm: return "|axis|";
     case check_kind::matrix_vs_angles:
     case check_kind::quaternion_vs_matrix:
-    case check_kind::axis_angle_vs_matrix: return fmt::format("m{}{}", item / 3, item % 3);
+    case check_kind::axis_angle_vs_matrix: return m_names[item];
     case check_kind::quaternion_vs_angles:
     case check_kind::axis_angle_vs_angles:
     case check_kind::axis_angle_vs_quaternion: return q_names[item];
@@ -86,7 +90,9 @@ double tolerance_to_pass(check_kind kind, double error) {
 
 namespace detail {
 
-double required_tolerance(const row& r, const schema& s, const fast_convention& fc, bool degrees) {
+namespace {
+// The fast path's checks of a row read with fc, references from the angles in double.
+void double_checks(const row& r, const schema& s, const fast_convention& fc, bool degrees, check_list<double>& checks) {
   angle_reference<double> ref;
   if (s.has_angles) {
     std::array<double, 3> a{r.v[0], r.v[1], r.v[2]};
@@ -95,8 +101,24 @@ double required_tolerance(const row& r, const schema& s, const fast_convention& 
     if (s.matrix_size != 0) ref.m = matrix_from_angles(fc, a);
     if (s.has_quaternion || s.has_axis_angle) ref.q = quaternion_from_angles(fc, a);
   }
-  check_list<double> checks;
   compute_checks<double, double_math>(r, s, degrees, s.has_angles ? &ref : nullptr, checks);
+}
+}  // namespace
+
+bool all_pass(const row& r, const schema& s, const fast_convention& fc, bool degrees, const std::array<double, 13>& allowed) {
+  check_list<double> checks;
+  checks.allowed = allowed;
+  double_checks(r, s, fc, degrees, checks);
+  for (int i = 0; i < checks.size; ++i) {
+    const auto& c = checks.items[static_cast<std::size_t>(i)];
+    if (!(c.error <= c.allowed)) return false;
+  }
+  return true;
+}
+
+double required_tolerance(const row& r, const schema& s, const fast_convention& fc, bool degrees) {
+  check_list<double> checks;
+  double_checks(r, s, fc, degrees, checks);
   double needed = 0;
   for (int i = 0; i < checks.size; ++i) {
     const auto& c = checks.items[static_cast<std::size_t>(i)];
@@ -224,6 +246,8 @@ row_outcome row_checker::check(const row& r) const {
     out.precise = true;
   }
 
+  const auto failing = std::count(pass.begin(), pass.begin() + checks.size, false);
+  if (failing > 0) out.failures.reserve(static_cast<std::size_t>(failing));
   for (int i = 0; i < checks.size; ++i) {
     const auto& c = checks.items[static_cast<std::size_t>(i)];
     if (c.error > out.max_error) out.max_error = c.error;

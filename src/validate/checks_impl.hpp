@@ -73,6 +73,8 @@ void set_allowed(check_list<T>& list, const T& tolerance) {
 /// The smallest tolerance at which every numeric check of r passes, in double with the
 /// convention fc (no lattice references, no CLN): diagnosis asks it of altered copies of a row.
 double required_tolerance(const row& r, const schema& s, const fast_convention& fc, bool degrees);
+/// Whether every numeric check of r passes, each against allowed[its kind]; the same reading.
+bool all_pass(const row& r, const schema& s, const fast_convention& fc, bool degrees, const std::array<double, 13>& allowed);
 
 /// The reference a row's angles give (when it has angles).
 template <class T>

@@ -7,11 +7,56 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace rotproof::validate {
 
+void detail::diagnosis_context::screen_readings() {
+  if (!s.has_angles || s.matrix_size == 0) return;
+  screened = true;
+  const mat3 m = matrix_of(r);
+  // A little above the tolerance: the screen must never drop a reading the full check keeps.
+  const double near = options.tolerance * 1.01 + 1e-12;
+  for (bool deg : {false, true}) {
+    const std::array<double, 3> a = radians_of(r, deg);
+    std::array<std::array<mat3, 3>, 3> e;  // e[k][axis]: angle k about axis
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double co = std::cos(a[k]), si = std::sin(a[k]);
+      for (int ax = 0; ax < 3; ++ax) e[k][static_cast<std::size_t>(ax)] = elementary_matrix<double>(ax, co, si);
+    }
+    // Intrinsic (i, j, k): R = (E0[i] E1[j]) E2[k]; extrinsic: R = (E2[k] E1[j]) E0[i]. The
+    // product in brackets serves both choices of the remaining axis; the entries of R are formed
+    // only as the comparison needs them, since most readings differ at the first.
+    for (bool intrinsic : {false, true})
+      for (int outer = 0; outer < 3; ++outer)
+        for (int j = 0; j < 3; ++j) {
+          if (j == outer) continue;
+          const mat3 ab = intrinsic ? matrix_product(e[0][static_cast<std::size_t>(outer)], e[1][static_cast<std::size_t>(j)])
+                                    : matrix_product(e[2][static_cast<std::size_t>(outer)], e[1][static_cast<std::size_t>(j)]);
+          for (int last = 0; last < 3; ++last) {
+            if (last == j) continue;
+            const mat3& c3 = e[intrinsic ? 2 : 0][static_cast<std::size_t>(last)];
+            const auto entry = [&](std::size_t rr, std::size_t cc) {
+              return ab[3 * rr] * c3[cc] + ab[3 * rr + 1] * c3[3 + cc] + ab[3 * rr + 2] * c3[6 + cc];
+            };
+            const std::array<int, 3> axes = intrinsic ? std::array<int, 3>{outer, j, last} : std::array<int, 3>{last, j, outer};
+            for (bool passive : {false, true}) {
+              bool close = true;
+              for (std::size_t x = 0; x < 9 && close; ++x) {
+                const double value = passive ? entry(x % 3, x / 3) : entry(x / 3, x % 3);
+                close = std::fabs(value - m[x]) <= near;
+              }
+              if (close) near_readings.push_back(reading_index(fast_convention{axes, intrinsic, passive}, deg));
+            }
+          }
+        }
+  }
+}
+
 bool detail::diagnosis_context::disagreeing_fit(const fast_convention& f, bool deg) const {
+  if (off_angles[0] && !may_fit(f, deg)) return false;  // the matrix is read with f in either case
   if (!passes(r, f, deg)) {
     // Those that agreed are checked as read now: give them the values f would expect, so that
     // only the disagreeing ones are tried against f.
@@ -116,7 +161,7 @@ void consistency_causes(const diagnosis_context& c) {
     flipped.passive = !flipped.passive;
     convention other = conv;
     other.passive = !other.passive;
-    if (c.passes(c.r, flipped, c.options.degrees)) {
+    if (c.reads_as(flipped, c.options.degrees)) {
       if (s.matrix_size != 0) c.add(cause_kind::transposed_matrix, transposed_text + " (the row fits " + other.full_id() + ")");
       else c.add(cause_kind::conjugate_quaternion, conjugate_text + "; the row fits " + other.full_id() + ")");
     }
@@ -164,18 +209,49 @@ void consistency_causes(const diagnosis_context& c) {
   // Another convention only when no nearer mistake explains the row: simple rotations (one
   // angle non-zero) fit many conventions, and the nearer cause is the likelier.
   std::vector<std::string> others;
-  for (const convention& base : all_conventions()) {
-    for (bool passive : {false, true}) {
-      for (bool deg : {degrees, !degrees}) {
-        convention other = base;
-        other.passive = passive;
-        if (other.id == conv.id) continue;  // this convention's frame flip and units: tried above
-        if (other.sequence == conv.sequence && passive == conv.passive && deg == degrees) continue;  // reversed order
-        if (!c.disagreeing_fit(make_fast_convention(other), deg)) continue;
-        others.push_back(other.full_id() + (deg == degrees ? "" : degrees ? ", with degrees read as radians"
-                                                                           : ", with radians read as degrees"));
+  // Every other convention, active or passive, in either unit, in the order `rotproof
+  // conventions` lists them; with a matrix, only the readings that passed the screen.
+  struct reading {
+    std::size_t index;  // into all_conventions()
+    bool passive, deg;
+  };
+  static const std::vector<fast_convention> fast_all = [] {
+    std::vector<fast_convention> out;
+    for (const convention& base : all_conventions()) out.push_back(make_fast_convention(base));
+    return out;
+  }();
+  std::vector<reading> candidates;
+  if (c.screened && c.off_angles[0]) {
+    // Only the screen's survivors (usually one or two), put back into the list's order.
+    static const std::array<std::size_t, 54> index_of_sequence = [] {  // (9 a0 + 3 a1 + a2) * 2 + intrinsic
+      std::array<std::size_t, 54> out{};
+      for (std::size_t i = 0; i < fast_all.size(); ++i) {
+        const fast_convention& f = fast_all[i];
+        out[static_cast<std::size_t>(9 * f.axes[0] + 3 * f.axes[1] + f.axes[2]) * 2 + (f.intrinsic ? 1 : 0)] = i;
       }
-    }
+      return out;
+    }();
+    for (std::size_t n : c.near_readings)  // reading_index = ((sequence * 2 + intrinsic) * 2 + passive) * 2 + deg
+      candidates.push_back({index_of_sequence[n / 4], (n / 2) % 2 == 1, n % 2 == 1});
+    std::sort(candidates.begin(), candidates.end(), [&](const reading& a, const reading& b) {
+      return std::make_tuple(a.index, a.passive, a.deg != degrees) < std::make_tuple(b.index, b.passive, b.deg != degrees);
+    });
+  } else {
+    for (std::size_t index = 0; index < fast_all.size(); ++index)
+      for (bool passive : {false, true})
+        for (bool deg : {degrees, !degrees}) candidates.push_back({index, passive, deg});
+  }
+  for (const reading& k : candidates) {
+    const convention& base = all_conventions()[k.index];
+    if (base.sequence == conv.sequence && base.kind == conv.kind) continue;  // this convention: tried above
+    if (base.sequence == conv.sequence && k.passive == conv.passive && k.deg == degrees) continue;  // reversed order
+    fast_convention f = fast_all[k.index];
+    f.passive = k.passive;
+    if (!c.disagreeing_fit(f, k.deg)) continue;
+    convention other = base;
+    other.passive = k.passive;
+    others.push_back(other.full_id() + (k.deg == degrees ? "" : degrees ? ", with degrees read as radians"
+                                                                       : ", with radians read as degrees"));
   }
   if (others.empty()) return;
   std::string list;
@@ -195,13 +271,18 @@ std::vector<cause> diagnose(const row& r, const schema& s, const check_options& 
   }
   std::vector<cause> causes;
   if (!validity && !consistency) return causes;
-  diagnosis_context c{r, s, options, make_fast_convention(options.conv), causes, {}};
+  double largest = 0;
+  for (const failure& f : failures)
+    if (is_numeric(f.kind)) largest = std::fmax(largest, f.error);
+  diagnosis_context c(r, s, options, causes);
+  for (std::size_t k = 0; k < c.allowed.size(); ++k) c.allowed[k] = allowed_error(static_cast<check_kind>(k), options.tolerance);
   for (const failure& f : failures) {
     if (f.kind == check_kind::matrix_vs_angles) c.off_angles[0] = true;
     if (f.kind == check_kind::quaternion_vs_angles) c.off_angles[1] = true;
     if (f.kind == check_kind::axis_angle_vs_angles) c.off_angles[2] = true;
   }
-  detail::rounding_causes(c);
+  if (consistency) c.screen_readings();
+  if (largest <= 1e-3) detail::rounding_causes(c);  // rounding leaves errors no larger
   if (!causes.empty()) return causes;  // tiny errors everywhere: nothing else can explain them
   if (validity) validity_causes(c);
   if (consistency) consistency_causes(c);

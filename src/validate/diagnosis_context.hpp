@@ -14,6 +14,8 @@
 namespace rotproof::validate::detail {
 
 struct diagnosis_context {
+  diagnosis_context(const row& row_, const schema& schema_, const check_options& options_, std::vector<cause>& causes_)
+      : r(row_), s(schema_), options(options_), fc(make_fast_convention(options_.conv)), causes(causes_) {}
   const row& r;
   const schema& s;
   const check_options& options;
@@ -21,12 +23,30 @@ struct diagnosis_context {
   std::vector<cause>& causes;
   /// Which representations failed their comparison with the angles: matrix, quaternion, axis-angle.
   std::array<bool, 3> off_angles{};
+  /// The readings of the angles (any convention, either unit) whose matrix is near the row's,
+  /// when the row has angles and a matrix: a cheap screen before the full checks.
+  std::vector<std::size_t> near_readings;  ///< reading_index of each, in the screen's order
+  bool screened = false;
+  void screen_readings();
+  bool may_fit(const fast_convention& f, bool degrees) const {
+    if (!screened) return true;
+    const std::size_t k = reading_index(f, degrees);
+    for (std::size_t n : near_readings)
+      if (n == k) return true;
+    return false;
+  }
+  static std::size_t reading_index(const fast_convention& f, bool degrees) {
+    const auto seq = static_cast<std::size_t>(9 * f.axes[0] + 3 * f.axes[1] + f.axes[2]);
+    return ((seq * 2 + (f.intrinsic ? 1 : 0)) * 2 + (f.passive ? 1 : 0)) * 2 + (degrees ? 1 : 0);
+  }
+
+  std::array<double, 13> allowed{};  ///< allowed_error per check_kind at the tolerance
 
   /// Every numeric check of x passes at the tolerance when read with f and degrees.
-  bool passes(const row& x, const fast_convention& f, bool degrees) const {
-    return required_tolerance(x, s, f, degrees) <= options.tolerance;
-  }
+  bool passes(const row& x, const fast_convention& f, bool degrees) const { return all_pass(x, s, f, degrees, allowed); }
   bool passes(const row& x) const { return passes(x, fc, options.degrees); }
+  /// The whole row read with f and degrees, screened first.
+  bool reads_as(const fast_convention& f, bool degrees) const { return may_fit(f, degrees) && passes(r, f, degrees); }
   /// The representations that disagreed with the angles are those of the angles read with f
   /// and degrees (the others, which agreed, stay as they are and must still agree as read now).
   bool disagreeing_fit(const fast_convention& f, bool degrees) const;

@@ -93,19 +93,19 @@ void rounding_causes(const diagnosis_context& c) {
     }
   }
 
+  double largest = 0;
+  for (std::size_t i = 0; i < found.size(); ++i) largest = std::fmax(largest, std::fabs(found[i] - truth[i]));
+  if (!(largest <= 1e-3)) return;  // not rounding-sized (or NaN)
   int significant = 0, decimals = 0;
   bool float32 = true;
   bool long_float32 = false;  // a float32 of many digits: 0, 1 and 0.5 are floats of every program
-  double largest = 0;
   for (std::size_t i = 0; i < found.size(); ++i) {
     const decimal_shape d = shape_of(found[i]);
     significant = std::max(significant, d.significant);
     decimals = std::max(decimals, d.decimals);
     float32 = float32 && static_cast<double>(static_cast<float>(found[i])) == found[i];
     long_float32 = long_float32 || d.significant >= 6;
-    largest = std::fmax(largest, std::fabs(found[i] - truth[i]));
   }
-  if (!(largest <= 1e-3)) return;  // not rounding-sized (or NaN)
   const double needed = required_tolerance(c.r, s, c.fc, c.options.degrees);
   // The truth is itself a double computation: a few units of 1e-16 of slack.
   const auto within = [&](double half_unit_of_value) {
