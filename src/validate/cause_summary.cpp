@@ -9,7 +9,9 @@
 namespace rotproof::validate {
 namespace {
 
-void count(cause_tally& t, long line, double measure) {
+void count(cause_tally& t, long line, double measure, const std::string& text) {
+  if (t.rows == 0) t.text = text;
+  else if (t.same_text && text != t.text) t.same_text = false;
   ++t.rows;
   if (t.first_lines.size() < cause_summary::lines_kept) t.first_lines.push_back(line);
   if (std::isnan(measure)) return;
@@ -22,7 +24,7 @@ void count(cause_tally& t, long line, double measure) {
 
 void cause_summary::add(const row_outcome& o) {
   if (o.causes.empty()) {
-    count(unexplained_, o.line, std::nan(""));
+    count(unexplained_, o.line, std::nan(""), "");
     return;
   }
   std::array<bool, cause_kind_count> seen{};  // a row counts once per kind
@@ -30,7 +32,7 @@ void cause_summary::add(const row_outcome& o) {
     const auto k = static_cast<std::size_t>(c.kind);
     if (seen[k]) continue;
     seen[k] = true;
-    count(by_kind_[k], o.line, c.measure);
+    count(by_kind_[k], o.line, c.measure, c.text);
   }
 }
 
@@ -43,7 +45,7 @@ bool cause_summary::empty() const {
 
 std::string cause_summary::describe(cause_kind kind, const cause_tally& t) {
   std::string out = cause_title(kind);
-  if (!t.measured) return out;
+  if (!t.measured) return t.same_text && !t.text.empty() ? t.text : out;  // "another convention: the row fits ..."
   const std::string name = cause_measure_name(kind);
   const std::string low = fmt::format("{:.3g}", t.low), high = fmt::format("{:.3g}", t.high);
   out += "; " + (low == high ? low : low + " to " + high) + " " + name;

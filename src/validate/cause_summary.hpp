@@ -16,6 +16,8 @@ struct cause_tally {
   std::vector<long> first_lines;  ///< at most cause_summary::lines_kept
   double low = 0, high = 0;       ///< range of the measure over the rows (when it has one)
   bool measured = false;
+  std::string text;               ///< the rows' text while every row has the same one
+  bool same_text = true;
 };
 
 class cause_summary {

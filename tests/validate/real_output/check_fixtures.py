@@ -104,14 +104,16 @@ def scipy_rule(conv, row):
     the pole (90, -90; 0, 180), else free-angle-forced-to-zero; otherwise the zero (if any) did no
     harm and the middle's lost digits are the fault: precision-lost-at-pole, which needs the middle
     within 1e-4 degrees of the pole. Returns (cause, why)."""
-    forced = row.degrees[2] == 0.0 and forcing_error(conv, row) > TOLERANCE
-    if forced:
+    forcing = forcing_error(conv, row)
+    facts = (f"third angle {row.degrees[2]!r}; with the matrix's own middle angle the row is off by {forcing:.3g}; "
+             f"the matrix is {conv.matrix_pole_distance(row.matrix):.3g} rad from the pole")
+    if row.degrees[2] == 0.0 and forcing > TOLERANCE:
         if conv.pole_distance_degrees(row.degrees[1]) == 0.0:
-            return "pole-snapped", "third 0, forcing it changes the matrix by more than 1e-9, middle exactly at the pole"
-        return "free-angle-forced-to-zero", "third 0, forcing it changes the matrix by more than 1e-9, middle not at the pole"
+            return "pole-snapped", f"middle exactly at the pole; {facts}"
+        return "free-angle-forced-to-zero", f"middle not exactly at the pole; {facts}"
     if conv.pole_distance_degrees(row.degrees[1]) <= PRECISION_POLE_DEGREES:
-        return "precision-lost-at-pole", "the matrix's own middle angle makes the row pass"
-    return None, f"not forced and the middle {row.degrees[1]!r} degrees is not within 1e-4 degrees of the pole"
+        return "precision-lost-at-pole", facts
+    return None, f"not forced and the middle {row.degrees[1]!r} degrees is not within 1e-4 degrees of the pole; {facts}"
 
 
 def rule_for(decoder):
@@ -207,15 +209,17 @@ def check_fixture(rotproof, folder, entry):
 
 
 def rounding_holds(value_text, truth, kind, digits):
-    """Whether the text is the true value rounded to that many decimal places or significant digits."""
+    """Whether the text is the true value rounded to that many decimal places or significant digits:
+    a whole number of units of the last kept digit, within half a unit of the truth."""
     value = float(value_text)
     if kind == "decimal places":
-        unit = 10.0 ** -digits
+        exponent = -digits
     elif value == 0.0:
-        return abs(truth) < 1e-15  # %.Ng writes a tiny value as itself; 0 only for a true 0 (here float noise)
+        return abs(truth) < 1e-15  # %.Ng keeps a tiny value's digits; 0 only for a true 0 (here float noise)
     else:
-        unit = 10.0 ** (math.floor(math.log10(abs(value))) - digits + 1)
-    return abs(value - truth) <= 0.5 * unit * (1 + 1e-9) + 1e-16 and abs(round(value / unit) * unit - value) <= 1e-9 * unit
+        exponent = math.floor(math.log10(abs(value))) - digits + 1
+    units = value * 10.0 ** -exponent
+    return abs(units - round(units)) < 1e-6 and abs(value - truth) * 10.0 ** -exponent <= 0.5 + 1e-6
 
 
 def check_table(rotproof, path):
@@ -295,16 +299,14 @@ def check_table(rotproof, path):
 
 
 def check_all(rotproof, folder, quiet=False):
-    """Every fixture of FOLDER/index.csv and the scipy table (when asked): the FAIL lines."""
+    """Every fixture of FOLDER/index.csv and FOLDER/scipy-table-7decimals.csv: the FAIL lines.
+    Prints a line per fixture and the count of fixtures passed and failed unless quiet."""
     with open(os.path.join(folder, "index.csv"), newline="") as f:
         index = list(csv.DictReader(f))
     passed = failed = 0
     problems = []
-    jobs = [lambda e=e: check_fixture(rotproof, folder, e) for e in index]
-    if os.path.exists(os.path.join(folder, TABLE)) or not quiet:
-        jobs.append(lambda: check_table(rotproof, os.path.join(folder, TABLE)))
-    for job in jobs:
-        summary, fixture_problems = job()
+    results = (check_fixture(rotproof, folder, e) for e in index)
+    for summary, fixture_problems in [*results, check_table(rotproof, os.path.join(folder, TABLE))]:
         if not quiet:
             print(summary)
             for p in fixture_problems:
@@ -330,40 +332,48 @@ json.dump(doc, sys.stdout)
 sys.exit(done.returncode)
 '''
 
-TAMPERING = {
-    # the failures of the first failing row dropped: the oracle fails it, "rotproof" passes it
-    "drops a failing row": 'line = doc["failures"][0]["line"]\n'
-                           'doc["failures"] = [f for f in doc["failures"] if f["line"] != line]\n'
-                           'doc["summary"]["failed"] -= 1\n'
-                           'for c in doc["causes"]:\n'
-                           '    c["rows"] -= c["id"] in {i for f in doc["failures"] for i in []}',
-    # one pole-snapped row relabelled forced
-    "relabels a cause": 'line = next(f["line"] for f in doc["failures"] if f["causes"] == ["pole-snapped"])\n'
-                        'for f in doc["failures"]:\n'
-                        '    if f["line"] == line: f["causes"] = ["free-angle-forced-to-zero"]',
-    "reports an unexplained row": 'doc["unexplained"] = {"rows": 1, "lines": [doc["failures"][0]["line"]]}',
-    "names a looser threshold": 'for f in doc["failures"]:\n'
-                                '    f["cause"] = f.get("cause", "").replace("> 1 - 1e-7:", "> 1 - 1e-6:")',
-}
+TAMPERING = [
+    # (what the lying rotproof does, its code, a text the checker's FAIL lines must contain)
+    ("drops a failing row's failures",
+     'line = doc["failures"][0]["line"]\n'
+     'doc["failures"] = [f for f in doc["failures"] if f["line"] != line]',
+     "rotproof passes it"),
+    ("relabels a pole-snapped row forced",
+     'line = next(f["line"] for f in doc["failures"] if f["causes"] == ["pole-snapped"])\n'
+     'for f in doc["failures"]:\n'
+     '    if f["line"] == line: f["causes"] = ["free-angle-forced-to-zero"]',
+     "the rule says pole-snapped"),
+    ("reports an unexplained row",
+     'doc["unexplained"] = {"rows": 1, "lines": [doc["failures"][0]["line"]]}',
+     "unexplained rows"),
+    ("names the threshold 1 - 1e-6 for three.js",
+     'for f in doc["failures"]:\n'
+     '    f["cause"] = f.get("cause", "").replace("> 1 - 1e-7:", "> 1 - 1e-6:")',
+     "three.js tests 1 - 1e-7"),
+]
 
 
 def write_index(folder, entries):
     with open(os.path.join(folder, "index.csv"), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=["file", "convention", "angles", "decoder"])
+        writer = csv.DictWriter(f, fieldnames=["file", "convention", "angles", "decoder"], lineterminator="\n")
         writer.writeheader()
         writer.writerows(entries)
 
 
-def rewrite_csv(src, dst, change):
-    """Copies a CSV, letting change(rows) edit the rows (lists of fields, header excluded)."""
+def copy_csv(src, dst, change=None):
+    """Copies a CSV; change(rows), when given, edits its rows (lists of fields, header excluded)."""
     with open(src, newline="") as f:
         rows = list(csv.reader(f))
-    change(rows[1:])
-    with open(dst, "w", newline="") as f:
+    if change:
+        change(rows[1:])
+    with open(dst, "w") as f:
         f.write("".join(",".join(r) + "\n" for r in rows))
 
 
 def self_test(rotproof, folder):
+    """Runs the checker on corrupted copies (one three.js and one Eigen fixture and the scipy table)
+    and through lying rotproofs; each must give a FAIL line with the expected reason, and the
+    untouched copies none."""
     with open(os.path.join(folder, "index.csv"), newline="") as f:
         index = {e["file"]: e for e in csv.DictReader(f)}
     threejs, eigen = index["threejs-YZX.csv"], index["eigen-YZX.csv"]
@@ -380,28 +390,26 @@ def self_test(rotproof, folder):
     def nudge(table):  # a correct Eigen row's first angle moved by 1e-6 rad
         table[10][1] = repr(float(table[10][1]) + 1e-6)
 
-    def reround(table):  # one table entry rounded to 6 decimals instead of 7
-        table[3][5] = "%.6f" % (float(table[3][5]) + 4e-7)
+    def shift(table):  # one table entry 3e-7 off: more than 7 decimals allow
+        table[3][5] = "%.7f" % (float(table[3][5]) + 3e-7)
 
-    cases = [("the untouched fixtures", None, None, None, False)]
-    cases.append((f"three.js: angles of lines {forced} and {passing} swapped", threejs, swap, None, True))
-    cases.append(("Eigen: one row's first angle off by 1e-6 rad", eigen, nudge, None, True))
-    cases.append(("scipy table: one entry rounded to 6 decimals", "table", reround, None, True))
-    cases += [(f"a rotproof that {what}", threejs, None, code, True) for what, code in TAMPERING.items()]
+    # (title, fixture to corrupt: an index entry or TABLE, corruption, lying rotproof's code, expected FAIL text)
+    cases = [("the untouched copies", None, None, None, None),
+             (f"three.js: the angles of lines {forced} and {passing} swapped", threejs, swap, None,
+              f"FAIL threejs-YZX.csv line {passing}: the rule names no cause"),
+             ("Eigen: one row's first angle off by 1e-6 rad", eigen, nudge, None, "decodes correctly, yet 1 rows fail"),
+             ("scipy table: one entry off by 3e-7", TABLE, shift, None, f"at --tolerance {TABLE_TOLERANCE} exit 1")]
+    cases += [(f"a rotproof that {what}", None, None, code, text) for what, code, text in TAMPERING]
 
     passed = failed = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for k, (title, target, change, tamper, should_fail) in enumerate(cases):
+        for k, (title, target, change, tamper, text) in enumerate(cases):
             case = os.path.join(tmp, f"case{k}")
             os.mkdir(case)
-            entries = [threejs, eigen] if target in (None, "table") else [target]
-            for e in entries:
-                src, dst = os.path.join(folder, e["file"]), os.path.join(case, e["file"])
-                rewrite_csv(src, dst, change) if change and e is target else shutil.copy(src, dst)
-            write_index(case, entries)
-            if target in (None, "table"):
-                src, dst = os.path.join(folder, TABLE), os.path.join(case, TABLE)
-                rewrite_csv(src, dst, change) if change else shutil.copy(src, dst)
+            for e in (threejs, eigen):
+                copy_csv(os.path.join(folder, e["file"]), os.path.join(case, e["file"]), change if e is target else None)
+            write_index(case, [threejs, eigen])
+            copy_csv(os.path.join(folder, TABLE), os.path.join(case, TABLE), change if target == TABLE else None)
             program = rotproof
             if tamper:
                 program = os.path.join(case, "rotproof-tampered")
@@ -409,11 +417,14 @@ def self_test(rotproof, folder):
                     f.write(WRAPPER.replace("REAL", repr(os.path.abspath(rotproof))).replace("TAMPER", tamper))
                 os.chmod(program, 0o755)
             problems = check_all(program, case, quiet=True)
-            ok = bool(problems) == should_fail
+            ok = any(text in p for p in problems) if text else not problems
             passed, failed = (passed + 1, failed) if ok else (passed, failed + 1)
-            verdict = "ok" if ok else "FAIL"
-            said = f"{len(problems)} FAIL lines, first: {problems[0]}" if problems else "no FAIL line"
-            print(f"{verdict}: {title}: {said}"[:400])
+            if text:
+                hits = [p for p in problems if text in p]
+                said = f"reported: {hits[0]}" if hits else f"no FAIL line contains '{text}' ({len(problems)} others: {problems[:3]})"
+            else:
+                said = "no FAIL line" if not problems else f"{len(problems)} FAIL lines: {problems[:3]}"
+            print(f"{'ok' if ok else 'FAIL'}: {title}: {said}"[:600])
     print(f"self-test: {passed} passed, {failed} failed")
     return failed == 0
 
