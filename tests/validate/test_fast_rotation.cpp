@@ -1,5 +1,6 @@
 /// @file
 /// The double builders against the exact core: every convention, active and passive, on the grid.
+#include "all_conventions_48.hpp"
 #include "rotproof/encodings.hpp"
 #include "rotproof/grid.hpp"
 #include "rotproof/symbolic.hpp"
@@ -17,15 +18,7 @@ namespace {
 std::array<double, 3> radians_of(const std::array<int, 3>& d) {
   return {d[0] * degrees_to_radians, d[1] * degrees_to_radians, d[2] * degrees_to_radians};
 }
-std::vector<convention> all_48() {
-  std::vector<convention> out;
-  for (bool passive : {false, true})
-    for (convention c : all_conventions()) {
-      c.passive = passive;
-      out.push_back(c);
-    }
-  return out;
-}
+using rotproof_test::all_48;
 }  // namespace
 
 TEST_CASE("matrix_from_angles equals the exact symbolic matrix on the 90-degree grid, all 48 conventions") {

@@ -67,10 +67,10 @@ def read_rows(path, unit):
 
 
 def forcing_error(conv, row):
-    """How far the row's angles are from its matrix once the middle angle is the matrix's own
-    (atan2 of the entries: every digit kept), on either side of the pole. What is left is what
-    the third angle (and the first, absorbing it) does: when the third angle is 0, this is how
-    much forcing it to 0 changed the matrix."""
+    """The row's rebuild error once its middle angle is the matrix's own (from atan2 of the entries,
+    every digit kept; on whichever side of the pole fits better): what is left is the doing of the
+    first and third angles. For a row whose third angle is 0 this is how much forcing it to 0 (the
+    first angle absorbing what it can) changed the matrix."""
     pole = conv.nearest_pole_degrees(row.degrees[1])
     distance = math.degrees(conv.matrix_pole_distance(row.matrix))
     errors = []
@@ -97,13 +97,21 @@ def threejs_rule(conv, row):
 
 
 def scipy_rule(conv, row):
-    """scipy (Rotation.as_euler): it locks (third angle 0) on rows within about 1e-6 degrees of the
-    pole, and its middle angle, from acos of an entry next to +-1, keeps half its digits. So: third
-    angle 0 and the matrix not at the pole within 1e-9 (forcing the third angle to 0 changes the
-    matrix by more than the tolerance, forcing_error) -> pole-snapped when the middle is exactly at
-    the pole (90, -90; 0, 180), else free-angle-forced-to-zero; otherwise the zero (if any) did no
-    harm and the middle's lost digits are the fault: precision-lost-at-pole, which needs the middle
-    within 1e-4 degrees of the pole. Returns (cause, why)."""
+    """scipy (Rotation.as_euler) locks (third angle 0, with a warning) on rows within about 1e-6
+    degrees of the pole, and its middle angle, from acos of an entry next to +-1, keeps about half
+    its digits. The rule:
+      third angle 0 and forcing it to 0 changed the matrix by more than the tolerance 1e-9
+      (forcing_error: the matrix is not at the pole within 1e-9 as far as this row's angles go)
+        -> pole-snapped when the middle angle is exactly at the pole (90, -90; 0, 180),
+        -> free-angle-forced-to-zero otherwise;
+      else, the zero (if any) did no harm, and the matrix's own middle angle in place of scipy's
+      makes the row pass (forcing_error <= 1e-9), with scipy's middle within 1e-4 degrees of the
+      pole -> precision-lost-at-pole;
+      anything else -> no cause (a FAIL: the row is not one this rule knows).
+    "Not at the pole within 1e-9" is judged by what forcing did, not by the matrix's distance from
+    the pole alone: a matrix 1.7e-9 rad from the pole whose third angle is truly 15 degrees moves
+    by only 1.7e-9 * sin(15) = 4.5e-10 when that angle is forced to 0, so such a row fails only by
+    its middle angle's lost digits. Returns (cause, why)."""
     forcing = forcing_error(conv, row)
     facts = (f"third angle {row.degrees[2]!r}; with the matrix's own middle angle the row is off by {forcing:.3g}; "
              f"the matrix is {conv.matrix_pole_distance(row.matrix):.3g} rad from the pole")
@@ -111,9 +119,11 @@ def scipy_rule(conv, row):
         if conv.pole_distance_degrees(row.degrees[1]) == 0.0:
             return "pole-snapped", f"middle exactly at the pole; {facts}"
         return "free-angle-forced-to-zero", f"middle not exactly at the pole; {facts}"
-    if conv.pole_distance_degrees(row.degrees[1]) <= PRECISION_POLE_DEGREES:
-        return "precision-lost-at-pole", facts
-    return None, f"not forced and the middle {row.degrees[1]!r} degrees is not within 1e-4 degrees of the pole; {facts}"
+    if forcing > TOLERANCE:
+        return None, f"the third angle is not 0 and the matrix's own middle angle does not fix the row; {facts}"
+    if conv.pole_distance_degrees(row.degrees[1]) > PRECISION_POLE_DEGREES:
+        return None, f"the middle {row.degrees[1]!r} degrees is not within 1e-4 degrees of the pole; {facts}"
+    return "precision-lost-at-pole", f"the matrix's own middle angle makes the row pass; {facts}"
 
 
 def rule_for(decoder):

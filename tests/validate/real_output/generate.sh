@@ -3,7 +3,8 @@
 # Usage: bash generate.sh ROTPROOF OUTDIR
 #   ROTPROOF is the rotproof CLI (it must have `vectors --stress`); OUTDIR receives one CSV per
 #   library and convention plus index.csv (file, convention, angles, decoder), which says how
-#   to validate each: `rotproof validate --convention CONVENTION --angles ANGLES FILE`.
+#   to validate each: `rotproof validate --convention CONVENTION --angles ANGLES FILE`, and
+#   scipy-table-7decimals.csv (scipy_table.py: scipy's matrices printed with 7 decimals).
 #   The committed fixtures are tests/validate/real_output/fixtures/.
 # Prerequisites (installed when missing, with sudo when not root): node and npm, /usr/bin/python3
 #   with python3-numpy and python3-scipy, g++, libeigen3-dev, libglm-dev. three.js is installed
@@ -77,6 +78,8 @@ for seq in "${tait_bryan[@]}" "${proper_euler[@]}"; do
     echo "scipy-$frame-$seq.csv,$frame-$seq,deg,scipy $scipy_version Rotation.as_euler $spelling" >>"$index"
   done
 done
+# Not in index.csv: check_fixtures.py checks it on its own (rounded output, not a decoder's).
+/usr/bin/python3 "$here/scipy_table.py" "$out/scipy-table-7decimals.csv"
 for seq in "${tait_bryan[@]}" "${proper_euler[@]}"; do
   "$tmp/eigen_decode" "$seq" <"$tmp/stress-intrinsic-$seq.csv" >"$out/eigen-$seq.csv"
   echo "eigen-$seq.csv,intrinsic-$seq,rad,Eigen $eigen_version eulerAngles $seq" >>"$index"
@@ -88,4 +91,4 @@ done
 
 mkdir -p "$outdir"
 cp "$out"/*.csv "$outdir"/
-echo "generate: $(($(wc -l <"$index") - 1)) fixtures and index.csv written to $outdir" >&2
+echo "generate: $(($(wc -l <"$index") - 1)) fixtures, index.csv and scipy-table-7decimals.csv written to $outdir" >&2
