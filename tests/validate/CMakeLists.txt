@@ -5,7 +5,7 @@ rotproof_catch_test(validate_tests
 
 # CLI cases: one CTest test per case of validate_cli_test.sh.
 foreach(case help vectors-roundtrip failures bad-input accepted-input tolerance canonical canonical-strict homogeneous
-             radians detect)
+             radians detect angle-columns stress progress)
   add_test(NAME validate-cli:${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli_test.sh $<TARGET_FILE:rotproof> ${case})
 endforeach()

@@ -101,6 +101,51 @@ TEST_CASE("make_schema for detect takes the three other columns as angles, in fi
         }) == "line 1, column 4: unknown column 'd': three angle columns were already found");
 }
 
+TEST_CASE("validate takes the angles by position only when no column has an angle name and three have none") {
+  const angle_naming fallback{{"heading", "attitude", "bank"}, false, true};
+  const std::vector<std::string> m{"m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22"};
+  const auto with = [&](std::vector<std::string> front) {
+    front.insert(front.end(), m.begin(), m.end());
+    return front;
+  };
+  for (const std::vector<std::string>& names : {std::vector<std::string>{"a1", "a2", "a3"}, {"alpha", "beta", "gamma"}, {"x", "y", "z"}}) {
+    const schema s = make_schema(with(names), fallback, 1);
+    CHECK(s.angles_by_position);
+    CHECK(s.has_angles);
+    CHECK(s.angle_names == std::array<std::string, 3>{names[0], names[1], names[2]});
+  }
+  const schema named = make_schema(with({"heading", "attitude", "bank"}), fallback, 1);
+  CHECK_FALSE(named.angles_by_position);
+  // Ambiguous: four unnamed columns, or unnamed columns beside named ones.
+  CHECK(error_of([&] { make_schema(with({"a", "b", "c", "d"}), fallback, 1); })
+            .rfind("line 1, column 1: unknown column 'a' (expected heading, attitude, bank, m00 ... m22 or m00 ... m33, qw qx "
+                   "qy qz, axis_x axis_y axis_z angle, family; 4 columns have no known name",
+                   0) == 0);
+  CHECK(error_of([&] { make_schema(with({"heading", "b", "c"}), fallback, 1); }).rfind("line 1, column 2: unknown column 'b'", 0) == 0);
+  // Named by the user: those names, and no fallback.
+  const schema user = make_schema(with({"x", "y", "z"}), angle_naming{{"z", "y", "x"}, false, false}, 1);
+  CHECK_FALSE(user.angles_by_position);
+  CHECK(user.slot_of_column[0] == 2);
+  CHECK(user.slot_of_column[2] == 0);
+}
+
+TEST_CASE("a family column: a text label read beside the numbers, in CSV and JSON Lines") {
+  const schema s = make_schema({"family", "heading", "attitude", "bank", "qw", "qx", "qy", "qz"}, hab, 1);
+  CHECK(s.has_family);
+  CHECK(s.slot_of_column[0] == slot_family);
+  row r;
+  parse_csv_row(" \"near-pole-1e-7\" ,1,2,3,1,0,0,0", 4, s, r, false);
+  CHECK(r.family == "near-pole-1e-7");
+  CHECK(r.v[0] == 1);
+  CHECK(r.v[slot_qw] == 1);
+  const jsonl_parser parser(s);
+  parser.parse(R"({"family": "pole", "heading": 1, "attitude": 2, "bank": 3, "qw": 1, "qx": 0, "qy": 0, "qz": 0})", 2, r, false);
+  CHECK(r.family == "pole");
+  CHECK(error_of([&] {
+          parser.parse(R"({"family": 7, "heading": 1, "attitude": 2, "bank": 3, "qw": 1, "qx": 0, "qy": 0, "qz": 0})", 3, r, false);
+        }) == "line 3, column 12: expected a string (family)");
+}
+
 TEST_CASE("split_csv_header trims spaces and quotes") {
   CHECK(split_csv_header(" \"heading\" , attitude,bank ", 1) == std::vector<std::string>{"heading", "attitude", "bank"});
   CHECK(error_of([] { split_csv_header(" , ", 1); }) == "line 1: empty header line (expected column names)");

@@ -224,6 +224,100 @@ PY
     printf 'a,b,m00\n1,2,3\n' >"$tmp/bad.csv"
     run 2 detect "$tmp/bad.csv"
     ;;
+  angle-columns)
+    # Angle columns that do not carry the convention's names: by position (with a note), or named.
+    "$bin" vectors --random 20 >"$tmp/v.csv"
+    for names in a1,a2,a3 alpha,beta,gamma x,y,z; do
+      sed "1s/^heading,attitude,bank/$names/" "$tmp/v.csv" >"$tmp/p.csv"
+      run 0 validate "$tmp/p.csv"
+      out_has "note: angle columns taken by position: ${names//,/, } as heading, attitude, bank"
+      out_has "rows: 84, passed: 84, failed: 0"
+      run 0 validate --format json "$tmp/p.csv"
+      $py -c 'import json,sys; d=json.load(open(sys.argv[1])); n=d["notes"][0]; assert n["line"]==1 and "by position" in n["note"], n' "$tmp/out" ||
+        fail "the JSON notes lack the by-position note"
+    done
+    # Named explicitly, in another order than the file's: bank,attitude,heading columns as z,y,x.
+    $py - "$tmp/v.csv" "$tmp/named.csv" <<'PY'
+import sys
+rows = [r.split(",") for r in open(sys.argv[1]).read().splitlines()]
+with open(sys.argv[2], "w") as out:
+    for i, f in enumerate(rows):
+        head = ["z", "y", "x"] if i == 0 else [f[2], f[1], f[0]]
+        out.write(",".join(head + f[3:]) + "\n")
+PY
+    run 1 validate "$tmp/named.csv"  # by position: z, y, x read as heading, attitude, bank
+    run 0 validate --angle-columns x,y,z "$tmp/named.csv"
+    out_has "rows: 84, passed: 84, failed: 0"
+    grep -q "by position" "$tmp/out" && fail "a by-position note for named columns"
+    run 2 validate --angle-columns x,y "$tmp/named.csv"
+    # Ambiguous: four columns of no known role.
+    sed '1s/^heading,attitude,bank,m00/a,b,c,d/' "$tmp/v.csv" >"$tmp/amb.csv"
+    run 2 validate "$tmp/amb.csv"
+    grep -q "line 1, column 1: unknown column 'a' (.*4 columns have no known name" "$tmp/err" || fail "ambiguous: $(cat "$tmp/err")"
+    ;;
+  stress)
+    # The stress families validate clean as rotproof writes them, carry their family, and a
+    # decoder that forces the third angle to 0 near the pole fails exactly there, family by family.
+    run 0 vectors --stress --convention ZYX -o "$tmp/s.csv"
+    [ "$(head -1 "$tmp/s.csv")" = "family,yaw,pitch,roll,m00,m01,m02,m10,m11,m12,m20,m21,m22,qw,qx,qy,qz" ] ||
+      fail "header: $(head -1 "$tmp/s.csv")"
+    run 0 validate --convention ZYX "$tmp/s.csv"
+    out_has "rows: 175, passed: 175, failed: 0"
+    run 0 vectors --stress --format jsonl -o "$tmp/s.jsonl"
+    head -1 "$tmp/s.jsonl" | grep -q '^{"family": "grid", "heading": 0' || fail "jsonl: $(head -1 "$tmp/s.jsonl")"
+    run 0 validate "$tmp/s.jsonl"
+    $py - "$tmp/s.csv" "$tmp/forced.csv" <<'PY'
+import math, sys
+# A three.js-style decoder for intrinsic Z-Y-X: |m20| > 1 - 1e-7 counts as the pole, where roll is 0.
+rows = [r.split(",") for r in open(sys.argv[1]).read().splitlines()]
+with open(sys.argv[2], "w") as out:
+    out.write(",".join(rows[0][:13]) + "\n")
+    for f in rows[1:]:
+        m = [float(x) for x in f[4:13]]
+        pitch = math.asin(max(-1.0, min(1.0, -m[6])))
+        if abs(m[6]) < 1 - 1e-7:
+            yaw, roll = math.atan2(m[3], m[0]), math.atan2(m[7], m[8])
+        else:
+            yaw, roll = math.atan2(-m[1], m[4]), 0.0
+        out.write(",".join([f[0]] + [repr(math.degrees(a)) for a in (yaw, pitch, roll)] + f[4:13]) + "\n")
+PY
+    run 1 validate --convention ZYX --format json "$tmp/forced.csv"
+    $py - "$tmp/out" <<'PY' || fail "the forced decoder's failures are not what they should be"
+import json, sys
+d = json.load(open(sys.argv[1]))
+fams = {f["family"]: (f["rows"], f["failed"]) for f in d["families"]}
+for k in range(2, 8):
+    assert fams[f"near-pole-1e-{k}"] == (6, 6), (k, fams)
+for name in ("near-pole-1e-1", "near-pole-1e-8", "near-pole-1e-9", "pole", "grid", "half-turn", "signed-permutation"):
+    assert fams[name][1] == 0, (name, fams)
+ids = {c["id"]: c["rows"] for c in d["causes"]}
+assert set(ids) <= {"free-angle-forced-to-zero", "pole-snapped"} and sum(ids.values()) == 36, ids
+assert d["unexplained"]["rows"] == 0, d["unexplained"]
+PY
+    run 1 validate --convention ZYX "$tmp/forced.csv"
+    out_has "failing rows by family: near-pole-1e-2 6 of 6, near-pole-1e-3 6 of 6"
+    out_has "rows: the third angle forced to 0 near, not at, the pole;"
+    out_has "... 26 more failing rows not shown"
+    run 1 validate --convention ZYX --show all "$tmp/forced.csv"
+    [ "$(grep -c 'likely cause' "$tmp/out")" -eq 36 ] || fail "--show all lists $(grep -c 'likely cause' "$tmp/out") rows"
+    run 2 validate --show some "$tmp/forced.csv"
+    ;;
+  progress)
+    # On a terminal (script gives one) the bar shows MB, rate and time left, and is cleared
+    # before any line of output, so that no output line starts with the bar's text.
+    command -v script >/dev/null || fail "script (util-linux) is needed for the terminal test"
+    "$bin" vectors --step 15 >"$tmp/v.csv"
+    { cat "$tmp/v.csv"; for _ in $(seq 40); do tail -n +2 "$tmp/v.csv"; done; } >"$tmp/big.csv"
+    sed -n '2,200p' "$tmp/v.csv" | sed 's/^0,0,0,1/0,0,0,-1/' | head -3 >>"$tmp/big.csv"  # three failing rows at the end
+    [ "$(stat -c %s "$tmp/big.csv")" -gt $((64 << 20)) ] || fail "the input is too small for a progress bar"
+    script -qec "$bin validate --threads 2 $tmp/big.csv" /dev/null >"$tmp/tty" 2>&1
+    grep -q 'MB/s' "$tmp/tty" || fail "no rate on the bar: $(tail -c 300 "$tmp/tty" | od -c | head)"
+    grep -q ' s left' "$tmp/tty" || fail "no time left on the bar"
+    tr '\r' '\n' <"$tmp/tty" | grep -a 'rotproof: \[' | grep -qa 'line \|rows: ' && fail "a line of output was written onto the bar"
+    tr '\r' '\n' <"$tmp/tty" | grep -a '^line [0-9]*: FAIL' >/dev/null || fail "no failure line on the terminal"
+    "$bin" validate "$tmp/big.csv" >"$tmp/plain" 2>&1
+    grep -q 'rotproof: \[' "$tmp/plain" && fail "a bar without a terminal"
+    ;;
   *)
     fail "unknown test case"
     ;;

@@ -30,6 +30,7 @@ except ImportError:
     print("FAIL: numpy is missing: apt-get install python3-numpy (check_fixtures.py needs Debian's /usr/bin/python3 with it)")
     sys.exit(1)
 
+sys.dont_write_bytecode = True  # importing the oracle must not leave __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import expected  # noqa: E402  (the oracle next to this file; it needs numpy, checked above)
 
