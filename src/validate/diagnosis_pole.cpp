@@ -53,6 +53,29 @@ void pole_causes(const diagnosis_context& c) {
   const bool forced_zero = c.r.v[2] == 0 && same_matrix(c.fc, {a[0], regular[1], 0.0}, {forced[0], regular[1], 0.0}, tol);
   const bool middle_kept = same_matrix(c.fc, a, {a[0], regular[1], a[2]}, tol);
   const double row_distance = std::fabs(a[1] - pole) / degrees_to_radians;
+  // The middle angle within 1e-4 degrees of the pole and off by what asin or acos of an entry
+  // next to +-1 loses: the row passes once its middle angle is the matrix's own. Tried first:
+  // when that alone mends the row, a third angle of 0 (or a middle angle at the pole) did no harm.
+  // The matrix's middle angle on either side of the pole: a decoder may put it beyond (90 + d
+  // with the other angles turned by 180 is the same rotation as 90 - d).
+  const auto mended = [&] {
+    row fixed = c.r;
+    for (double middle : {regular[1], 2 * pole - regular[1]}) {
+      fixed.v[1] = middle / unit;
+      if (c.passes(fixed)) return true;
+    }
+    return false;
+  };
+  if (row_distance <= 1e-4 && matrix_distance <= 1e-4 && mended()) {
+    const double needed = required_tolerance(c.r, c.s, c.fc, degrees);
+    c.add(cause_kind::precision_lost_at_pole,
+          fmt::format("precision lost next to the singularity: {} {:.17g}{} is {:.3g} degrees from the pole {}, the "
+                      "matrix's {:.3g} (an asin or acos of an entry next to +-1 keeps about half the digits); the angles "
+                      "rebuild the matrix only to {:.2g}; {}",
+                      names[1], c.r.v[1], u, row_distance, pole_text, matrix_distance, needed, passing_tolerance(needed)),
+          row_distance);
+    return;
+  }
   if (forced_zero && at_pole) {
     c.add(cause_kind::pole_snapped,
           fmt::format("angles snapped at a pole: {} is {} but the matrix has {} {:.9g} ({:.3g} degrees from the pole, "
@@ -81,19 +104,6 @@ void pole_causes(const diagnosis_context& c) {
     c.add(cause_kind::free_angle_forced_to_zero, std::move(text), matrix_distance);
     return;
   }
-  // The middle angle within 1e-4 degrees of the pole and off by what asin or acos of an entry
-  // next to +-1 loses: the row passes once its middle angle is the matrix's own.
-  if (!(row_distance <= 1e-4)) return;
-  row fixed = c.r;
-  fixed.v[1] = regular[1] / unit;
-  if (!c.passes(fixed)) return;
-  const double needed = required_tolerance(c.r, c.s, c.fc, degrees);
-  c.add(cause_kind::precision_lost_at_pole,
-        fmt::format("precision lost next to the singularity: {} {:.17g}{} is {:.3g} degrees from the pole {}, the "
-                    "matrix's {:.3g} (an asin or acos of an entry next to +-1 keeps about half the digits); the angles "
-                    "rebuild the matrix only to {:.2g}; {}",
-                    names[1], c.r.v[1], u, row_distance, pole_text, matrix_distance, needed, passing_tolerance(needed)),
-        row_distance);
 }
 
 }  // namespace rotproof::validate::detail

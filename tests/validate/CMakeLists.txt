@@ -30,3 +30,6 @@ if(TARGET glm::glm)
 else()
   add_test(NAME validate-real:glm COMMAND sh -c "echo 'glm not found: apt-get install libglm-dev'; exit 1")
 endif()
+
+# Real libraries' decoders (three.js, scipy, Eigen, glm) on the stress vectors: tests/validate/real_output.
+add_subdirectory(real_output)

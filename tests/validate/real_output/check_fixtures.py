@@ -85,13 +85,19 @@ def threejs_rule(conv, row):
     """three.js (Euler.setFromRotationMatrix): |pole entry| >= 0.9999999 takes the pole branch, which
     sets the third angle to 0 and the middle to asin(+-1 clamped) = +-pi/2 only when the entry is
     exactly +-1. So a failing row must have the third angle 0 and a pole entry above that threshold;
-    then middle exactly +-pi/2 -> pole-snapped (the entry rounded to 1 and asin snapped the middle
-    too), otherwise free-angle-forced-to-zero (middle right, third forced). Returns (cause, why)."""
+    then, when the matrix's own middle angle mends the row (the zero did no harm) ->
+    precision-lost-at-pole; else middle exactly +-pi/2 -> pole-snapped (the entry rounded to 1 and
+    asin snapped the middle too); otherwise free-angle-forced-to-zero. Returns (cause, why)."""
     p, q = conv.pole_entry
     if row.radians[2] != 0.0:
         return None, f"third angle {row.radians[2]!r} is not 0: three.js fails only by forcing it to 0"
     if abs(row.matrix[p][q]) < 0.9999999:
         return None, f"|m{p}{q}| = {abs(row.matrix[p][q])!r} < 0.9999999: three.js would not take its pole branch"
+    if forcing_error(conv, row) <= TOLERANCE:
+        # The entry rounded to 1, so asin gave exactly +-pi/2: that lost the middle angle's digits,
+        # and with the matrix's own middle angle (on the side of the pole that fits) the zero
+        # third angle does no harm.
+        return "precision-lost-at-pole", "the matrix's own middle angle makes the row pass"
     if abs(row.raw_middle) == math.pi / 2:
         return "pole-snapped", "middle exactly +-pi/2, third 0"
     return "free-angle-forced-to-zero", "third 0, middle not exactly +-pi/2"
