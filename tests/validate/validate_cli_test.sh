@@ -291,7 +291,10 @@ for k in range(2, 8):
 for name in ("near-pole-1e-1", "near-pole-1e-8", "near-pole-1e-9", "pole", "grid", "half-turn", "signed-permutation"):
     assert fams[name][1] == 0, (name, fams)
 ids = {c["id"]: c["rows"] for c in d["causes"]}
-assert set(ids) <= {"free-angle-forced-to-zero", "pole-snapped"} and sum(ids.values()) == 36, ids
+# At 1e-7 degrees the pole entry rounds to 1: asin then gives the pole itself, which is lost
+# precision where the zero third angle does no harm, and a snap where it does.
+assert set(ids) <= {"free-angle-forced-to-zero", "pole-snapped", "precision-lost-at-pole"} and sum(ids.values()) == 36, ids
+assert ids["free-angle-forced-to-zero"] == 30, ids
 assert d["unexplained"]["rows"] == 0, d["unexplained"]
 PY
     run 1 validate --convention ZYX "$tmp/forced.csv"
