@@ -101,7 +101,7 @@ CLI::App* setup_validate(CLI::App& app, validate_options& options) {
             }
             return "tolerance must be a finite number >= 0, not '" + text + "'";
           },
-          "T"));
+          ""));
   sub->add_flag("--canonical", options.canonical,
                 "Angles outside the canonical ranges, or another free angle at a singularity, fail (default: notes)");
   sub->add_option("--format", options.format, "Output: text or json (default text)")->check(CLI::IsMember({"text", "json"}));
@@ -114,7 +114,7 @@ CLI::App* setup_validate(CLI::App& app, validate_options& options) {
             if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos && text.size() < 16) return "";
             return "--show takes a count or 'all', not '" + text + "'";
           },
-          "N|all"));
+          ""));
   sub->add_option("--threads", options.threads, "Worker threads (default: one per core)")->type_name("N");
   sub->footer(
       "Columns by name: the convention's angle names (heading attitude bank by default), m00 ... m22 (or m00 ... m33),\n"
