@@ -64,6 +64,16 @@ void progress_bar::update(double fraction) {
 }
 
 namespace {
+// "A, B,C" -> {"A", "B", "C"}: comma-separated, spaces around each name dropped.
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names(1);
+  for (char ch : text) {
+    if (ch == ',') names.emplace_back();
+    else if (ch != ' ') names.back() += ch;
+  }
+  return names;
+}
+
 long long file_size(const std::string& path) {
   struct stat st {};
   if (path == "-" || ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return -1;
@@ -82,14 +92,20 @@ CLI::App* setup_validate(CLI::App& app, validate_options& options) {
   sub->add_option("--angle-columns", options.angle_columns,
                   "The angle columns, in the convention's order (default: by the convention's names, or else the "
                   "three columns of no other role, in file order)")
-      ->delimiter(',')
-      ->expected(3)
-      ->type_name("A,B,C");
+      ->type_name("A,B,C")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            const std::vector<std::string> names = split_names(text);
+            if (names.size() == 3 && !names[0].empty() && !names[1].empty() && !names[2].empty()) return "";
+            return "--angle-columns takes three column names separated by commas, not '" + text + "'";
+          },
+          ""));
   sub->add_option("--tolerance", options.tolerance,
                   "Every entry within T of a true rotation (default 1e-9; float32 output needs 1e-6). Comparisons "
                   "allow T per entry; orthogonality, determinant and norms allow what entries within T of a rotation "
                   "can give: (M^T M)_ij 2 sqrt(3) T + 3 T^2, det 3 sqrt(3) T + 18 T^2 + 18 sqrt(3) T^3, |q| 2 T, "
-                  "|axis| sqrt(3) T, R(q) against the matrix (1 + 4 sqrt(2)) T + 4 T^2")
+                  "|axis| sqrt(3) T, R(q) against the matrix (1 + 4 sqrt(2)) T + 4 T^2; an axis-angle against the angles 1.5 T + "
+                  "T^2, the quaternion 2.5 T + T^2, the matrix (1 + 6 sqrt(2)) T + 12 T^2")
       ->type_name("T")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
@@ -135,7 +151,8 @@ int run_validate(const validate_options& options) {
   request.options.canonical = options.canonical;
   request.threads = default_threads(options.threads);
   if (!options.angle_columns.empty()) {
-    request.angle_columns = {options.angle_columns[0], options.angle_columns[1], options.angle_columns[2]};
+    const std::vector<std::string> names = split_names(options.angle_columns);
+    request.angle_columns = {names[0], names[1], names[2]};
     request.angles_named = true;
   }
   progress_bar bar(file_size(options.input), ::isatty(2) != 0);
@@ -157,12 +174,14 @@ int run_validate(const validate_options& options) {
     std::cout.flush();
     return summary.failed == 0 ? exit_ok : exit_refuted;
   } catch (const validate::input_error& e) {
+    bar.clear();
     writer.abort(e);
     std::cout.flush();
     std::cerr << "rotproof validate: " << options.input << ": " << e.what() << "\n";
     return exit_usage;
   } catch (const std::exception& e) {
     // Not the input's fault (main reports it, exit 4), but the JSON document still closes.
+    bar.clear();
     writer.abort(validate::input_error(0, 0, e.what()));
     std::cout.flush();
     throw;

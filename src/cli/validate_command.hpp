@@ -22,7 +22,7 @@ struct validate_options {
   bool canonical = false;
   std::string format = "text";   ///< text or json
   unsigned threads = 0;          ///< 0: one per core
-  std::vector<std::string> angle_columns;  ///< empty: by the convention's names, else by position
+  std::string angle_columns;     ///< "A,B,C"; empty: by the convention's names, or else by position
   std::string show = "10";       ///< failing rows shown in detail in text: a count or "all"
 };
 

@@ -11,6 +11,7 @@ const char* cause_id(cause_kind kind) {
     case cause_kind::quaternion_xyzw: return "quaternion-xyzw";
     case cause_kind::degrees_as_radians: return "degrees-as-radians";
     case cause_kind::radians_as_degrees: return "radians-as-degrees";
+    case cause_kind::inverse_rotation: return "inverse-rotation";
     case cause_kind::reversed_order: return "reversed-order";
     case cause_kind::another_convention: return "another-convention";
     case cause_kind::pole_snapped: return "pole-snapped";
@@ -33,6 +34,7 @@ const char* cause_title(cause_kind kind) {
     case cause_kind::quaternion_xyzw: return "a quaternion in (x, y, z, w) order";
     case cause_kind::degrees_as_radians: return "degrees read as radians";
     case cause_kind::radians_as_degrees: return "radians read as degrees";
+    case cause_kind::inverse_rotation: return "the inverse rotation (active and passive mixed up)";
     case cause_kind::reversed_order: return "the same axes in reversed order (intrinsic read as extrinsic)";
     case cause_kind::another_convention: return "another convention";
     case cause_kind::pole_snapped: return "angles snapped at a pole by a tolerance-based pole test";
@@ -56,7 +58,7 @@ const char* cause_measure_name(cause_kind kind) {
     case cause_kind::uniform_scale: return "scale";
     case cause_kind::quaternion_not_normalised: return "|q|";
     case cause_kind::axis_not_normalised: return "|axis|";
-    case cause_kind::rounded_output: return "digits";
+    case cause_kind::rounded_output: return "digits (significant or decimal places, as each row says)";
     case cause_kind::float32_output: return "largest error";
     default: return "";
   }

@@ -15,6 +15,7 @@ enum class cause_kind : int {
   quaternion_xyzw,
   degrees_as_radians,
   radians_as_degrees,
+  inverse_rotation,           ///< an axis-angle alone of the other frame
   reversed_order,
   another_convention,
   pole_snapped,               ///< middle angle exactly at the pole, the matrix near it

@@ -72,6 +72,12 @@ double tolerance_to_pass(check_kind kind, double error) {
       const double b = 1 + 4 * std::sqrt(2.0);
       return 2 * error / (std::sqrt(b * b + 16 * error) + b);  // 4 t^2 + b t = error
     }
+    case check_kind::axis_angle_vs_angles: return 2 * error / (std::sqrt(2.25 + 4 * error) + 1.5);  // t^2 + 1.5 t
+    case check_kind::axis_angle_vs_quaternion: return 2 * error / (std::sqrt(6.25 + 4 * error) + 2.5);  // t^2 + 2.5 t
+    case check_kind::axis_angle_vs_matrix: {
+      const double b = 1 + 6 * std::sqrt(2.0);
+      return 2 * error / (std::sqrt(b * b + 48 * error) + b);  // 12 t^2 + b t = error
+    }
     case check_kind::matrix_determinant: {
       // Newton on the convex, increasing cubic from t = error / (3 sqrt 3), which lies above
       // the root: the iterates fall monotonically onto it.
@@ -285,8 +291,9 @@ row_outcome row_checker::check(const row& r) const {
   if (s.has_angles) impl_->canonical_notes(r, out);
   if (s.matrix_size == 4)
     out.translation = r.v[matrix_slot(0, 3)] != 0 || r.v[matrix_slot(1, 3)] != 0 || r.v[matrix_slot(2, 3)] != 0;
-  if (!r.family.empty()) out.family = r.family;
-  if (out.failed()) out.causes = diagnose(r, s, o, out.failures);
+  if (out.failed()) out.causes = diagnose(r, s, o, out.failures, impl_->allowed);
+  // Only rows that are reported keep their family (a copy per row would allocate for long labels).
+  if ((out.failed() || !out.notes.empty()) && !r.family.empty()) out.family = r.family;
   return out;
 }
 

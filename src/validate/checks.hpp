@@ -48,7 +48,11 @@ struct check_options {
 ///   det M - 1 = tr F + (principal 2x2 minors of F) + det F -> 3 sqrt(3) T + 18 T^2 + 18 sqrt(3) T^3
 ///   |q| - 1 for a quaternion within T of a unit one       -> 2 T;  |axis| - 1 -> sqrt(3) T
 ///   R(q) - M, q and M each within T of the same rotation  -> (1 + 4 sqrt(2)) T + 4 T^2
-///   every comparison of an entry with a reference         -> T
+///   an axis-angle within T (axis entries; the angle in radians, or T degrees) is, as the
+///   quaternion (cos(t/2), sin(t/2) axis), within 1.5 T + T^2/2 of the true one, so against the
+///   angles' quaternion -> 1.5 T + T^2, against the row's quaternion -> 2.5 T + T^2, R(it)
+///   against the matrix -> (1 + 6 sqrt(2)) T + 12 T^2 (for T <= 0.1)
+///   every other comparison of an entry with a reference   -> T
 double allowed_error(check_kind kind, double tolerance);
 /// The smallest tolerance at which an error passes: the inverse of allowed_error.
 double tolerance_to_pass(check_kind kind, double error);

@@ -24,7 +24,7 @@ struct check_value {
   T found;
   T error;
   T allowed;     ///< allowed_error(kind, tolerance): the check passes when error <= allowed
-  double bound;  ///< double path: |computed error - true error| and |computed - true allowed| <= bound
+  double bound;  ///< double path: |computed error - true error| <= bound
 };
 
 /// allowed_error (checks.hpp) in the checks' number type. Math: sqrt.
@@ -39,6 +39,9 @@ T allowed_error_in(check_kind kind, const T& t) {
     case check_kind::quaternion_norm: return 2 * t;
     case check_kind::axis_norm: return Math::sqrt(T(3)) * t;
     case check_kind::quaternion_vs_matrix: return (1 + 4 * Math::sqrt(T(2))) * t + 4 * t * t;
+    case check_kind::axis_angle_vs_angles: return 3 * t / 2 + t * t;
+    case check_kind::axis_angle_vs_quaternion: return 5 * t / 2 + t * t;
+    case check_kind::axis_angle_vs_matrix: return (1 + 6 * Math::sqrt(T(2))) * t + 12 * t * t;
     default: return t;
   }
 }

@@ -55,11 +55,13 @@ schema make_schema(const std::vector<std::string>& names, const angle_naming& na
     const std::size_t i = unknown.front();
     std::string why = "unknown column '" + names[i] + "' (expected " + naming.names[0] + ", " + naming.names[1] + ", " +
                       naming.names[2] + ", m00 ... m22 or m00 ... m33, qw qx qy qz, axis_x axis_y axis_z angle, family";
-    if (naming.by_position_fallback)
-      why += named_angle ? "; some angle columns have the convention's names, so the others cannot be taken by position"
-                         : "; " + std::to_string(unknown.size()) +
-                               " columns have no known name, so the three angles cannot be taken by position";
-    throw input_error(line, static_cast<long>(i) + 1, why + "; --angle-columns A,B,C names them)");
+    // Taking angles by position was possible only with three unknown columns; say why not when
+    // there were at least that many and no angle names (else the column is simply unknown).
+    if (naming.by_position_fallback && !named_angle && unknown.size() > 3)
+      why += "; " + std::to_string(unknown.size()) +
+             " columns have no known name, so the three angles cannot be taken by position; --angle-columns A,B,C "
+             "names them";
+    throw input_error(line, static_cast<long>(i) + 1, why + ")");
   }
   out.angles_by_position = by_position && !naming.any_names;
 

@@ -163,7 +163,9 @@ void consistency_causes(const diagnosis_context& c) {
     other.passive = !other.passive;
     if (c.reads_as(flipped, c.options.degrees)) {
       if (s.matrix_size != 0) c.add(cause_kind::transposed_matrix, transposed_text + " (the row fits " + other.full_id() + ")");
-      else c.add(cause_kind::conjugate_quaternion, conjugate_text + "; the row fits " + other.full_id() + ")");
+      else if (s.has_quaternion) c.add(cause_kind::conjugate_quaternion, conjugate_text + "; the row fits " + other.full_id() + ")");
+      else c.add(cause_kind::inverse_rotation, "the inverse rotation: active and passive mixed up (the axis-angle fits " +
+                                                   other.full_id() + ")");
     }
   }
   // One representation transposed or conjugated while the others are right.
@@ -184,7 +186,7 @@ void consistency_causes(const diagnosis_context& c) {
   }
   if (!s.has_angles) return;
   const bool degrees = c.options.degrees;
-  const std::string what = s.matrix_size != 0 ? "matrix" : "quaternion";
+  const std::string what = c.off_angles[0] ? "matrix" : c.off_angles[1] ? "quaternion" : "axis-angle";
   if (c.disagreeing_fit(c.fc, !degrees)) {
     if (degrees)
       c.add(cause_kind::degrees_as_radians, "degrees read as radians: the " + what +
@@ -263,7 +265,7 @@ void consistency_causes(const diagnosis_context& c) {
 }  // namespace
 
 std::vector<cause> diagnose(const row& r, const schema& s, const check_options& options,
-                            const std::vector<failure>& failures) {
+                            const std::vector<failure>& failures, const std::array<double, 13>& allowed) {
   bool validity = false, consistency = false;
   for (const failure& f : failures) {
     if (!is_numeric(f.kind)) continue;
@@ -275,7 +277,7 @@ std::vector<cause> diagnose(const row& r, const schema& s, const check_options& 
   for (const failure& f : failures)
     if (is_numeric(f.kind)) largest = std::fmax(largest, f.error);
   diagnosis_context c(r, s, options, causes);
-  for (std::size_t k = 0; k < c.allowed.size(); ++k) c.allowed[k] = allowed_error(static_cast<check_kind>(k), options.tolerance);
+  c.allowed = allowed;
   for (const failure& f : failures) {
     if (f.kind == check_kind::matrix_vs_angles) c.off_angles[0] = true;
     if (f.kind == check_kind::quaternion_vs_angles) c.off_angles[1] = true;

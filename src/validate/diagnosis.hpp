@@ -8,6 +8,7 @@
 #include "validate/checks.hpp"
 #include "validate/columns.hpp"
 
+#include <array>
 #include <vector>
 
 namespace rotproof::validate {
@@ -16,7 +17,8 @@ namespace rotproof::validate {
 /// when none does, or when the failures are only --canonical ones. A hypothesis speaks only of
 /// representations the row has; a row failing only validity gets only validity causes
 /// (reflection, scale, not normalised, rounded or float32 output).
+/// allowed: allowed_error of each check_kind at options.tolerance.
 std::vector<cause> diagnose(const row& r, const schema& s, const check_options& options,
-                            const std::vector<failure>& failures);
+                            const std::vector<failure>& failures, const std::array<double, 13>& allowed);
 
 }  // namespace rotproof::validate

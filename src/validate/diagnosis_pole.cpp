@@ -67,12 +67,16 @@ void pole_causes(const diagnosis_context& c) {
     return false;
   };
   if (row_distance <= 1e-4 && matrix_distance <= 1e-4 && mended()) {
+    const mat3 rebuilt = matrix_from_angles(c.fc, a);
+    double rebuild_error = 0;
+    for (std::size_t i = 0; i < 9; ++i) rebuild_error = std::fmax(rebuild_error, std::fabs(rebuilt[i] - m[i]));
     const double needed = required_tolerance(c.r, c.s, c.fc, degrees);
     c.add(cause_kind::precision_lost_at_pole,
           fmt::format("precision lost next to the singularity: {} {:.17g}{} is {:.3g} degrees from the pole {}, the "
                       "matrix's {:.3g} (an asin or acos of an entry next to +-1 keeps about half the digits); the angles "
                       "rebuild the matrix only to {:.2g}; {}",
-                      names[1], c.r.v[1], u, row_distance, pole_text, matrix_distance, needed, passing_tolerance(needed)),
+                      names[1], c.r.v[1], u, row_distance, pole_text, matrix_distance, rebuild_error,
+                      passing_tolerance(needed)),
           row_distance);
     return;
   }

@@ -133,14 +133,14 @@ void rounding_causes(const diagnosis_context& c) {
                      rounding_sized(0.5 * std::pow(10.0, std::floor(std::log10(scale)) - significant + 1));
   if (significant_fits) {
     c.add(cause_kind::rounded_output,
-          fmt::format("rounded output: every value is the true one rounded to {} significant digits, and agrees no "
-                      "further (largest error {:.2g}); {}",
+          fmt::format("rounded output: every value is the true one rounded to {} significant digits (largest error "
+                      "{:.2g}); {}",
                       significant, largest, pass),
           significant);
   } else if (decimals <= 12 && within(0.5 * std::pow(10.0, -decimals)) && rounding_sized(0.5 * std::pow(10.0, -decimals))) {
     c.add(cause_kind::rounded_output,
-          fmt::format("rounded output: every value is the true one rounded to {} decimal places, and agrees no further "
-                      "(largest error {:.2g}); {}",
+          fmt::format("rounded output: every value is the true one rounded to {} decimal places (largest error {:.2g}); "
+                      "{}",
                       decimals, largest, pass),
           decimals);
   } else if (float32 && long_float32 && largest <= 1e-5) {

@@ -18,7 +18,7 @@ struct pole_entry {
 };
 pole_entry pole_entry_of(const fast_convention& conv);
 
-/// The angles (radians) whose matrix is m, first and third in (-pi, pi], the middle in
+/// The angles (radians) whose matrix is m, first and third in [-pi, pi] (atan2's range), the middle in
 /// [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler), by atan2 throughout (so the middle
 /// keeps its digits next to a pole). At an exact singularity the third is 0.
 /// Precondition: m is a rotation (within rounding).

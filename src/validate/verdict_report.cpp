@@ -23,6 +23,13 @@ std::string joined_causes(const row_outcome& o) {
   return out;
 }
 
+// A row can fail only --canonical's checks: no cause is sought for those, and none is missing.
+bool numeric_failure(const row_outcome& o) {
+  for (const failure& f : o.failures)
+    if (f.kind != check_kind::canonical_range && f.kind != check_kind::free_angle) return true;
+  return false;
+}
+
 std::string line_list(const std::vector<long>& lines, long rows) {
   std::string out;
   for (long l : lines) out += (out.empty() ? "" : ", ") + std::to_string(l);
@@ -91,7 +98,8 @@ void verdict_writer::text_row(const row_outcome& o) {
     out_ << "\n";
   }
   if (!o.causes.empty()) out_ << "line " << o.line << ": likely cause: " << joined_causes(o) << "\n";
-  else out_ << "line " << o.line << ": likely cause: none found (no single known mistake explains the values)\n";
+  else if (numeric_failure(o))
+    out_ << "line " << o.line << ": likely cause: none found (no single known mistake explains the values)\n";
 }
 
 void verdict_writer::row(const row_outcome& o) {
@@ -105,7 +113,7 @@ void verdict_writer::row(const row_outcome& o) {
     }
   }
   if (!o.failed()) return;
-  causes_.add(o);
+  if (numeric_failure(o)) causes_.add(o);
   ++failing_rows_;
   if (!json_) {
     if (failing_rows_ <= show_rows_) text_row(o);

@@ -259,3 +259,44 @@ TEST_CASE("another convention: every one that fits is named, in the conventions'
   const mat3 other = matrix_from_angles(make_fast_convention(zyx), to_radians({-70, 11, 123}));
   CHECK(maker.check(maker.make({30, 20, 40}, other)).causes.empty());
 }
+
+TEST_CASE("an axis-angle within T of the row's rotation passes against the matrix, the quaternion and the angles") {
+  const convention& c = heading_attitude_bank();
+  const auto schema_of = [&](std::vector<std::string> names) { return make_schema(names, angle_naming{c.angle_names, false}, 1); };
+  check_options o;
+  o.conv = c;
+  o.degrees = false;
+  const double t = 1e-9;
+  // Identity with one entry off by T, and the axis-angle (1, 0, 0), T rad: each within T of the identity.
+  row r;
+  for (int i = 0; i < 3; ++i) r.v[static_cast<std::size_t>(matrix_slot(i, i))] = 1;
+  r.v[matrix_slot(1, 2)] = t;
+  r.v[slot_axis_x] = 1;
+  r.v[slot_axis_angle] = t;
+  const schema am = schema_of({"m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22", "axis_x", "axis_y", "axis_z", "angle"});
+  CHECK_FALSE(row_checker(am, o).check(r).failed());
+  r.v[slot_axis_angle] = -20 * t;  // 21 T apart in m12: beyond (1 + 6 sqrt 2) T
+  CHECK(row_checker(am, o).check(r).failed());
+  const schema aq = schema_of({"qw", "qx", "qy", "qz", "axis_x", "axis_y", "axis_z", "angle"});
+  row q;
+  q.v[slot_qw] = 1;
+  q.v[slot_qw + 1] = t;
+  q.v[slot_axis_x] = 1;
+  q.v[slot_axis_angle] = -t;
+  CHECK_FALSE(row_checker(aq, o).check(q).failed());
+}
+
+TEST_CASE("an axis-angle of the other frame is the inverse rotation, not a quaternion the row lacks") {
+  const convention& c = heading_attitude_bank();
+  const schema s = make_schema({"heading", "attitude", "bank", "axis_x", "axis_y", "axis_z", "angle"},
+                               angle_naming{c.angle_names, false}, 1);
+  check_options o;
+  o.conv = c;
+  row r;
+  r.v[0] = 30;  // heading 30: +30 degrees about y; the row says -30
+  r.v[slot_axis_x + 1] = 1;
+  r.v[slot_axis_angle] = -30;
+  const row_outcome out = row_checker(s, o).check(r);
+  REQUIRE(kinds(out) == std::vector<cause_kind>{cause_kind::inverse_rotation});
+  CHECK(out.causes[0].text == "the inverse rotation: active and passive mixed up (the axis-angle fits intrinsic-YZX, passive)");
+}

@@ -98,7 +98,7 @@ PY
     : >"$tmp/bad.csv"; check_bad "line 1: empty file (expected a header line or JSON objects)"
     echo "$header" >"$tmp/bad.csv"; check_bad "line 2: no data rows (the file has only a header)"
     printf '%s\n%s\n' "${header/m01/m0l}" "$identity" >"$tmp/bad.csv"
-    check_bad "line 1, column 5: unknown column 'm0l' (expected heading, attitude, bank, m00 ... m22 or m00 ... m33, qw qx qy qz, axis_x axis_y axis_z angle, family; some angle columns have the convention's names, so the others cannot be taken by position; --angle-columns A,B,C names them)"
+    check_bad "line 1, column 5: unknown column 'm0l' (expected heading, attitude, bank, m00 ... m22 or m00 ... m33, qw qx qy qz, axis_x axis_y axis_z angle, family)"
     printf '%s\n%s\n' "${header%,m22}" "0,0,0,1,0,0,0,1,0,0,0" >"$tmp/bad.csv"
     check_bad "line 1: missing column 'm22' (the matrix needs all of its columns)"
     printf '%s\n%s\n%s\n' "$header" "$identity" "0,0,0,1,0,0,0,x1,0,0,0,1" >"$tmp/bad.csv"
@@ -183,6 +183,8 @@ PY
     run 1 validate --canonical "$tmp/c.csv"
     out_has "line 2: FAIL canonical-range heading"
     out_has "line 3: FAIL free-angle bank"
+    grep -q "likely cause" "$tmp/out" && fail "a cause line for rows failing only --canonical: $(cat "$tmp/out")"
+    grep -q "no known cause" "$tmp/out" && fail "rows failing only --canonical counted as unexplained"
     ;;
   homogeneous)
     # A three.js / glm style 4x4 with a translation: the rotation block is checked.
@@ -253,7 +255,7 @@ PY
     # Ambiguous: four columns of no known role.
     sed '1s/^heading,attitude,bank,m00/a,b,c,d/' "$tmp/v.csv" >"$tmp/amb.csv"
     run 2 validate "$tmp/amb.csv"
-    grep -q "line 1, column 1: unknown column 'a' (.*4 columns have no known name" "$tmp/err" || fail "ambiguous: $(cat "$tmp/err")"
+    grep -q "line 1, column 1: unknown column 'a' (.*4 columns have no known name, so the three angles cannot be taken by position; --angle-columns A,B,C names them)" "$tmp/err" || fail "ambiguous: $(cat "$tmp/err")"
     ;;
   stress)
     # The stress families validate clean as rotproof writes them, carry their family, and a
