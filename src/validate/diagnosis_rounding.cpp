@@ -98,13 +98,17 @@ void rounding_causes(const diagnosis_context& c) {
   if (!(largest <= 1e-3)) return;  // not rounding-sized (or NaN)
   int significant = 0, decimals = 0;
   bool float32 = true;
-  bool long_float32 = false;  // a float32 of many digits: 0, 1 and 0.5 are floats of every program
+  int long_values = 0;  // of 6 digits or more: 0, 1 and 0.5 are floats of every program
   for (std::size_t i = 0; i < found.size(); ++i) {
     const decimal_shape d = shape_of(found[i]);
     significant = std::max(significant, d.significant);
     decimals = std::max(decimals, d.decimals);
-    float32 = float32 && static_cast<double>(static_cast<float>(found[i])) == found[i];
-    long_float32 = long_float32 || d.significant >= 6;
+    // A float32 as written: the float itself, or its 9-digit print (which reads back as that float
+    // and lies within 5e-9 of it relatively; an arbitrary double is that close to a float about
+    // once in 12 values; the cause asks for two long values, beside values that are exact floats).
+    const double as_float = static_cast<double>(static_cast<float>(found[i]));
+    float32 = float32 && std::fabs(found[i] - as_float) <= 5e-9 * std::fabs(found[i]);
+    if (d.significant >= 6) ++long_values;
   }
   const double needed = required_tolerance(c.r, s, c.fc, c.options.degrees);
   // The truth is itself a double computation: a few units of 1e-16 of slack.
@@ -143,9 +147,10 @@ void rounding_causes(const diagnosis_context& c) {
                       "{}",
                       decimals, largest, pass),
           decimals);
-  } else if (float32 && long_float32 && largest <= 1e-5) {
+  } else if (float32 && long_values >= 2 && largest <= 1e-5) {
     c.add(cause_kind::float32_output,
-          fmt::format("float32 output: every value is a float32 (about 7 significant digits), the largest error {:.2g}; {}",
+          fmt::format("float32 output: every value is a float32 (as stored or printed with 9 digits; about 7 significant "
+                      "digits), the largest error {:.2g}; {}",
                       largest, pass),
           largest);
   }

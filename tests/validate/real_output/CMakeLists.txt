@@ -34,7 +34,14 @@ if(TARGET glm::glm)
   target_compile_options(real_output_glm_decode PRIVATE -ffp-contract=off)
   add_test(NAME validate-real-output:glm-live
            COMMAND bash ${dir}/live_test.sh $<TARGET_FILE:rotproof> $<TARGET_FILE:real_output_glm_decode> ${live_sequences})
+  # glm in single precision (glm::mat4), as engines build matrices: float32 output, diagnosed as such.
+  add_executable(real_output_glm_float_encode glm_float_encode.cpp)
+  target_link_libraries(real_output_glm_float_encode PRIVATE glm::glm rotproof_warnings)
+  add_test(NAME validate-real-output:glm-float32
+           COMMAND bash ${dir}/float32_test.sh $<TARGET_FILE:rotproof> $<TARGET_FILE:real_output_glm_float_encode>)
+  set_tests_properties(validate-real-output:glm-float32 PROPERTIES TIMEOUT 120)
 else()
   add_test(NAME validate-real-output:glm-live COMMAND sh -c "echo 'glm not found: apt-get install libglm-dev'; exit 1")
+  add_test(NAME validate-real-output:glm-float32 COMMAND sh -c "echo 'glm not found: apt-get install libglm-dev'; exit 1")
 endif()
 set_tests_properties(validate-real-output:eigen-live validate-real-output:glm-live PROPERTIES TIMEOUT 120)
