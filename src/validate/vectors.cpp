@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 
 namespace rotproof::validate {
 namespace {
@@ -30,9 +31,18 @@ void canonical_sign(quat& q) {
   for (double c : q) {
     if (c == 0) continue;
     if (c < 0)
-      for (double& d : q) d = -d;
+      for (double& d : q) d = d == 0 ? 0.0 : -d;  // no -0 in the output
     return;
   }
+}
+
+// The canonical axis-angle of a quaternion with its canonical sign (w >= 0): the angle in
+// degrees in [0, 180] as 2 atan2(|v|, w); axis (1, 0, 0) at 0; at 180 (w = 0) the canonical
+// sign already makes the first non-zero axis component positive.
+std::array<double, 4> axis_angle_of(const quat& q) {
+  const double v = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (v == 0) return {1, 0, 0, 0};
+  return {q[1] / v, q[2] / v, q[3] / v, 2 * std::atan2(v, q[0]) / degrees_to_radians};
 }
 
 }  // namespace
@@ -56,7 +66,7 @@ std::string make_vectors(const vectors_request& request) {
     out += names[0] + "," + names[1] + "," + names[2];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) out += fmt::format(",m{}{}", r, c);
-    out += ",qw,qx,qy,qz\n";
+    out += request.stress ? ",qw,qx,qy,qz,axis_x,axis_y,axis_z,angle\n" : ",qw,qx,qy,qz\n";
   }
   const auto write_row = [&](std::string_view family, const std::array<double, 3>& angles, const mat3& m, quat q,
                              const lattice_entry* exact) {
@@ -71,6 +81,8 @@ std::string make_vectors(const vectors_request& request) {
       out += num(angles[0]) + "," + num(angles[1]) + "," + num(angles[2]);
       for (double v : m) out += "," + num(v);
       for (double v : q) out += "," + num(v);
+      if (request.stress)
+        for (double v : axis_angle_of(q)) out += "," + num(v);
       out += "\n";
       return;
     }
@@ -80,6 +92,11 @@ std::string make_vectors(const vectors_request& request) {
                        names[2], num(angles[2]));
     for (std::size_t i = 0; i < 9; ++i) out += fmt::format(", \"m{}{}\": {}", i / 3, i % 3, num(m[i]));
     for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", qn[i], num(q[i]));
+    if (request.stress) {
+      static const char* const an[4] = {"axis_x", "axis_y", "axis_z", "angle"};
+      const std::array<double, 4> aa = axis_angle_of(q);
+      for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", an[i], num(aa[i]));
+    }
     if (exact != nullptr) {
       out += ", \"exact\": {";
       for (std::size_t i = 0; i < 9; ++i) out += fmt::format("{}\"m{}{}\": \"{}\"", i ? ", " : "", i / 3, i % 3, exact->m_exact[i]);

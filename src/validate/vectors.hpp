@@ -25,7 +25,9 @@ struct vectors_request {
 /// exact values as strings. Numbers have 17 significant digits: grid values are the exact
 /// values rounded to nearest, random ones are computed in CLN at 40 digits and rounded.
 /// The quaternion has its canonical sign (first non-zero of w, x, y, z positive). With stress,
-/// the first column (key) "family" says grid, random or the stress family (stress_vectors.hpp).
+/// the first column (key) "family" says grid, random or the stress family (stress_vectors.hpp),
+/// and the canonical axis-angle follows the quaternion (axis_x axis_y axis_z angle, degrees in
+/// [0, 180]; at 180 the first non-zero axis component positive).
 std::string make_vectors(const vectors_request& request);
 
 /// The seed's i-th random angle triple in degrees (first and third in [-180, 180), middle in

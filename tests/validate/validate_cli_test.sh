@@ -261,10 +261,20 @@ PY
     # The stress families validate clean as rotproof writes them, carry their family, and a
     # decoder that forces the third angle to 0 near the pole fails exactly there, family by family.
     run 0 vectors --stress --convention ZYX -o "$tmp/s.csv"
-    [ "$(head -1 "$tmp/s.csv")" = "family,yaw,pitch,roll,m00,m01,m02,m10,m11,m12,m20,m21,m22,qw,qx,qy,qz" ] ||
+    [ "$(head -1 "$tmp/s.csv")" = "family,yaw,pitch,roll,m00,m01,m02,m10,m11,m12,m20,m21,m22,qw,qx,qy,qz,axis_x,axis_y,axis_z,angle" ] ||
       fail "header: $(head -1 "$tmp/s.csv")"
     run 0 validate --convention ZYX "$tmp/s.csv"
     out_has "rows: 175, passed: 175, failed: 0"
+    # Half turns: quaternion w = 0 and the axis-angle at 180 with its first non-zero axis component positive.
+    $py - "$tmp/s.csv" <<'PY' || fail "the half-turn rows are not what they should be"
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["family"] == "half-turn"]
+assert len(rows) == 13, len(rows)
+for r in rows:
+    assert abs(float(r["qw"])) < 1e-15 and abs(float(r["angle"]) - 180) < 1e-12, r
+    first = next(float(r[k]) for k in ("axis_x", "axis_y", "axis_z") if abs(float(r[k])) > 1e-12)
+    assert first > 0, r
+PY
     run 0 vectors --stress --format jsonl -o "$tmp/s.jsonl"
     head -1 "$tmp/s.jsonl" | grep -q '^{"family": "grid", "heading": 0' || fail "jsonl: $(head -1 "$tmp/s.jsonl")"
     run 0 validate "$tmp/s.jsonl"

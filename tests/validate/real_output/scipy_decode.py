@@ -14,7 +14,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 MATRIX = ["m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22"]
-NOT_ANGLES = set(MATRIX) | {"family", "qw", "qx", "qy", "qz"}
+NOT_ANGLES = set(MATRIX) | {"family", "qw", "qx", "qy", "qz", "axis_x", "axis_y", "axis_z", "angle"}
 
 
 def read(path):

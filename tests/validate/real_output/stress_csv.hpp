@@ -41,7 +41,8 @@ int decode_stress_csv(const char* program, Decode&& decode) {
       if (name == matrix_names[k]) matrix_at[k] = i, is_matrix = true;
     if (name == "family")
       family_at = i;
-    else if (!is_matrix && name != "qw" && name != "qx" && name != "qy" && name != "qz")
+    else if (!is_matrix && name != "qw" && name != "qx" && name != "qy" && name != "qz" && name != "axis_x" &&
+             name != "axis_y" && name != "axis_z" && name != "angle")
       angle_names.push_back(name);
   }
   for (int k = 0; k < 9; ++k)

@@ -63,7 +63,7 @@ function g17(x) {
 const lines = readFileSync(0, 'utf8').split('\n').filter((l) => l.length > 0);
 const header = lines[0].split(',');
 const matrixNames = ['m00', 'm01', 'm02', 'm10', 'm11', 'm12', 'm20', 'm21', 'm22'];
-const skip = new Set(['family', ...matrixNames, 'qw', 'qx', 'qy', 'qz']);
+const skip = new Set(['family', ...matrixNames, 'qw', 'qx', 'qy', 'qz', 'axis_x', 'axis_y', 'axis_z', 'angle']);
 const angleNames = header.filter((name) => !skip.has(name));
 const familyAt = header.indexOf('family');
 const matrixAt = matrixNames.map((name) => header.indexOf(name));
