@@ -29,7 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-include(cmake/rotproof_static.cmake)
+include(cmake/rotproof_link.cmake)
 rotproof_use_static_archives(GINAC)
 
 # Warnings live on an interface target that our own targets link PRIVATE, so consumers of
