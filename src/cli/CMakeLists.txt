@@ -3,7 +3,7 @@
 # of their own, so that tests/cli can run them with jobs that fail on purpose.
 add_library(rotproof_cli_workers STATIC failure.cpp ordered_children.cpp)
 target_include_directories(rotproof_cli_workers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rotproof_cli_workers PRIVATE rotproof_warnings)
+target_link_libraries(rotproof_cli_workers PRIVATE rotproof::core rotproof_warnings)
 
 add_executable(rotproof main.cpp convention_option.cpp conventions_command.cpp every_convention.cpp handout_command.cpp
                         output.cpp prove_command.cpp table_command.cpp)

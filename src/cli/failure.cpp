@@ -3,6 +3,7 @@
 #include "failure.hpp"
 
 #include "exit_codes.hpp"
+#include "rotproof/io_error.hpp"
 
 #include <exception>
 #include <iostream>
@@ -16,7 +17,7 @@ int report_current_exception() {
   } catch (const usage_error& e) {
     std::cerr << "rotproof: " << e.what() << "\nRun with --help for more information.\n";
     return exit_usage;
-  } catch (const std::runtime_error& e) {
+  } catch (const io_error& e) {
     std::cerr << "rotproof: " << e.what() << "\n";
     return exit_io;
   } catch (const std::exception& e) {

@@ -6,7 +6,7 @@ namespace rotproof::cli {
 
 /// Call inside a catch block: prints the exception being handled as "rotproof: <what>" on
 /// stderr and returns its exit code: usage_error 2 (with a pointer to --help),
-/// std::runtime_error 3 (what cannot be written), anything else 4 (an internal error).
+/// rotproof::io_error 3 (what cannot be written), anything else 4 (an internal error).
 int report_current_exception();
 
 }  // namespace rotproof::cli

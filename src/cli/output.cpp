@@ -3,6 +3,7 @@
 #include "output.hpp"
 
 #include "exit_codes.hpp"
+#include "rotproof/io_error.hpp"
 
 #include <unistd.h>
 
@@ -34,7 +35,7 @@ void output_destination::write(const std::vector<std::string_view>& pieces) {
     return;
   }
   std::cout.flush();  // anything written through the stream goes first
-  if (!std::cout || write_pieces(STDOUT_FILENO, pieces) != 0) throw std::runtime_error("cannot write to standard output");
+  if (!std::cout || write_pieces(STDOUT_FILENO, pieces) != 0) throw io_error("cannot write to standard output");
 }
 
 void output_destination::commit() {

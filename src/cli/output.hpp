@@ -13,7 +13,7 @@ namespace rotproof::cli {
 
 /// Output written in parts, possibly by forked children sharing fd(): standard output when path
 /// is empty or "-", else a file_replacement of path that appears only on commit(). Throws
-/// std::runtime_error naming the path (or standard output) when it cannot be written.
+/// rotproof::io_error naming the path (or standard output) when it cannot be written.
 class output_destination {
  public:
   explicit output_destination(const std::string& path);
@@ -26,7 +26,7 @@ class output_destination {
 };
 
 /// Writes content to stdout when path is empty or "-", else atomically to path.
-/// Throws std::runtime_error naming the path when the file cannot be written.
+/// Throws rotproof::io_error naming the path when the file cannot be written.
 void emit(const std::string& path, const std::string& content);
 
 /// The same for a text in pieces, written one after another (never joined).

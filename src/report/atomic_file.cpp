@@ -2,6 +2,8 @@
 /// Atomic file replacement: temporary file in the same directory, fsync, rename.
 #include "report/atomic_file.hpp"
 
+#include "rotproof/io_error.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/uio.h>
@@ -20,7 +22,7 @@ namespace rotproof {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, int error) {
-  throw std::runtime_error("write_file_atomically(): " + path + ": " + std::generic_category().message(error));
+  throw io_error("write_file_atomically(): " + path + ": " + std::generic_category().message(error));
 }
 
 std::string random_suffix(std::mt19937& generator) {

@@ -10,7 +10,7 @@ namespace rotproof {
 
 /// Writes content to a new temporary file beside path, flushes it to disk, then renames it
 /// over path. The new file gets mode 0666 minus the umask. On any failure the temporary file
-/// is removed, path is untouched, and std::runtime_error("write_file_atomically(): <path>:
+/// is removed, path is untouched, and rotproof::io_error("write_file_atomically(): <path>:
 /// <reason>") is thrown.
 void write_file_atomically(const std::string& path, const std::string& content);
 
@@ -22,7 +22,7 @@ void write_file_atomically(const std::string& path, const std::vector<std::strin
 /// process or by children sharing the descriptor): created as a temporary file beside path,
 /// it replaces path only on commit(). A device or pipe path (/dev/null, /dev/stdout, a FIFO) is
 /// opened and written in place instead. Destroyed uncommitted, the temporary file is removed and
-/// path is untouched. Errors throw std::runtime_error("write_file_atomically(): <path>: <reason>").
+/// path is untouched. Errors throw rotproof::io_error("write_file_atomically(): <path>: <reason>").
 class file_replacement {
  public:
   explicit file_replacement(const std::string& path);

@@ -4,4 +4,4 @@ foreach(case help version usage-errors prove-all prove-one prove-json table-json
 endforeach()
 
 # The forked workers behind --convention all, fed jobs that fail on purpose.
-rotproof_catch_test(cli_worker_tests SOURCES test_ordered_children.cpp LIBS rotproof_cli_workers)
+rotproof_catch_test(cli_worker_tests SOURCES test_ordered_children.cpp test_failure.cpp LIBS rotproof_cli_workers rotproof::core)

@@ -2,6 +2,7 @@
 /// run_ordered_in_children: outputs in index order whatever the timing, codes per job, and what a failure leaves written.
 #include "exit_codes.hpp"
 #include "ordered_children.hpp"
+#include "rotproof/io_error.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -51,7 +52,7 @@ void uneven_pause(std::size_t index) { ::usleep(static_cast<useconds_t>((index *
 auto writer_to(const shared_file& out) {
   return [fd = out.fd()](const std::vector<std::string>& pieces) {
     for (const std::string& piece : pieces)
-      if (::write(fd, piece.data(), piece.size()) != static_cast<ssize_t>(piece.size())) throw std::runtime_error("short write");
+      if (::write(fd, piece.data(), piece.size()) != static_cast<ssize_t>(piece.size())) throw rotproof::io_error("short write");
   };
 }
 
@@ -86,7 +87,7 @@ TEST_CASE("ordered children: an exception stops the run after the jobs before it
       },
       writer_to(out));
   CHECK(out.text() == numbers(0, 4));
-  CHECK(codes == std::vector<int>{0, 0, 0, 0, rotproof::cli::exit_io, -1, -1, -1, -1, -1});
+  CHECK(codes == std::vector<int>{0, 0, 0, 0, rotproof::cli::exit_internal, -1, -1, -1, -1, -1});  // a job's own failure
 }
 
 TEST_CASE("ordered children: a worker killed by a signal is reported with it", "[cli][workers]") {
@@ -127,7 +128,7 @@ TEST_CASE("ordered children: a worker that fails still writes the jobs it finish
       },
       writer_to(out));
   CHECK(out.text() == numbers(0, 2));
-  CHECK(codes == std::vector<int>{0, 0, rotproof::cli::exit_io, -1, -1});
+  CHECK(codes == std::vector<int>{0, 0, rotproof::cli::exit_internal, -1, -1});
 }
 
 TEST_CASE("ordered children: a failed write and an error code are failures too", "[cli][workers]") {
@@ -137,7 +138,7 @@ TEST_CASE("ordered children: a failed write and an error code are failures too",
     const std::vector<int> codes = run_ordered_in_children(
         5, 3, [](std::size_t i) { return job_output{{std::to_string(i) + "\n"}, 0}; },
         [&](const std::vector<std::string>& pieces) {
-          if (pieces.front() == "2\n") throw std::runtime_error("cannot write on purpose");
+          if (pieces.front() == "2\n") throw rotproof::io_error("cannot write on purpose");
           write(pieces);
         });
     CHECK(out.text() == numbers(0, 2));
