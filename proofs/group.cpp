@@ -29,16 +29,30 @@ certificate prove_group(const proof_input& in) {
 
   if (m.size() != 24) fail(std::to_string(m.size()) + " orientations, not 24");
   if (std::none_of(m.begin(), m.end(), [](const exact_matrix& x) { return is_identity(x); })) fail("the identity is missing");
-  const std::vector<std::vector<int>> product = composition_table(m);
+  // Every product formed here (not by composition_table, which made the stored table): the
+  // stored table must name, for each i and j, the member equal to m[i] * m[j] in this order.
+  bool tabulated = !t.composition.empty();
+  if (tabulated && (t.composition.size() != m.size() ||
+                    std::any_of(t.composition.begin(), t.composition.end(), [&](const auto& r) { return r.size() != m.size(); }))) {
+    fail("the tabulated composition table disagrees with the products: it is not " + std::to_string(m.size()) + " by " +
+         std::to_string(m.size()));
+    tabulated = false;
+  }
   int closed = 0;
   for (std::size_t i = 0; i < m.size(); ++i) {
     for (std::size_t j = 0; j < m.size(); ++j) {
-      if (product[i][j] != 0) {
-        ++closed;
-      } else {
-        fail("#" + std::to_string(i + 1) + " * #" + std::to_string(j + 1) + " = " + to_string(m[i] * m[j]) +
-             " is not among them");
+      const exact_matrix p = m[i] * m[j];
+      const auto found = std::find(m.begin(), m.end(), p);
+      if (found == m.end()) {
+        fail("#" + std::to_string(i + 1) + " * #" + std::to_string(j + 1) + " = " + to_string(p) + " is not among them");
+        continue;
       }
+      ++closed;
+      const int k = static_cast<int>(found - m.begin()) + 1;
+      if (tabulated && t.composition[i][j] != k)
+        fail("the tabulated composition table disagrees with the products: #" + std::to_string(i + 1) + " * #" +
+             std::to_string(j + 1) + " is #" + std::to_string(k) + ", the table says #" +
+             std::to_string(t.composition[i][j]));
     }
   }
   c.steps.push_back({"products that stay among them", std::to_string(closed) + " of " + std::to_string(m.size() * m.size())});
@@ -49,7 +63,6 @@ certificate prove_group(const proof_input& in) {
     else fail("the inverse of #" + std::to_string(i + 1) + ", " + to_string(inverse) + ", is not among them");
   }
   c.steps.push_back({"inverses that stay among them", std::to_string(inverses) + " of " + std::to_string(m.size())});
-  if (!t.composition.empty() && t.composition != product) fail("the tabulated composition table disagrees with the products");
 
   if (failure.empty()) {
     // Classes, each classified by its first member; every member must be of the same kind.

@@ -151,4 +151,12 @@ TEST_CASE("refute group: a member replaced, a wrong label, a wrong composition e
   in = genuine();
   std::swap(in.quarter_turns.composition[1][2], in.quarter_turns.composition[1][3]);
   require_refuted(prove_group(in), "composition table disagrees");
+
+  // The table of m[j] * m[i] instead of m[i] * m[j] (a transposed table): the group does not
+  // commute, so the theorem's own products refute it.
+  in = genuine();
+  auto& table = in.quarter_turns.composition;
+  for (std::size_t i = 0; i < table.size(); ++i)
+    for (std::size_t j = i + 1; j < table.size(); ++j) std::swap(table[i][j], table[j][i]);
+  require_refuted(prove_group(in), "composition table disagrees with the products: #");
 }
