@@ -90,7 +90,13 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
                               const grid_classes& grid) {
   const exact_matrix& m = o.matrix;
   if (!in_canonical_ranges(in.conv, o.angles)) return "angles " + describe_angles(in.conv, o.angles) + " are not canonical";
-  if (!(canonical_sign(o.q) == o.q)) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
+  // The sign rule checked as stated (first non-zero of w, x, y, z positive), not through
+  // canonical_sign(), which made the quaternion.
+  for (const exact* component : {&o.q.w, &o.q.x, &o.q.y, &o.q.z}) {
+    if (component->is_zero()) continue;
+    if (component->sign() < 0) return "quaternion " + quaternion_string(o.q) + " does not have the canonical sign";
+    break;
+  }
   // Baker's written-out formula applies to active heading-attitude-bank; for the others the
   // quaternion is judged by the matrix it rebuilds (below).
   const bool baker = in.conv.kind == frame::intrinsic && in.conv.sequence_string() == "YZX" && !in.conv.passive;
