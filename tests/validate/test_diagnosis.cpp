@@ -300,3 +300,48 @@ TEST_CASE("an axis-angle of the other frame is the inverse rotation, not a quate
   REQUIRE(kinds(out) == std::vector<cause_kind>{cause_kind::inverse_rotation});
   CHECK(out.causes[0].text == "the inverse rotation: active and passive mixed up (the axis-angle fits intrinsic-YZX, passive)");
 }
+
+TEST_CASE("the free-angle note at every pole of every convention, in degrees and radians") {
+  // At a singularity a third angle other than 0 is another choice of the free angle (a note);
+  // the same row just off the pole has no such note. Both poles of each convention, since a
+  // pole test that lost its absolute value would see only one of them.
+  for (const convention& c : all_48()) {
+    const fast_convention fc = make_fast_convention(c);
+    for (bool deg : {true, false}) {
+      const row_maker maker(c, deg);
+      const double unit = deg ? 1.0 : degrees_to_radians;
+      for (const auto& [pole, inward] : poles_of(c)) {
+        INFO(c.full_id() << (deg ? " deg" : " rad") << " pole " << pole);
+        for (const double offset : {0.0, 1e-3}) {
+          const std::array<double, 3> a{30 * unit, (pole + inward * offset) * unit, 40 * unit};
+          const row_outcome o = maker.check(maker.make(a, matrix_from_angles(fc, to_radians({30, pole + inward * offset, 40}))));
+          CHECK_FALSE(o.failed());
+          bool free_note = false;
+          for (const std::string& n : o.notes) free_note = free_note || n.find("another choice of the free angle") != std::string::npos;
+          CHECK(free_note == (offset == 0));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("the tolerance, pinned: an entry off by half of it passes, by twice it fails") {
+  const convention& c = heading_attitude_bank();
+  const fast_convention fc = make_fast_convention(c);
+  const row_maker maker(c);
+  const std::array<double, 3> angles{12.5, -33.25, 71.125};
+  for (double t : {1e-9, 1e-6, 1e-3}) {
+    INFO("tolerance " << t);
+    for (double factor : {0.5, 2.0}) {
+      mat3 m = matrix_from_angles(fc, to_radians(angles));
+      m[5] += factor * t;  // one entry: a comparison with the angles' matrix, and validity beside it
+      const row_outcome o = maker.check(maker.make(angles, m), t);
+      CHECK(o.failed() == (factor > 1));
+      if (factor > 1) {
+        bool entry = false;
+        for (const failure& f : o.failures) entry = entry || (f.kind == check_kind::matrix_vs_angles && f.item == "m12");
+        CHECK(entry);
+      }
+    }
+  }
+}
