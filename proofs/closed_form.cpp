@@ -15,8 +15,6 @@ GiNaC::matrix heading_attitude_bank_closed_form(const angle_symbols& sym) {
 
 namespace {
 
-bool conv_is_baker(const convention& conv) { return conv.kind == frame::intrinsic && conv.sequence_string() == "YZX"; }
-
 // Rodrigues' formula about a coordinate axis: I + s K + (1 - c) K^2, K = [e]_x.
 GiNaC::matrix rodrigues(axis about, const GiNaC::ex& c, const GiNaC::ex& s) {
   GiNaC::matrix k(3, 3);
@@ -34,12 +32,12 @@ GiNaC::matrix rodrigues(axis about, const GiNaC::ex& c, const GiNaC::ex& s) {
 
 GiNaC::matrix stated_closed_form(const convention& conv, const angle_symbols& sym) {
   GiNaC::matrix m;
-  if (conv_is_baker(conv)) {
+  if (is_heading_attitude_bank_sequence(conv)) {
     m = heading_attitude_bank_closed_form(sym);
   } else {
     std::array<GiNaC::matrix, 3> f;
     for (int i = 0; i < 3; ++i) f[i] = rodrigues(conv.sequence[i], sym.cos[i], sym.sin[i]);
-    m = conv.kind == frame::intrinsic ? f[0].mul(f[1]).mul(f[2]) : f[2].mul(f[1]).mul(f[0]);
+    m = compose(conv.kind, f[0], f[1], f[2], [](const GiNaC::matrix& a, const GiNaC::matrix& b) { return a.mul(b); });
     for (unsigned i = 0; i < 3; ++i)
       for (unsigned j = 0; j < 3; ++j) m(i, j) = m(i, j).expand();
   }
@@ -52,7 +50,7 @@ certificate prove_closed_form(const proof_input& in) {
   c.statement = in.conv.product_string() + " = " + canonical_string(in.closed_form, in.sym) +
                 " for all real angles (c = cos, s = sin of " + in.conv.angle_names[0] + ", " +
                 in.conv.angle_names[1] + ", " + in.conv.angle_names[2] + ")";
-  const bool stated = conv_is_baker(in.conv);
+  const bool stated = is_heading_attitude_bank_sequence(in.conv);
   c.method = std::string("multiply the elementary rotations symbolically, expand, subtract ") +
              (stated ? "the stated form" : "the product of Rodrigues' formula for each axis") +
              ", and reduce modulo c^2 + s^2 = 1; the identity holds exactly when the normal form is 0";

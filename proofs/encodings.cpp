@@ -99,7 +99,7 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
   }
   // Baker's written-out formula applies to active heading-attitude-bank; for the others the
   // quaternion is judged by the matrix it rebuilds (below).
-  const bool baker = in.conv.kind == frame::intrinsic && in.conv.sequence_string() == "YZX" && !in.conv.passive;
+  const bool baker = is_heading_attitude_bank_sequence(in.conv) && !in.conv.passive;
   const quaternion formula = baker ? canonical_sign(half_angle_quaternion(o.angles)) : o.q;
   if (!(o.q == formula)) {
     return "quaternion " + quaternion_string(o.q) + " differs from the half-angle formula " + quaternion_string(formula);
@@ -139,7 +139,7 @@ std::string check_orientation(const orientation& o, const proof_input& in, const
 certificate prove_encodings(const proof_input& in) {
   certificate c;
   c.name = "encodings";
-  const bool baker = in.conv.kind == frame::intrinsic && in.conv.sequence_string() == "YZX" && !in.conv.passive;
+  const bool baker = is_heading_attitude_bank_sequence(in.conv) && !in.conv.passive;
   c.statement = "for each of the " + std::to_string(in.table.orientations.size()) + " orientations the half-angle quaternion" +
                 (baker ? std::string(" (w = c1c2c3 - s1s2s3, x = s1s2c3 + c1c2s3, y = s1c2c3 + c1s2s3, z = c1s2c3 - s1c2s3)")
                        : std::string(" (the product of the elementary half-angle quaternions)")) +

@@ -137,9 +137,10 @@ std::string signed_degrees(int degrees) { return std::to_string(degrees) + degre
 symbolic_matrix symbolic_rotation(const convention& conv) {
   std::array<symbolic_matrix, 3> factors{};
   for (std::size_t k = 0; k < 3; ++k) factors[k] = elementary(conv.sequence[k], static_cast<int>(k));
-  // Intrinsic rotations multiply left to right in application order, extrinsic right to left.
-  const symbolic_matrix active = conv.kind == frame::intrinsic ? multiply(multiply(factors[0], factors[1]), factors[2])
-                                                               : multiply(multiply(factors[2], factors[1]), factors[0]);
+  const symbolic_matrix active =
+      compose(conv.kind, factors[0], factors[1], factors[2], [](const symbolic_matrix& a, const symbolic_matrix& b) {
+        return multiply(a, b);
+      });
   if (!conv.passive) return active;
   symbolic_matrix transposed{};
   for (std::size_t i = 0; i < 3; ++i)

@@ -102,6 +102,10 @@ const convention& heading_attitude_bank() {
   return value;
 }
 
+bool is_heading_attitude_bank_sequence(const convention& conv) {
+  return conv.kind == frame::intrinsic && conv.sequence_string() == "YZX";
+}
+
 convention find_convention(const std::string& spelling, bool passive) {
   const auto with_passive = [passive](convention c) {
     c.passive = passive;

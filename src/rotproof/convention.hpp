@@ -37,6 +37,20 @@ struct convention {
   bool is_proper_euler() const { return sequence[0] == sequence[2]; }
 };
 
+/// The product of a convention's three elementary rotations, given in application order: R1 R2 R3
+/// for intrinsic (each about the already-rotated axes), R3 R2 R1 for extrinsic (each about the
+/// fixed axes); mul(a, b) is the product a b. The one place that order is decided; passive (the
+/// transpose) is the caller's.
+template <class M, class Mul>
+M compose(frame kind, const M& r1, const M& r2, const M& r3, Mul&& mul) {
+  return kind == frame::intrinsic ? mul(mul(r1, r2), r3) : mul(mul(r3, r2), r1);
+}
+
+/// Baker's axis sequence: intrinsic Y-Z-X, active or passive (the passive matrix is the
+/// transpose of the active one). Where his written-out formulas apply (the closed form, the
+/// half-angle quaternion) the caller adds `!conv.passive` when the formula is the active one's.
+bool is_heading_attitude_bank_sequence(const convention& conv);
+
 /// Baker's heading-attitude-bank: x through the nose, y up, z along the right wing; heading
 /// about y, then attitude about the new z, then bank about the newest x (intrinsic Y-Z'-X''),
 /// so R = Ry(heading) * Rz(attitude) * Rx(bank). Canonical ranges: heading and bank in

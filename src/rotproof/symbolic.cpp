@@ -63,10 +63,8 @@ GiNaC::matrix elementary_rotation(axis about, const GiNaC::ex& c, const GiNaC::e
 GiNaC::matrix rotation_matrix(const convention& conv, const angle_symbols& sym) {
   std::array<GiNaC::matrix, 3> factors;
   for (int i = 0; i < 3; ++i) factors[i] = elementary_rotation(conv.sequence[i], sym.cos[i], sym.sin[i]);
-  // Intrinsic rotations compose on the right (each about the already-rotated axes),
-  // extrinsic ones on the left (each about the fixed axes).
-  const GiNaC::matrix active = conv.kind == frame::intrinsic ? factors[0].mul(factors[1]).mul(factors[2])
-                                                             : factors[2].mul(factors[1]).mul(factors[0]);
+  const GiNaC::matrix active = compose(conv.kind, factors[0], factors[1], factors[2],
+                                       [](const GiNaC::matrix& a, const GiNaC::matrix& b) { return a.mul(b); });
   // A passive (frame) rotation is the inverse of the active one.
   return conv.passive ? active.transpose() : active;
 }

@@ -122,7 +122,7 @@ const lattice_entry& lattice_cache::get(const std::array<int, 3>& degrees) const
   cln_math::format = cln::float_format(40);
   std::array<exact_matrix, 3> e;
   for (std::size_t i = 0; i < 3; ++i) e[i] = elementary_exact(conv.sequence[i], key[i]);
-  exact_matrix m = conv.kind == frame::intrinsic ? e[0] * e[1] * e[2] : e[2] * e[1] * e[0];
+  exact_matrix m = compose(conv.kind, e[0], e[1], e[2], [](const exact_matrix& a, const exact_matrix& b) { return a * b; });
   if (conv.passive) m = transpose(m);
   const quaternion q = from_euler(conv, key);
   lattice_entry entry;

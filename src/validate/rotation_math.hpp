@@ -3,6 +3,8 @@
 /// the fast path, CLN reals for the precise one). Math supplies sin, cos for that type.
 #pragma once
 
+#include "rotproof/convention.hpp"
+
 #include <array>
 
 namespace rotproof::validate {
@@ -43,8 +45,8 @@ std::array<T, 9> generic_matrix_from_angles(const std::array<int, 3>& axes, bool
                                             const std::array<T, 3>& radians) {
   std::array<std::array<T, 9>, 3> e;
   for (std::size_t i = 0; i < 3; ++i) e[i] = elementary_matrix<T>(axes[i], Math::cos(radians[i]), Math::sin(radians[i]));
-  const std::array<T, 9> m = intrinsic ? matrix_product(matrix_product(e[0], e[1]), e[2])
-                                       : matrix_product(matrix_product(e[2], e[1]), e[0]);
+  const std::array<T, 9> m = compose(intrinsic ? frame::intrinsic : frame::extrinsic, e[0], e[1], e[2],
+                                     [](const std::array<T, 9>& a, const std::array<T, 9>& b) { return matrix_product(a, b); });
   return passive ? matrix_transpose(m) : m;
 }
 
@@ -58,8 +60,8 @@ std::array<T, 4> generic_quaternion_from_angles(const std::array<int, 3>& axes, 
     e[i] = {Math::cos(half), T(0), T(0), T(0)};
     e[i][static_cast<std::size_t>(axes[i]) + 1] = Math::sin(half);
   }
-  std::array<T, 4> q = intrinsic ? quaternion_product(quaternion_product(e[0], e[1]), e[2])
-                                 : quaternion_product(quaternion_product(e[2], e[1]), e[0]);
+  std::array<T, 4> q = compose(intrinsic ? frame::intrinsic : frame::extrinsic, e[0], e[1], e[2],
+                               [](const std::array<T, 4>& a, const std::array<T, 4>& b) { return quaternion_product(a, b); });
   if (passive) q = {q[0], -q[1], -q[2], -q[3]};
   return q;
 }

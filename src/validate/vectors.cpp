@@ -31,7 +31,7 @@ void canonical_sign(quat& q) {
   for (double c : q) {
     if (c == 0) continue;
     if (c < 0)
-      for (double& d : q) d = d == 0 ? 0.0 : -d;  // no -0 in the output
+      for (double& d : q) d = -d;
     return;
   }
 }
