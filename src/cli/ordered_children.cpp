@@ -35,10 +35,8 @@ namespace {
 // Why processes and not threads: the jobs are GiNaC computations, and GiNaC's reference counts
 // are not thread-safe; each worker has its own copy of every object. Why a few long-lived
 // workers and not a process per job: a freshly forked process pays for every page it touches
-// (its own, and each page of the parent's it writes to); a step-15 table took 80-120 ms as a
-// worker's first job against about 30 ms as a later one, which reuses the memory freed by the
-// job before. Why jobs are taken, not dealt out: the two cores of the reference machine run
-// the same job at 33 and 51 ms.
+// (its own, and each page of the parent's it writes to), while a later job reuses the memory
+// freed by the job before. Why jobs are taken, not dealt out: cores need not be equally fast.
 
 // Shared by the parent and every worker (an anonymous shared mapping made before the forks).
 // The atomics are lock-free and address-free, so they work across processes.

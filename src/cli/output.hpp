@@ -34,8 +34,8 @@ void emit(const std::string& path, const std::vector<std::string>& pieces);
 
 /// Ends the process with `code` once its output is complete and flushed, without destroying
 /// anything: a step-15 prove or table holds hundreds of thousands of exact values, and freeing
-/// them one by one (and the allocator handing pages back) took about 20 ms of an 83 ms prove
-/// after the last byte was written, while the kernel drops a process's pages at once. Call it last, with nothing left to write. Sanitizer builds return
+/// them one by one after the last byte is written is a noticeable part of the run, while the
+/// kernel drops a process's pages at once. Call it last, with nothing left to write. Sanitizer builds return
 /// `code` instead, so that their leak checks still see the whole run.
 int end_process(int code);
 

@@ -27,7 +27,7 @@ unsigned default_threads(unsigned requested) {
 }
 
 progress_bar::progress_bar(long long input_size, bool on_terminal) : total_(input_size) {
-  // Only worth showing for inputs that take a noticeable time (about 0.1 s per 50 MB).
+  // Only worth showing for inputs large enough to take a noticeable time.
   active_ = on_terminal && input_size > (64LL << 20);
   start_ = std::chrono::steady_clock::now();
 }

@@ -98,9 +98,9 @@ std::string conventions_summary_line(std::size_t conventions, std::size_t fully_
 }
 
 std::vector<std::string> certificates_to_text_pieces(const std::vector<certificate>& certificates) {
-  // Pieces of at most 512 steps (plain strings, so any thread may build any): at step 15 the
-  // grid and encodings certificates hold 13,824 and 6,384 steps, and with one piece per
-  // certificate one thread often drew both while the other idled (perf sched: 8 ms).
+  // Pieces of at most 512 steps (plain strings, so any thread may build any): the grid and
+  // encodings certificates of a fine step hold thousands of steps, and pieces of bounded size
+  // keep every core busy where one piece per certificate would leave a core idle.
   constexpr std::size_t block = 512;
   struct part {
     const certificate* c;

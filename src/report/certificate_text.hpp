@@ -14,7 +14,7 @@ namespace rotproof {
 std::string certificates_to_text(const std::vector<certificate>& certificates);
 
 /// The same text in pieces, in order (parts of at most 512 steps of each certificate, then the
-/// summary), built over the cores and written out one after another: a step-15 run's 8 MB are
+/// summary), built over the cores and written out one after another: a fine step's text is
 /// never copied into one string.
 std::vector<std::string> certificates_to_text_pieces(const std::vector<certificate>& certificates);
 

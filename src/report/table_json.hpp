@@ -14,7 +14,7 @@ namespace rotproof {
 std::string table_to_json(const orientation_table& table);
 
 /// The same text in pieces, in order (their concatenation is table_to_json's): written out one
-/// after another, the step-15 table (8 MB) is never copied into one string.
+/// after another, a fine step's table is never copied into one string.
 std::vector<std::string> table_to_json_pieces(const orientation_table& table);
 
 }  // namespace rotproof

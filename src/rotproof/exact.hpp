@@ -151,8 +151,7 @@ class exact {
   // the general form: a pointer in num[0] to its term map, shared with a reference count
   // because a value never changes once built, so that copies (matrices copy entries all the
   // time) cost a pointer. Grids and tables hold tens of thousands of values, read over and
-  // over by both cores: a flag and a separate shared pointer beside the fast form made each
-  // value 96 bytes.
+  // over by every core, so the value stays this small (no flag or second pointer beside it).
   struct general_block {
     std::atomic<long> references;
     std::map<radical, cln::cl_RA> terms;

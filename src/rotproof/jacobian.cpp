@@ -36,7 +36,7 @@ struct derived_jacobian {
   GiNaC::ex determinant;
 };
 
-// The derivation is the costliest GiNaC work of a run (about 8 M instructions) and both the
+// The derivation is the costliest GiNaC work of a run, and both the
 // table (to mark singular cells) and the singularities theorem need it for the same matrix:
 // keep it per matrix and symbols. Any other matrix (a refutation test's wrong one) has another
 // key and is derived afresh. Keys compare structurally (symbols are unique per name). At most

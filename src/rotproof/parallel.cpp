@@ -152,8 +152,8 @@ void parallel_for_after(const std::function<void()>& first, std::size_t n, std::
   }
   // Threads take chunks from a shared counter rather than one fixed block each: the work per
   // index is uneven (a singular orientation lists dozens of combinations, others two), and
-  // with fixed halves the main thread took 78 % of the samples of `table --step 15` (perf).
-  // Sixteen chunks per thread keep the counter cheap.
+  // fixed blocks would leave threads idle while one finishes. Sixteen chunks per thread keep
+  // the counter cheap.
   const std::size_t chunk = std::max<std::size_t>(1, n / (threads * 16));
   std::atomic<std::size_t> next{0};
   // The exception rethrown is the one at the lowest index, as a serial run would have met

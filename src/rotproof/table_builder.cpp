@@ -70,8 +70,8 @@ orientation_table build_orientation_table(const convention& conv, int step, cons
   // its final place (orientations are large; building and then sorting them moved each again).
   // Picked among the triples that reach each matrix (integers only; the encodings theorem
   // checks that they rebuild it); decoded from the matrix when the grid lacks them.
-  // Meanwhile this thread makes room for the orientations (9 MB at step 15, value-initialised:
-  // a millisecond that would leave the other cores idle).
+  // Meanwhile this thread makes room for the orientations (large at fine steps, and
+  // value-initialised: work that would otherwise leave the other cores waiting).
   std::vector<std::array<int, 3>> angles(classes.size());
   parallel_for_after([&] { table.orientations.resize(classes.size()); }, classes.size(), 64, [&](std::size_t i) {
     const std::optional<std::array<int, 3>> picked = canonical_among(classes[i].triples, conv);
