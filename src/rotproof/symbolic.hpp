@@ -1,6 +1,7 @@
 /// @file
 /// The symbolic rotation matrix of a convention (GiNaC), trig reduction, and the bridges
-/// between GiNaC expressions and exact values. The only place outside proofs/ that uses GiNaC.
+/// between GiNaC expressions and exact values. Outside proofs/, GiNaC is used by the core only
+/// (here, and in polynomial_matrix, grid, jacobian and table_builder, which include this header).
 #pragma once
 
 #include "rotproof/convention.hpp"
