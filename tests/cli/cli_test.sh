@@ -8,6 +8,10 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 fail() { echo "FAIL [$case_name]: $*"; exit 1; }
+# The number of theorems, from prove's JSON (so that adding a theorem changes no test).
+theorem_count() {
+  "$bin" prove --format json | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["theorems"]))'
+}
 
 # run EXPECTED_STATUS ARGS...: runs rotproof, keeps stdout/stderr in $tmp/out and $tmp/err.
 run() {
@@ -42,9 +46,10 @@ case "$case_name" in
     [ ! -s "$tmp/out" ] || fail "a usage error wrote to stdout"
     ;;
   prove-all)
+    n=$(theorem_count)
     run 0 prove
-    [ "$(grep -c "^theorem: " "$tmp/out")" -eq 9 ] || fail "expected 9 certificates"
-    [ "$(tail -n 1 "$tmp/out")" = "9 theorems: 9 proven, 0 refuted, 0 undecided" ] || fail "summary: $(tail -n 1 "$tmp/out")"
+    [ "$(grep -c "^theorem: " "$tmp/out")" -eq "$n" ] || fail "expected $n certificates"
+    [ "$(tail -n 1 "$tmp/out")" = "$n theorems: $n proven, 0 refuted, 0 undecided" ] || fail "summary: $(tail -n 1 "$tmp/out")"
     ! grep -q 'verdict: refuted' "$tmp/out" || fail "a theorem was refuted"
     ;;
   prove-one)
@@ -97,7 +102,8 @@ PY
       err_has "standard output"
     done
     "$bin" prove --step 90 | tail -n 1 >"$tmp/out"
-    [ "$(cat "$tmp/out")" = "9 theorems: 9 proven, 0 refuted, 0 undecided" ] || fail "piped summary: $(cat "$tmp/out")"
+    n=$(theorem_count)
+    [ "$(cat "$tmp/out")" = "$n theorems: $n proven, 0 refuted, 0 undecided" ] || fail "piped summary: $(cat "$tmp/out")"
     ;;
   conventions)
     run 0 conventions
@@ -125,7 +131,8 @@ PY
     run 0 table --step 45 --format json
     python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["combinations"] == 512 and d["distinct"] == 208 and "composition" not in d' "$tmp/out" || fail "step 45 table"
     run 0 prove --step 30
-    [ "$(tail -n 1 "$tmp/out")" = "9 theorems: 9 proven, 0 refuted, 0 undecided" ] || fail "step 30: $(tail -n 1 "$tmp/out")"
+    n=$(theorem_count)
+    [ "$(tail -n 1 "$tmp/out")" = "$n theorems: $n proven, 0 refuted, 0 undecided" ] || fail "step 30: $(tail -n 1 "$tmp/out")"
     run 2 table --step 7; err_has "multiple of 15 that divides 360"
     run 2 table --step 20; err_has "multiple of 15 that divides 360"
     run 2 prove --step abc; err_has "whole number of degrees"
