@@ -5,6 +5,7 @@ rotproof_catch_test(handout_tests
     test_handout_content.cpp
     test_handout_geometry.cpp
     test_handout_render.cpp
+    test_handout_symbolic.cpp
   LIBS rotproof::report)
 foreach(case cli reproducible convention pdflatex html)
   add_test(NAME handout:${case}
