@@ -2,6 +2,8 @@
 /// The shared subcommand options: --convention / --passive (with the core's spelling rules), --step, -o.
 #include "convention_option.hpp"
 
+#include "rotproof/parallel.hpp"
+
 #include <stdexcept>
 
 namespace rotproof::cli {
@@ -31,6 +33,19 @@ void add_convention_options(CLI::App* sub, convention_choice& choice, bool accep
 }  // namespace rotproof::cli
 
 namespace rotproof::cli {
+
+void add_threads_option(CLI::App* sub, unsigned& threads) {
+  sub->add_option("--threads", threads,
+                  "Threads to compute with, and worker processes for --convention all (default: ROTPROOF_THREADS, "
+                  "else one per core); the output is the same for every N")
+      ->type_name("N")
+      ->check(CLI::Range(1u, 4096u));
+}
+
+unsigned use_threads(unsigned threads) {
+  if (threads > 0) set_thread_cap(threads);
+  return static_cast<unsigned>(thread_budget());
+}
 
 void add_step_option(CLI::App* sub, int& step) {
   const CLI::Validator lattice(

@@ -31,6 +31,13 @@ void add_convention_options(CLI::App* sub, convention_choice& choice, bool accep
 /// Adds --step S: the grid spacing in degrees, a multiple of 15 that divides 360 (default 90).
 void add_step_option(CLI::App* sub, int& step);
 
+/// Adds --threads N: the threads (and, for --convention all, the worker processes) a subcommand
+/// computes with; default ROTPROOF_THREADS when set to a positive number, else one per core.
+void add_threads_option(CLI::App* sub, unsigned& threads);
+/// The count --threads asks for: threads itself when given (> 0), else the default above.
+/// Also caps the core's thread_budget() to it, so that everything this process runs agrees.
+unsigned use_threads(unsigned threads);
+
 /// Adds -o,--output FILE: written atomically (temporary file, then rename) instead of stdout.
 void add_output_option(CLI::App* sub, std::string& path);
 

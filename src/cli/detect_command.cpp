@@ -21,7 +21,7 @@ CLI::App* setup_detect(CLI::App& app, detect_options& options) {
   sub->add_option("--tolerance", options.tolerance, "Absolute tolerance per entry (default 1e-9)")
       ->type_name("T")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--threads", options.threads, "Worker threads (default: one per core)")->type_name("N");
+  add_threads_option(sub, options.threads);
   sub->footer("The angles are the three columns that are neither m00 ... m22 nor qw qx qy qz, in file order.\n"
               "Exit status: 0 some convention fits every row, 1 none does, 2 bad input or bad command line.\n");
   return sub;
@@ -30,7 +30,7 @@ CLI::App* setup_detect(CLI::App& app, detect_options& options) {
 int run_detect(const detect_options& options) {
   validate::detect_result result;
   try {
-    result = validate::detect_conventions(options.input, options.tolerance, default_threads(options.threads));
+    result = validate::detect_conventions(options.input, options.tolerance, use_threads(options.threads));
   } catch (const validate::input_error& e) {
     std::cerr << "rotproof detect: " << options.input << ": " << e.what() << "\n";
     return exit_usage;

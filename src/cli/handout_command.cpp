@@ -17,6 +17,7 @@ CLI::App* setup_handout(CLI::App& app, handout_options& options) {
                  "drawn as an aeroplane with its angles, exact matrix, quaternion and axis-angle pair");
   add_convention_options(sub, options.convention);
   add_step_option(sub, options.step);
+  add_threads_option(sub, options.threads);
   sub->add_option("--format", options.format,
                   "Output format: pdf, svg (cairo, vector), tex (LaTeX + TikZ) or html (one page, inline SVG); "
                   "default pdf")
@@ -27,6 +28,7 @@ CLI::App* setup_handout(CLI::App& app, handout_options& options) {
 }
 
 int run_handout(const handout_options& options) {
+  use_threads(options.threads);
   const convention conv = options.convention.resolve();
   const orientation_table table = build_orientation_table(conv, options.step);
   const handout::handout_content content = handout::build_handout(table, conv);

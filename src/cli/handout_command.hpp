@@ -12,7 +12,8 @@ namespace rotproof::cli {
 
 struct handout_options {
   convention_choice convention;
-  int step = 90;  ///< grid step in degrees (validated by add_step_option)
+  int step = 90;
+  unsigned threads = 0;          ///< --threads; 0: the default (ROTPROOF_THREADS, else one per core)  ///< grid step in degrees (validated by add_step_option)
   std::string format = "pdf";  ///< pdf, svg, tex or html
   std::string output;          ///< empty: stdout
 };

@@ -29,9 +29,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("rotproof ") + rotproof::version_string);
   app.require_subcommand(0, 1);  // zero is reported below, more clearly than CLI11 would
   app.footer(std::string(exit_code_help) +
-             "\nEnvironment: ROTPROOF_THREADS=N caps the threads that prove, table and handout use for exact\n"
-             "work (one per core by default; with --convention all, the worker processes); the output\n"
-             "is the same for every N.\n");
+             "\nEnvironment: ROTPROOF_THREADS=N is the default of --threads for every subcommand that computes\n"
+             "(prove, table, handout, validate, detect; one per core when unset; with --convention all, the\n"
+             "worker processes); the output is the same for every N.\n");
 
   // One entry per subcommand: its parsed options live here, its run function is bound to them.
   prove_options prove;

@@ -38,6 +38,7 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
       ->excludes(format);
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
+  add_threads_option(sub, options.threads);
   add_output_option(sub, options.output);
   sub->footer("Exit status: 0 when every theorem is proven, 1 when any is refuted or undecided,\n"
               "2 bad command line, 3 the output file could not be written, 4 internal error (with\n"
@@ -84,6 +85,7 @@ int prove_every_convention(const prove_options& options, const std::vector<const
 }  // namespace
 
 int run_prove(const prove_options& options) {
+  use_threads(options.threads);
   std::vector<const theorem*> chosen;
   std::vector<std::string> ran;
   for (const theorem& t : all_theorems()) {

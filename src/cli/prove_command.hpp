@@ -14,6 +14,7 @@ namespace rotproof::cli {
 struct prove_options {
   convention_choice convention;
   int step = 90;
+  unsigned threads = 0;          ///< --threads; 0: the default (ROTPROOF_THREADS, else one per core)
   std::string theorem;          ///< empty: all
   std::string format = "text";  ///< text or json
   std::string emit;             ///< "maxima": the re-check script instead of certificates

@@ -21,6 +21,7 @@ CLI::App* setup_table(CLI::App& app, table_options& options) {
       ->check(CLI::IsMember({"md", "json", "csv", "tex"}));
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
+  add_threads_option(sub, options.threads);
   add_output_option(sub, options.output);
   sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written,\n"
               "4 internal error (with --convention all also: a worker process died).\n"
@@ -53,6 +54,7 @@ int table_every_convention(const table_options& options) {
 }  // namespace
 
 int run_table(const table_options& options) {
+  use_threads(options.threads);
   if (options.convention.all()) return end_process(table_every_convention(options));
   const orientation_table table = build_orientation_table(options.convention.resolve(), options.step);
   if (options.format == "json") {

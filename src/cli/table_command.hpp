@@ -13,6 +13,7 @@ namespace rotproof::cli {
 struct table_options {
   convention_choice convention;
   int step = 90;
+  unsigned threads = 0;          ///< --threads; 0: the default (ROTPROOF_THREADS, else one per core)
   std::string format = "md";  ///< md, json, csv or tex
   std::string output;         ///< empty: stdout
 };

@@ -16,15 +16,9 @@
 #include <limits>
 #include <exception>
 #include <iostream>
-#include <thread>
 
 namespace rotproof::cli {
 
-unsigned default_threads(unsigned requested) {
-  if (requested > 0) return requested;
-  const unsigned cores = std::thread::hardware_concurrency();
-  return cores == 0 ? 1 : cores;
-}
 
 progress_bar::progress_bar(long long input_size, bool on_terminal) : total_(input_size) {
   // Only worth showing for inputs large enough to take a noticeable time.
@@ -131,7 +125,7 @@ CLI::App* setup_validate(CLI::App& app, validate_options& options) {
             return "--show takes a count or 'all', not '" + text + "'";
           },
           ""));
-  sub->add_option("--threads", options.threads, "Worker threads (default: one per core)")->type_name("N");
+  add_threads_option(sub, options.threads);
   sub->footer(
       "Columns by name: the convention's angle names (heading attitude bank by default), m00 ... m22 (or m00 ... m33),\n"
       "qw qx qy qz, axis_x axis_y axis_z angle, and family (a text label, as vectors --stress writes). When no column\n"
@@ -149,7 +143,7 @@ int run_validate(const validate_options& options) {
   request.options.degrees = options.angles == "deg";
   request.options.tolerance = options.tolerance;
   request.options.canonical = options.canonical;
-  request.threads = default_threads(options.threads);
+  request.threads = use_threads(options.threads);
   if (!options.angle_columns.empty()) {
     const std::vector<std::string> names = split_names(options.angle_columns);
     request.angle_columns = {names[0], names[1], names[2]};

@@ -30,8 +30,6 @@ CLI::App* setup_validate(CLI::App& app, validate_options& options);
 /// 0 every row passed, 1 some row failed, 2 bad input (with line and column) or usage.
 int run_validate(const validate_options& options);
 
-/// The thread count for --threads 0 (one per core).
-unsigned default_threads(unsigned requested);
 
 /// A progress bar on stderr, only when stderr is a terminal and the input is large: the
 /// fraction done, the megabytes done of the total, the rate and the time left. clear() takes it

@@ -147,7 +147,20 @@ PY
       ROTPROOF_THREADS=1 "$bin" $cmd >"$tmp/one" 2>&1 || fail "ROTPROOF_THREADS=1 rotproof $cmd failed"
       cmp -s "$tmp/all" "$tmp/one" || fail "rotproof $cmd: one thread and all threads differ"
       [ -s "$tmp/one" ] || fail "rotproof $cmd wrote nothing"
+      # shellcheck disable=SC2086
+      "$bin" $cmd --threads 1 >"$tmp/flag" 2>&1 || fail "rotproof $cmd --threads 1 failed"
+      cmp -s "$tmp/all" "$tmp/flag" || fail "rotproof $cmd: --threads 1 and all threads differ"
     done
+    # One setting everywhere: --threads on each computing subcommand, ROTPROOF_THREADS its default.
+    for sub in prove table handout validate detect; do
+      "$bin" $sub --help | grep -q -- "--threads N" || fail "$sub has no --threads"
+      "$bin" $sub --help | grep -q "ROTPROOF_THREADS" || fail "$sub --threads does not name ROTPROOF_THREADS"
+    done
+    run 2 prove --threads 0
+    "$bin" vectors --random 50 >"$tmp/v.csv"
+    ROTPROOF_THREADS=1 "$bin" validate "$tmp/v.csv" >"$tmp/one" || fail "validate with ROTPROOF_THREADS=1"
+    "$bin" validate --threads 2 "$tmp/v.csv" >"$tmp/two" || fail "validate --threads 2"
+    cmp -s "$tmp/one" "$tmp/two" || fail "validate: one thread and two differ"
     ;;
   convention-all)
     # --convention all is the 24 single runs, byte for byte, in `rotproof conventions` order.
