@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -23,6 +24,9 @@
 
 int main(int argc, char** argv) {
   using namespace rotproof::cli;
+  // A file over the size limit is an output that cannot be written (exit 3, the temporary file
+  // removed), not a process killed half-way with its temporary file left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"rotproof: the exact verifier for 3D rotations (default convention heading-attitude-bank, "
                "R = Ry(heading) Rz(attitude) Rx(bank))",
                "rotproof"};

@@ -1,30 +1,25 @@
 /// @file
-/// run_ordered_in_children: forked workers sharing a job counter and a written counter (futex-waited), each reporting to the parent over a socket.
+/// run_ordered_in_children: forked workers that take jobs from the parent over a pipe and stream
+/// each finished output back over another; the parent writes the outputs in index order.
 #include "ordered_children.hpp"
 
 #include "exit_codes.hpp"
 #include "failure.hpp"
 
-#include <linux/futex.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <sys/mman.h>
-#include <sys/prctl.h>
-#include <sys/socket.h>
-#include <sys/syscall.h>
+#include <sys/uio.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
-#include <climits>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
-#include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -36,51 +31,18 @@ namespace {
 // are not thread-safe; each worker has its own copy of every object. Why a few long-lived
 // workers and not a process per job: a freshly forked process pays for every page it touches
 // (its own, and each page of the parent's it writes to), while a later job reuses the memory
-// freed by the job before. Why jobs are taken, not dealt out: cores need not be equally fast.
+// freed by the job before. Why the parent hands out jobs one at a time: cores need not be
+// equally fast, so a worker gets the next job when it is free.
+//
+// The protocol. Parent to worker: a job index (uint32), or end of file for "no more jobs".
+// Worker to parent, per job: a header {index, code, size}, then the output's bytes (its pieces
+// one after another; where pieces begin does not matter to writing them). End of file from a
+// worker with a job in hand means it died.
 
-// Shared by the parent and every worker (an anonymous shared mapping made before the forks).
-// The atomics are lock-free and address-free, so they work across processes.
-struct shared_state {
-  std::atomic<std::uint32_t> next_job;  // the next job to take
-  std::atomic<std::uint32_t> written;   // jobs 0 .. written - 1 are written
-  std::atomic<std::uint32_t> stop;      // the first failed job (n: none); nothing from it on is written
-  std::atomic<std::uint32_t> changes;   // bumped after written or stop changes; the futex word
-  // Followed in the mapping by n std::atomic<std::int32_t>: job i's code, stored before written
-  // passes i, so that the parent knows every written job's code even if its worker died before
-  // saying it.
-  std::atomic<std::int32_t>* codes() { return reinterpret_cast<std::atomic<std::int32_t>*>(this + 1); }
-};
-static_assert(std::atomic<std::uint32_t>::is_always_lock_free);
-static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t));
-
-void announce_change(shared_state& state) {
-  state.changes.fetch_add(1);
-  ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&state.changes), FUTEX_WAKE, INT_MAX, nullptr, nullptr, 0);
-}
-
-void lower_stop(shared_state& state, std::uint32_t index) {
-  std::uint32_t current = state.stop.load();
-  while (index < current && !state.stop.compare_exchange_weak(current, index)) {}
-  announce_change(state);
-}
-
-// Blocks until job `index` may be written (true) or never will be (false).
-bool await_turn(shared_state& state, std::uint32_t index) {
-  for (;;) {
-    const std::uint32_t seen = state.changes.load();
-    if (state.stop.load() <= index) return false;
-    if (state.written.load() == index) return true;
-    // Sleeps only while nothing has changed since `seen`: no wake-up is lost.
-    ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&state.changes), FUTEX_WAIT, seen, nullptr, nullptr, 0);
-  }
-}
-
-// What a worker tells the parent, in this order per job: taken, then written or failed.
-enum class event : std::int32_t { taken, written, failed };
-struct message {
-  event kind;
+struct result_header {
   std::uint32_t index;
   std::int32_t code;
+  std::uint64_t size;
 };
 
 bool read_fully(int fd, void* data, std::size_t size) {
@@ -94,85 +56,68 @@ bool read_fully(int fd, void* data, std::size_t size) {
   return true;
 }
 
-void tell(int fd, event kind, std::size_t index, int code) {
-  const message m{kind, static_cast<std::uint32_t>(index), static_cast<std::int32_t>(code)};
-  ssize_t put = 0;
-  do put = ::send(fd, &m, sizeof m, MSG_NOSIGNAL);  // a few bytes into a socket: whole or not at all
-  while (put < 0 && errno == EINTR);
+bool write_fully(int fd, const void* data, std::size_t size) {
+  std::size_t put = 0;
+  while (put < size) {
+    const ssize_t w = ::write(fd, static_cast<const char*>(data) + put, size - put);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    put += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+// Writes every piece, gathered into as few system calls as iovec allows.
+bool write_pieces_fully(int fd, const std::vector<std::string>& pieces) {
+  std::vector<iovec> batch;
+  const auto flush = [&] {
+    for (std::size_t at = 0; at < batch.size();) {
+      const ssize_t w = ::writev(fd, batch.data() + at, static_cast<int>(batch.size() - at));
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) return false;
+      // Skip what was written: whole iovecs, then part of the next.
+      auto left = static_cast<std::size_t>(w);
+      while (at < batch.size() && left >= batch[at].iov_len) left -= batch[at++].iov_len;
+      if (left > 0) {
+        batch[at].iov_base = static_cast<char*>(batch[at].iov_base) + left;
+        batch[at].iov_len -= left;
+      }
+    }
+    batch.clear();
+    return true;
+  };
+  for (const std::string& piece : pieces) {
+    if (piece.empty()) continue;
+    batch.push_back({const_cast<char*>(piece.data()), piece.size()});
+    if (batch.size() == 1024 && !flush()) return false;
+  }
+  return flush();
 }
 
 bool is_result(int code) { return code == exit_ok || code == exit_refuted; }
 
-void work(std::size_t n, shared_state& state, int parent_fd, const std::function<job_output(std::size_t)>& job,
-          const std::function<void(const std::vector<std::string>&)>& write) {
-  std::deque<std::pair<std::size_t, job_output>> held;  // finished, not yet written; by index
-  int failure = exit_ok;
-  std::size_t failed_index = n;
-  // Writes the held outputs whose turn has come; with wait, also waits for the turns.
-  const auto write_held = [&](bool wait) {
-    while (!held.empty()) {
-      const auto index = static_cast<std::uint32_t>(held.front().first);
-      if (!wait && state.written.load() != index) return;
-      if (!await_turn(state, index)) std::_Exit(exit_ok);  // an earlier job failed: nothing more goes out
-      try {
-        write(held.front().second.pieces);
-      } catch (...) {
-        const int code = report_current_exception();
-        lower_stop(state, index);  // before telling, as for a failed job: the others stop waiting
-        tell(parent_fd, event::failed, index, code);
-        std::_Exit(code);
-      }
-      // The code and the counter first: the parent, told, forgets the job, and could not hand
-      // its turn on if this process died in between.
-      state.codes()[index].store(held.front().second.code);
-      state.written.store(index + 1);
-      announce_change(state);
-      tell(parent_fd, event::written, index, held.front().second.code);
-      held.pop_front();
-    }
-  };
-  for (;;) {
-    write_held(false);
-    const std::uint32_t index = state.next_job.fetch_add(1);
-    if (index >= n || index >= state.stop.load()) break;
-    tell(parent_fd, event::taken, index, 0);
-    job_output output;
-    bool moot = false;
-    try {
-      output = job(index);
-    } catch (...) {
-      // Quietly when an earlier job has failed: that failure is the one to report.
-      moot = index >= state.stop.load();
-      if (!moot) output.code = report_current_exception();
-    }
-    if (moot) break;
-    if (std::fflush(nullptr) != 0 && is_result(output.code)) {
-      std::fputs("rotproof: cannot flush the output streams\n", stderr);
-      output.code = exit_io;
-    }
-    if (!is_result(output.code)) {
-      failure = output.code;
-      failed_index = index;
-      lower_stop(state, index);  // no one starts or writes anything after it ...
-      break;
-    }
-    held.emplace_back(index, std::move(output));
-  }
-  write_held(true);  // ... but what came before it is still written
-  if (failure != exit_ok) {
-    tell(parent_fd, event::failed, failed_index, failure);
-    std::_Exit(failure);
-  }
-}
-
-// A worker never returns into the code of the parent it is a copy of.
-[[noreturn]] void run_worker(pid_t parent, std::size_t n, shared_state& state, int parent_fd,
-                             const std::function<job_output(std::size_t)>& job,
-                             const std::function<void(const std::vector<std::string>&)>& write) {
-  // Ends with the parent (killed, say), rather than go on writing where no one waits for it.
-  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) std::_Exit(exit_internal);
+// A worker: jobs in, outputs out, until its job pipe ends. Never returns into the parent's code.
+[[noreturn]] void run_worker(int jobs_fd, int results_fd, const std::function<job_output(std::size_t)>& job) {
   try {
-    work(n, state, parent_fd, job, write);
+    std::uint32_t index = 0;
+    while (read_fully(jobs_fd, &index, sizeof index)) {
+      job_output output;
+      try {
+        output = job(index);
+      } catch (...) {
+        output = job_output{{}, report_current_exception()};
+      }
+      if (std::fflush(nullptr) != 0 && is_result(output.code)) {
+        std::fputs("rotproof: cannot flush the output streams\n", stderr);
+        output.code = exit_io;
+      }
+      if (!is_result(output.code)) output.pieces.clear();  // a failed job's text is never written
+      std::uint64_t size = 0;
+      for (const std::string& piece : output.pieces) size += piece.size();
+      const result_header header{index, output.code, size};
+      if (!write_fully(results_fd, &header, sizeof header) || !write_pieces_fully(results_fd, output.pieces))
+        std::_Exit(exit_internal);  // the parent has gone: nothing to tell anyone
+    }
   } catch (...) {
     std::fputs("rotproof: internal error in a worker process\n", stderr);
     std::_Exit(exit_internal);
@@ -182,25 +127,35 @@ void work(std::size_t n, shared_state& state, int parent_fd, const std::function
 
 struct worker {
   pid_t pid = 0;
-  int fd = -1;                      // the parent's end of the worker's socket; -1 once it has ended
-  std::vector<std::size_t> taken;   // jobs it took and has not written
-  bool said_failed = false;         // it reported a failed job (and then ends with its code)
+  int jobs_fd = -1;                      // the parent's end of the job pipe; -1 once closed
+  int results_fd = -1;                   // the parent's end of the result pipe; -1 once it ended
+  std::optional<std::size_t> in_hand;    // the job it is working on
 };
+
+// Reads a result's bytes from w; false at end of file (the worker died mid-message).
+bool read_output(const worker& w, std::uint64_t size, std::string& bytes) {
+  bytes.resize(static_cast<std::size_t>(size));
+  return size == 0 || read_fully(w.results_fd, bytes.data(), bytes.size());
+}
+
+// The exit status of an ended worker as a job's failure code: 128 + the signal that killed it.
+int reap(pid_t pid) {
+  int status = 0;
+  pid_t waited = 0;
+  do waited = ::waitpid(pid, &status, 0);
+  while (waited < 0 && errno == EINTR);
+  if (waited > 0 && WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return exit_internal;
+}
 
 }  // namespace
 
 std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
-                                         const std::function<job_output(std::size_t)>& job,
-                                         const std::function<void(const std::vector<std::string>&)>& write) {
+                                         const std::function<job_output(std::size_t index)>& job,
+                                         const std::function<void(const std::vector<std::string>& pieces)>& write) {
   if (n == 0) return {};
   if (n >= UINT32_MAX) throw std::logic_error("run_ordered_in_children(): too many jobs");
   workers = std::clamp<std::size_t>(workers, 1, n);
-
-  const std::size_t mapped = sizeof(shared_state) + n * sizeof(std::atomic<std::int32_t>);
-  void* mapping = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (mapping == MAP_FAILED) throw std::logic_error(std::string("cannot share memory with the workers: ") + std::strerror(errno));
-  auto& state = *new (mapping) shared_state{{0}, {0}, {static_cast<std::uint32_t>(n)}, {0}};
-  for (std::size_t i = 0; i < n; ++i) new (state.codes() + i) std::atomic<std::int32_t>(-1);
   std::fflush(nullptr);  // or each worker would write what is still buffered once more
 
   // waitpid must see the workers end: a parent that ignores SIGCHLD would have them reaped unseen.
@@ -208,72 +163,95 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
   child_signal.sa_handler = SIG_DFL;
   ::sigemptyset(&child_signal.sa_mask);
   ::sigaction(SIGCHLD, &child_signal, &saved_child_signal);
+  // A worker whose parent has gone gets EPIPE on its result pipe and ends (run_worker); the
+  // parent itself writing to a pipe whose worker died must not be killed for it.
+  struct sigaction ignore_pipe {}, saved_pipe {};
+  ignore_pipe.sa_handler = SIG_IGN;
+  ::sigemptyset(&ignore_pipe.sa_mask);
 
-  const pid_t parent = ::getpid();
-  std::vector<worker> pool(workers);
+  std::vector<worker> pool;
   for (std::size_t w = 0; w < workers; ++w) {
-    int pair[2];
-    const bool made = ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) == 0;
-    const pid_t pid = made ? ::fork() : -1;
-    if (pid == 0) {
-      ::close(pair[0]);
-      for (const worker& other : pool)
-        if (other.fd >= 0) ::close(other.fd);
-      run_worker(parent, n, state, pair[1], job, write);
-    }
-    if (pid < 0) {
-      const int error = errno;
-      if (made) ::close(pair[0]), ::close(pair[1]);
-      if (w == 0) {
-        ::sigaction(SIGCHLD, &saved_child_signal, nullptr);
-        ::munmap(mapping, mapped);
-        throw std::logic_error(std::string("cannot start a worker process: ") + std::strerror(error));
-      }
-      pool.resize(w);  // fewer workers than asked: they share out all the jobs anyway
+    int jobs[2], results[2];
+    if (::pipe(jobs) != 0) break;
+    if (::pipe(results) != 0) {
+      ::close(jobs[0]), ::close(jobs[1]);
       break;
     }
-    ::close(pair[1]);
-    pool[w].pid = pid;
-    pool[w].fd = pair[0];
+    // Room for a whole output where the kernel allows it, so that a worker rarely waits for the
+    // parent to read (best effort: the default size works, only slower).
+    ::fcntl(results[1], F_SETPIPE_SZ, 1 << 20);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::close(jobs[1]);
+      ::close(results[0]);
+      for (const worker& other : pool) {
+        if (other.jobs_fd >= 0) ::close(other.jobs_fd);
+        if (other.results_fd >= 0) ::close(other.results_fd);
+      }
+      run_worker(jobs[0], results[1], job);
+    }
+    ::close(jobs[0]);
+    ::close(results[1]);
+    if (pid < 0) {
+      ::close(jobs[1]), ::close(results[0]);
+      break;  // fewer workers than asked: they share out all the jobs anyway
+    }
+    pool.push_back(worker{pid, jobs[1], results[0], std::nullopt});
+  }
+  if (pool.empty()) {
+    const int error = errno;
+    ::sigaction(SIGCHLD, &saved_child_signal, nullptr);
+    throw std::logic_error(std::string("cannot start a worker process: ") + std::strerror(error));
   }
 
-  // failures[i]: the failure code reported for job i, or made up here for a job lost with its
-  // worker; -1 for none.
-  std::vector<int> failures(n, -1);
-  // A worker has ended (its socket is closed): a job it took and did not write is where the run
-  // failed; with none, a worker that ended badly may have died between taking a job and saying
-  // so, and the first job not written is the one the others must not wait for.
-  const auto end_of = [&](worker& w) {
-    ::close(w.fd);
-    w.fd = -1;
-    int status = 0;
-    pid_t waited = 0;
-    do waited = ::waitpid(w.pid, &status, 0);
-    while (waited < 0 && errno == EINTR);
-    w.pid = 0;
-    const bool ended_well = waited > 0 && WIFEXITED(status) && WEXITSTATUS(status) == exit_ok;
-    if (w.said_failed || ended_well) {
-      // It ended on its own: after the failure it reported (and stop is below what it still
-      // held), or because of someone else's; either way nothing of it is lost. Lowering stop
-      // again is for a worker that said it failed and died before lowering it.
-      for (std::size_t i = 0; i < n; ++i)
-        if (failures[i] != -1) lower_stop(state, static_cast<std::uint32_t>(i));
-      return;
+  std::vector<int> codes(n, -1);
+  std::vector<std::optional<std::vector<std::string>>> held(n);  // finished, not yet written
+  std::size_t next_job = 0, written = 0;
+  std::size_t stop = n;  // the first failed job: nothing from it on is started or written
+  const auto fail_at = [&](std::size_t index, int code) {
+    if (index < stop) {
+      stop = index;
+      codes[index] = code;
     }
-    std::size_t lost = state.written.load();
-    if (!w.taken.empty()) lost = std::max(lost, *std::min_element(w.taken.begin(), w.taken.end()));
-    if (lost >= n) return;
-    if (failures[lost] == -1) failures[lost] = WIFSIGNALED(status) ? 128 + WTERMSIG(status) : exit_internal;
-    lower_stop(state, static_cast<std::uint32_t>(lost));  // the others must not wait for it
+  };
+  const auto close_jobs = [](worker& w) {
+    if (w.jobs_fd >= 0) ::close(w.jobs_fd);
+    w.jobs_fd = -1;
+  };
+  // Gives w its next job, or tells it there are none.
+  const auto hand_out = [&](worker& w) {
+    ::sigaction(SIGPIPE, &ignore_pipe, &saved_pipe);
+    const bool more = next_job < stop;
+    bool sent = false;
+    if (more) {
+      const auto index = static_cast<std::uint32_t>(next_job);
+      sent = write_fully(w.jobs_fd, &index, sizeof index);
+      if (sent) w.in_hand = next_job++;
+    }
+    ::sigaction(SIGPIPE, &saved_pipe, nullptr);
+    if (!sent) close_jobs(w);  // no more jobs, or the worker has gone (its result pipe says which)
+  };
+  // Writes the finished outputs whose turn has come.
+  const auto write_ready = [&] {
+    while (written < stop && held[written]) {
+      try {
+        write(*held[written]);
+      } catch (...) {
+        fail_at(written, report_current_exception());
+        break;
+      }
+      held[written].reset();
+      ++written;
+    }
   };
 
-  // Until every worker has ended: note what each reports.
+  for (worker& w : pool) hand_out(w);
   for (;;) {
     std::vector<pollfd> watched;
     std::vector<worker*> owner;
     for (worker& w : pool) {
-      if (w.fd < 0) continue;
-      watched.push_back({w.fd, POLLIN, 0});
+      if (w.results_fd < 0) continue;
+      watched.push_back({w.results_fd, POLLIN, 0});
       owner.push_back(&w);
     }
     if (watched.empty()) break;
@@ -281,46 +259,65 @@ std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
       if (errno == EINTR) continue;
       // Cannot watch them: stop them rather than wait blind.
       std::fprintf(stderr, "rotproof: cannot watch the worker processes: %s\n", std::strerror(errno));
-      for (worker* w : owner) ::kill(w->pid, SIGKILL);
-      for (worker* w : owner) end_of(*w);
+      for (worker* w : owner) {
+        ::kill(w->pid, SIGKILL);
+        if (w->in_hand) fail_at(*w->in_hand, reap(w->pid));
+        else reap(w->pid);
+        close_jobs(*w);
+        ::close(w->results_fd);
+        w->results_fd = -1;
+      }
       break;
     }
     for (std::size_t k = 0; k < watched.size(); ++k) {
       if (watched[k].revents == 0) continue;
       worker& w = *owner[k];
-      message m{};
-      if (!read_fully(w.fd, &m, sizeof m) || m.index >= n) {
-        end_of(w);
+      result_header header{};
+      const bool got_header = read_fully(w.results_fd, &header, sizeof header);
+      std::optional<std::size_t> index = w.in_hand;
+      std::string bytes;
+      if (got_header && index && header.index == *index) {
+        // The next job first, so that the worker has it as soon as it has sent this one.
+        w.in_hand.reset();
+        hand_out(w);
+      }
+      if (!got_header || !index || header.index != *index || !read_output(w, header.size, bytes)) {
+        // Ended: after its last job when it had none in hand, else it died with that job (the
+        // one whose output was cut short, or the one just handed out).
+        close_jobs(w);
+        ::close(w.results_fd);
+        w.results_fd = -1;
+        const int status = reap(w.pid);
+        const bool cut_short = got_header && index && header.index == *index;
+        if (cut_short) fail_at(*index, status);
+        if (w.in_hand) fail_at(*w.in_hand, status);
+        w.in_hand.reset();
         continue;
       }
-      if (m.kind == event::taken) {
-        w.taken.push_back(m.index);
-        continue;
+      if (is_result(header.code)) {
+        codes[*index] = header.code;
+        held[*index] = std::vector<std::string>{std::move(bytes)};
+      } else {
+        fail_at(*index, header.code);
       }
-      w.taken.erase(std::remove(w.taken.begin(), w.taken.end(), m.index), w.taken.end());
-      if (m.kind == event::failed) {
-        failures[m.index] = m.code;
-        w.said_failed = true;
-      }
+      write_ready();
     }
+    write_ready();
   }
 
-  // The written counter is the truth: jobs before it were written (their codes are in the
-  // mapping), the one at it failed (with the first failure reported or made up), none after.
-  std::vector<int> codes(n, -1);
-  const std::size_t written = state.written.load();
-  for (std::size_t i = 0; i < written && i < n; ++i) codes[i] = state.codes()[i].load();
-  if (written < n) {
-    const auto first = std::find_if(failures.begin(), failures.end(), [](int code) { return code != -1; });
-    if (first != failures.end()) {
-      codes[written] = *first;
-    } else {
-      codes[written] = exit_internal;
-      std::fprintf(stderr, "rotproof: a worker process ended before job %zu of %zu was written\n", written + 1, n);
+  // Jobs at and after the first failure are not written: their codes say so.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i < written) continue;
+    if (i == written && written < n) {
+      if (codes[i] == -1 || is_result(codes[i])) {
+        codes[i] = exit_internal;  // a job lost without a word: say so here
+        std::fprintf(stderr, "rotproof: a worker process ended before job %zu of %zu was written\n", i + 1, n);
+      }
+      continue;
     }
+    codes[i] = -1;
   }
   ::sigaction(SIGCHLD, &saved_child_signal, nullptr);
-  ::munmap(mapping, mapped);
   return codes;
 }
 

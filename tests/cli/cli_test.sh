@@ -8,6 +8,14 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 fail() { echo "FAIL [$case_name]: $*"; exit 1; }
+# child_of PID: a child process of PID (from /proc, so that no procps is needed), or nothing.
+child_of() {
+  local stat pid comm state ppid
+  for stat in /proc/[0-9]*/stat; do
+    read -r pid comm state ppid _ <"$stat" 2>/dev/null || continue
+    [ "$ppid" = "$1" ] && { echo "$pid"; return; }
+  done
+}
 # The number of theorems, from prove's JSON (so that adding a theorem changes no test).
 theorem_count() {
   "$bin" prove --format json | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["theorems"]))'
@@ -183,11 +191,23 @@ PY
     "$bin" prove --convention all | head -c 1 >/dev/null
     status=${PIPESTATUS[0]}
     [ "$status" -eq 141 ] || fail "prove --convention all | head exited $status, expected 141 (SIGPIPE)"
-    # A worker killed (here by the file-size limit, SIGXFSZ) is exit 4; the old file stays, no temporary file is left.
+    # An output over the file-size limit is an output that cannot be written: exit 3, the old file
+    # stays, no temporary file is left.
     echo "old content" >"$tmp/keep.json"
     (ulimit -c 0; ulimit -f 8; "$bin" table --convention all --format json -o "$tmp/keep.json") 2>"$tmp/err"; status=$?
-    [ "$status" -eq 4 ] || fail "table --convention all over the file-size limit exited $status, expected 4"
-    err_has "ended by signal"
+    [ "$status" -eq 3 ] || fail "table --convention all over the file-size limit exited $status, expected 3"
+    err_has "keep.json"
+    [ "$(cat "$tmp/keep.json")" = "old content" ] || fail "a failed --convention all run changed the -o file"
+    # A worker killed is exit 4, naming the convention it held; the old file stays, no temporary file is left.
+    "$bin" table --convention all --step 15 --format json -o "$tmp/keep.json" 2>"$tmp/err" &
+    parent=$!
+    child=""
+    for _ in $(seq 500); do child=$(child_of "$parent"); [ -n "$child" ] && break; sleep 0.01; done
+    [ -n "$child" ] || fail "no worker process to kill"
+    kill -KILL "$child"
+    wait "$parent"; status=$?
+    [ "$status" -eq 4 ] || fail "table --convention all with a worker killed exited $status, expected 4: $(cat "$tmp/err")"
+    err_has "ended by signal 9"
     [ "$(cat "$tmp/keep.json")" = "old content" ] || fail "a failed --convention all run changed the -o file"
     rm "$tmp/keep.json"
     [ -z "$(ls "$tmp" | grep -v -e '^out$' -e '^err$' -e '^all$' -e '^one$' -e '^t.json$')" ] || fail "stray files: $(ls "$tmp")"
