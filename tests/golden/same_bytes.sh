@@ -4,7 +4,8 @@
 #   Runs, with both binaries: prove (text and JSON) and table (md, json, csv, tex) for every one of
 #   the 24 conventions, active and passive, at steps 90, 45 and 15; the handout (pdf, svg, tex,
 #   html) for every convention and frame at step 90; vectors (csv, jsonl, with random rows) for
-#   every convention and frame at step 45. Prints each output that differs, then
+#   every convention and frame at step 45; prove and table --convention all at steps 90 and 15.
+#   Prints each output that differs, then
 #   "N passed, N failed"; exit 1 if any differs or any run fails differently. Not part of
 #   ./run test (it needs a binary from before the change): run it by hand around a refactoring.
 set -uo pipefail
@@ -47,6 +48,14 @@ for c in $conventions; do
     for format in csv jsonl; do
       same "vectors $format $c $frame" vectors --convention "$c" $frame --step 45 --random 50 --format "$format"
     done
+  done
+done
+for frame in "" --passive; do
+  for step in 90 15; do
+    same "prove all $frame $step" prove --convention all $frame --step "$step"
+    same "prove json all $frame $step" prove --convention all $frame --step "$step" --format json
+    same "table json all $frame $step" table --convention all $frame --step "$step" --format json
+    same "table md all $frame $step" table --convention all $frame --step "$step"
   done
 done
 echo "same bytes: $passed passed, $failed failed"
