@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 
 using rotproof::exact;
 using rotproof::rational;
@@ -169,4 +170,47 @@ TEST_CASE("exact: printing through the per-thread cache, past its growth and its
   std::string out;
   for (long k = 1; k <= 3; ++k) rational(-k, 7).append_to(out);
   CHECK(out == "-1/7-2/7-3/7");
+}
+
+TEST_CASE("exact: a sign doubles cannot tell is decided by the CLN loop", "[exact]") {
+  // Pell numbers: p^2 - 2 q^2 = -1 or +1, so p - q sqrt(2) = (p^2 - 2 q^2) / (p + q sqrt(2)) is
+  // about 1e-10 against terms of 1e9: the double sum is rounding noise (below the 1e-12 cut),
+  // and only the evaluation at rising precision finds the sign, which alternates with the pair.
+  const exact r2 = exact::sqrt_of(2);
+  const exact below = exact(1855077841L) - exact(1311738121L) * r2;  // p^2 - 2 q^2 = -1
+  const exact above = exact(4478554083L) - exact(3166815962L) * r2;  // p^2 - 2 q^2 = +1
+  CHECK(below.sign() == -1);
+  CHECK(above.sign() == 1);
+  CHECK((-below).sign() == 1);
+  CHECK((below * above).sign() == -1);
+  // The same through the general form (a nested root forces it).
+  const exact t = rotproof::cos_half_degrees(45) * exact(2);  // sqrt(2 + sqrt(2))
+  CHECK((below * t).sign() == -1);
+  CHECK((above * t).sign() == 1);
+}
+
+TEST_CASE("exact: representation_less is a strict weak order over fast and general forms alike", "[exact]") {
+  const exact r2 = exact::sqrt_of(2), r3 = exact::sqrt_of(3);
+  const exact t = rotproof::cos_half_degrees(45) * exact(2);  // nested: the general form
+  const exact big = exact::sqrt_of(cln::cl_RA(cln::expt_pos(cln::cl_I(3), 80)));  // beyond the fast form's words
+  const std::vector<exact> values{exact(0),  exact(1),     rational(-1, 7), r2,          -r2,          r2 + r3,
+                                  r3 - r2,   t,            -t,              t + r2,       t * r3,       big,
+                                  big + r2,  exact(1) + t, rational(1, 3),  r2 * rational(1, 2)};
+  for (const exact& a : values) {
+    CHECK_FALSE(representation_less(a, a));
+    for (const exact& b : values) {
+      const bool ab = representation_less(a, b), ba = representation_less(b, a);
+      CHECK_FALSE((ab && ba));
+      CHECK((!ab && !ba) == (a == b));  // one representation per value: equivalent means equal
+      for (const exact& c : values)
+        if (ab && representation_less(b, c)) CHECK(representation_less(a, c));
+    }
+  }
+  // As map keys: each value found again, under a copy built another way.
+  const auto less = [](const exact& a, const exact& b) { return representation_less(a, b); };
+  std::map<exact, int, decltype(less)> index(less);
+  for (std::size_t i = 0; i < values.size(); ++i) index.emplace(values[i], static_cast<int>(i));
+  CHECK(index.size() == values.size());
+  CHECK(index.at(r3 - r2 + exact(0)) == 6);
+  CHECK(index.at(t * t - exact(2)) == 3);  // t^2 - 2 = sqrt(2), made through the general form
 }
