@@ -182,10 +182,20 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
     free_of_third[e] = !entries_[e].depends_on(2);
     free_of_first[e] = !free_of_third[e] && !entries_[e].depends_on(0);
   }
+  // Every thread reads the coefficients and the third angle's factors. A value beyond the fast
+  // form holds CLN numbers, whose reference counts are not thread-safe: then the work stays on
+  // this thread (no rotation's polynomial has such a value; a test's odd matrix does).
+  bool shared_reads_safe = true;
+  for (std::size_t e = 0; e < 9; ++e) {
+    for (const auto& mono : entries_[e].monomials()) shared_reads_safe = shared_reads_safe && mono.coefficient.in_fast_form();
+    for (const factors& f : third[e])
+      for (const exact& v : f.values) shared_reads_safe = shared_reads_safe && v.in_fast_form();
+  }
+  const std::size_t serial = static_cast<std::size_t>(n) * static_cast<std::size_t>(n) + 1;  // more than any loop's length
   std::array<std::vector<exact>, 9> by_second_and_third;  // [b * n + c], for entries free of the first angle
   for (std::size_t e = 0; e < 9; ++e)
     if (free_of_first[e]) by_second_and_third[e].resize(columns * columns);
-  parallel_for(columns, 1, [&](std::size_t b) {
+  parallel_for(columns, shared_reads_safe ? 1 : serial, [&](std::size_t b) {
     for (std::size_t e = 0; e < 9; ++e) {
       if (!free_of_first[e]) continue;
       const factors p = prefix_of(e, 0, static_cast<int>(b));
@@ -205,7 +215,7 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
     }
   }
   // Each (a, b) fills its own n matrices: independent work, spread over the cores.
-  parallel_for(static_cast<std::size_t>(n * n), 8, [&](std::size_t ab) {
+  parallel_for(static_cast<std::size_t>(n * n), shared_reads_safe ? 8 : serial, [&](std::size_t ab) {
     const int a = static_cast<int>(ab) / n;
     const int b = static_cast<int>(ab) % n;
     std::array<factors, 9> prefixes;
