@@ -44,7 +44,7 @@ GiNaC::matrix stated_closed_form(const convention& conv, const angle_symbols& sy
   return conv.passive ? m.transpose() : m;
 }
 
-certificate prove_closed_form(const proof_input& in) {
+certificate prove_closed_form(const symbolic_input& in) {
   certificate c;
   c.name = "closed-form";
   c.statement = in.conv.product_string() + " = " + canonical_string(in.closed_form, in.sym) +

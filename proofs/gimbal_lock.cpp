@@ -9,7 +9,7 @@ namespace {
 
 // R at the pole minus R at the pole with (first, third) -> (first + sign * third, 0), the
 // angle sum expanded by the addition formulas; zero exactly when only that combination matters.
-GiNaC::matrix pole_residual(const proof_input& in, int pole_degrees, int sign) {
+GiNaC::matrix pole_residual(const symbolic_input& in, int pole_degrees, int sign) {
   const angle_symbols& s = in.sym;
   GiNaC::exmap pole{{s.cos[1], to_ex(cos_degrees(pole_degrees))}, {s.sin[1], to_ex(sin_degrees(pole_degrees))}};
   const GiNaC::matrix at_pole = GiNaC::ex_to<GiNaC::matrix>(in.rotation.subs(pole));
@@ -25,7 +25,7 @@ GiNaC::matrix pole_residual(const proof_input& in, int pole_degrees, int sign) {
 
 }  // namespace
 
-certificate prove_gimbal_lock(const proof_input& in) {
+certificate prove_gimbal_lock(const symbolic_input& in) {
   const auto& n = in.conv.angle_names;
   const std::array<int, 2> poles = in.conv.is_proper_euler() ? std::array<int, 2>{0, 180} : std::array<int, 2>{90, -90};
   certificate c;

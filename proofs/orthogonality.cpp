@@ -4,7 +4,7 @@
 
 namespace rotproof {
 
-certificate prove_orthogonality(const proof_input& in) {
+certificate prove_orthogonality(const symbolic_input& in) {
   certificate c;
   c.name = "orthogonality";
   c.statement = "R^T R = I for all real " + in.conv.angle_names[0] + ", " + in.conv.angle_names[1] +

@@ -32,7 +32,7 @@ std::string describe_angles(const convention& conv, const std::array<int, 3>& de
   return out;
 }
 
-std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const proof_input& in,
+std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const symbolic_input& in,
                                               const std::string& what, const pinned_angle& pinned) {
   for (const int step : {90, 45, 30, 15}) {
     for (auto t : grid_triples(step)) {
@@ -54,7 +54,7 @@ std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, con
   return std::nullopt;
 }
 
-void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in,
+void refute_identity(certificate& c, const GiNaC::matrix& residual, const symbolic_input& in,
                      const std::string& what, const pinned_angle& pinned) {
   c.outcome = verdict::refuted;
   if (auto point = find_nonzero_point(residual, in, what, pinned)) {
@@ -65,7 +65,7 @@ void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_
   }
 }
 
-void settle_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in, const std::string& what) {
+void settle_identity(certificate& c, const GiNaC::matrix& residual, const symbolic_input& in, const std::string& what) {
   if (vanishes_identically(residual, in.sym)) {
     c.outcome = verdict::proven;
   } else {

@@ -25,17 +25,17 @@ std::string describe_angles(const convention& conv, const std::array<int, 3>& de
 /// pinned = {angle index, degrees} searches only points with that angle at that value (for a
 /// residual that was derived at that value).
 using pinned_angle = std::optional<std::pair<int, int>>;
-std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const proof_input& in,
+std::optional<std::string> find_nonzero_point(const GiNaC::matrix& residual, const symbolic_input& in,
                                               const std::string& what, const pinned_angle& pinned = {});
 
 /// Refutes c with a witness: the grid point from find_nonzero_point, or, failing that, the
 /// residual's non-zero normal form (which alone shows the identity fails somewhere).
-void refute_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in,
+void refute_identity(certificate& c, const GiNaC::matrix& residual, const symbolic_input& in,
                      const std::string& what, const pinned_angle& pinned = {});
 
 /// The verdict on "residual = 0 for all angles": proven when it vanishes modulo c^2 + s^2 = 1,
 /// refuted with refute_identity's witness otherwise.
-void settle_identity(certificate& c, const GiNaC::matrix& residual, const proof_input& in, const std::string& what);
+void settle_identity(certificate& c, const GiNaC::matrix& residual, const symbolic_input& in, const std::string& what);
 
 /// Checks items 0 .. n-1 on every core (check(i) is "" when item i passes, else why it fails;
 /// it must not touch GiNaC objects): c.steps[i] = step(i, failure) in item order, and c is

@@ -10,7 +10,7 @@
 
 namespace rotproof {
 
-certificate prove_singularities(const proof_input& in) {
+certificate prove_singularities(const symbolic_input& in) {
   const convention& conv = in.conv;
   const std::string& middle = conv.angle_names[1];
   const bool proper = conv.is_proper_euler();

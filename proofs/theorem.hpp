@@ -9,18 +9,26 @@
 #include "rotproof/symbolic.hpp"
 
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace rotproof {
 
-struct proof_input {
+/// What a symbolic theorem examines: the matrices, and no table. A theorem that takes this
+/// (and not proof_input) may run while the tables are still being built; the compiler keeps
+/// it from reading them.
+struct symbolic_input {
   convention conv;
   int step = 90;              ///< the grid the grid theorem and singular counts use
   angle_symbols sym;
   GiNaC::matrix product;      ///< the product of elementary rotations
   GiNaC::matrix closed_form;  ///< the stated entry-by-entry closed form
   GiNaC::matrix rotation;     ///< the matrix the other theorems examine (normally = product)
-  orientation_table table;    ///< the table whose encodings are checked
+};
+
+/// The whole input: the matrices and the tables built from them.
+struct proof_input : symbolic_input {
+  orientation_table table;          ///< the table whose encodings are checked
   orientation_table quarter_turns;  ///< the step-90 table, whose group structure is checked
 };
 
@@ -28,11 +36,21 @@ struct proof_input {
 proof_input make_proof_input(const convention& conv, int step = 90);
 
 struct theorem {
+  /// Symbolic work on the calling thread that reads no table: run while the other cores build
+  /// the tables (prove_on_genuine_input). Its input type has no tables to read.
+  using early_proof = certificate (*)(const symbolic_input&);
+  /// Run once the tables are made: it reads them, or needs the cores itself (the grid).
+  using late_proof = certificate (*)(const proof_input&);
   std::string name;  ///< command-line name, e.g. "orthogonality"
-  certificate (*prove)(const proof_input&);
-  /// Reads neither table of the input (symbolic work, on the calling thread): may be proven
-  /// while the tables are still being built (prove_on_genuine_input).
-  bool before_tables = false;
+  std::variant<early_proof, late_proof> proof;
+
+  /// True for an early proof.
+  bool before_tables() const { return std::holds_alternative<early_proof>(proof); }
+  /// The certificate of this theorem on the whole input.
+  certificate prove(const proof_input& in) const;
+  /// The certificate of an early proof on an input without tables; std::logic_error for a
+  /// late one.
+  certificate prove_early(const symbolic_input& in) const;
 };
 
 /// The certificates of the chosen theorems (in that order) on make_proof_input(conv, step),
@@ -52,13 +70,13 @@ const std::vector<theorem>& all_theorems();
 const theorem* find_theorem(const std::string& name);
 
 // One per file in proofs/.
-certificate prove_closed_form(const proof_input& in);
-certificate prove_orthogonality(const proof_input& in);
-certificate prove_unit_determinant(const proof_input& in);
+certificate prove_closed_form(const symbolic_input& in);
+certificate prove_orthogonality(const symbolic_input& in);
+certificate prove_unit_determinant(const symbolic_input& in);
 certificate prove_grid(const proof_input& in);
 certificate prove_twenty_four(const proof_input& in);
-certificate prove_singularities(const proof_input& in);
-certificate prove_gimbal_lock(const proof_input& in);
+certificate prove_singularities(const symbolic_input& in);
+certificate prove_gimbal_lock(const symbolic_input& in);
 certificate prove_encodings(const proof_input& in);
 certificate prove_group(const proof_input& in);
 

@@ -4,7 +4,7 @@
 
 namespace rotproof {
 
-certificate prove_unit_determinant(const proof_input& in) {
+certificate prove_unit_determinant(const symbolic_input& in) {
   certificate c;
   c.name = "unit-determinant";
   c.statement = "det R = 1 for all real " + in.conv.angle_names[0] + ", " + in.conv.angle_names[1] +

@@ -112,21 +112,22 @@ TEST_CASE("theorems: proven while the tables are built, each certificate is the 
   }
 }
 
-TEST_CASE("theorems: those proven before the tables exist do not read them", "[proofs]") {
-  // Marked before_tables, a theorem sees the input with both tables still empty: on such an
-  // input it must give the certificate it gives on the whole one.
+TEST_CASE("theorems: those proven before the tables exist see no tables", "[proofs]") {
+  // An early theorem takes a symbolic_input, which has no tables (the compiler keeps it from
+  // reading them): on that part alone it gives the certificate it gives on the whole input.
   const proof_input whole = make_proof_input(find_convention("YXY"), 45);
-  proof_input without_tables = whole;
-  without_tables.table = orientation_table{};
-  without_tables.quarter_turns = orientation_table{};
-  int early = 0;
+  const symbolic_input& without_tables = whole;
+  std::vector<std::string> early;
   for (const theorem& t : all_theorems()) {
-    if (!t.before_tables) continue;
-    ++early;
     INFO(t.name);
-    CHECK(same_certificate(t.prove(without_tables), t.prove(whole)));
+    if (!t.before_tables()) {
+      // A late one cannot be run early.
+      CHECK_THROWS_AS(t.prove_early(without_tables), std::logic_error);
+      continue;
+    }
+    early.push_back(t.name);
+    CHECK(same_certificate(t.prove_early(without_tables), t.prove(whole)));
   }
-  CHECK(early == 5);
-  // And the check can fail: the encodings theorem reads the table.
-  CHECK_FALSE(same_certificate(prove_encodings(without_tables), prove_encodings(whole)));
+  // The symbolic ones, the ones that would otherwise leave the cores idle beside the table.
+  CHECK(early == std::vector<std::string>{"closed-form", "orthogonality", "unit-determinant", "singularities", "gimbal-lock"});
 }
