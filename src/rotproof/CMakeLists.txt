@@ -5,7 +5,10 @@ add_library(rotproof_core
   convention.cpp
   encodings.cpp
   euler.cpp
-  exact.cpp
+  exact_arithmetic.cpp
+  exact_printing.cpp
+  exact_representation.cpp
+  exact_sign.cpp
   exact_trig.cpp
   exact_matrix.cpp
   grid.cpp

@@ -3,7 +3,7 @@
 #include "rotproof/encodings.hpp"
 
 #include "rotproof/angles.hpp"
-#include "rotproof/basis_product.hpp"
+#include "rotproof/word_number.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
@@ -28,106 +28,25 @@ quaternion canonical_sign(const quaternion& q) {
 
 namespace {
 
-// num / 2^exponent on machine words, on (1, sqrt 2, sqrt 3, sqrt 6) for N = 4 and on that
-// times (1, t) for N = 8. `bits` bounds the numerators' bit length from above (exact when read
-// from a value, then derived per operation, so that no operation scans its operands); `fits`
-// turns false when an operation could overflow, and stays false in everything made from it.
+// x on machine words (word_number.hpp): overflowed unless x is in the fast form, with no t for
+// N = 4. Every check below then runs on words and falls back to exact arithmetic only when a
+// word overflowed.
 template <std::size_t N>
-struct word_value {
-  std::array<std::int64_t, N> num{};
-  int exponent = 0;
-  int bits = 0;
-  bool fits = true;
-};
-
-// Each output coefficient of a product sums products of weight at most 12 (N = 4) or 52
-// (N = 8) in all (basis_product.hpp): below 2^4, resp. 2^6.
-template <std::size_t N>
-constexpr int weight_bits = N == 4 ? 4 : 6;
-
-template <std::size_t N>
-int bit_length(const std::array<std::int64_t, N>& num) {
-  std::uint64_t bits = 0;
-  for (const std::int64_t n : num) bits |= n < 0 ? 0 - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n);
-  return bits == 0 ? 0 : 64 - __builtin_clzll(bits);
-}
-
-// x on machine words when it lies in Q(sqrt 2, sqrt 3) (N = 4) or Q(sqrt 2, sqrt 3, t) (N = 8)
-// over a power of two.
-template <std::size_t N>
-word_value<N> word_of(const exact& x) {
-  std::array<std::int64_t, 8> num{};
-  word_value<N> v;
-  v.fits = x.dyadic_parts(num, v.exponent) && (N == 8 || basis::no_nested_part(num));
-  for (std::size_t k = 0; k < N; ++k) v.num[k] = num[k];
-  v.bits = bit_length(v.num);
-  v.fits = v.fits && v.bits <= 62;  // (no numerator of -2^63 to negate)
-  return v;
+word_number<N> word_of(const exact& x) {
+  return x.words<N>();
 }
 
 template <std::size_t N>
-word_value<N> operator*(const word_value<N>& a, const word_value<N>& b) {
-  word_value<N> p;
-  p.bits = a.bits + b.bits + weight_bits<N>;
-  p.fits = a.fits && b.fits && p.bits <= 62 && a.exponent + b.exponent <= 60;
-  if (!p.fits) return p;
-  if constexpr (N == 4) {
-    p.num = basis::multiply_plain<std::int64_t>(a.num.data(), b.num.data());
-  } else {
-    p.num = basis::multiply_nested<std::int64_t>(a.num, b.num);
-  }
-  p.exponent = a.exponent + b.exponent;
-  return p;
-}
-
-template <std::size_t N>
-word_value<N> operator-(const word_value<N>& a, const word_value<N>& b) {
-  word_value<N> d;
-  const int top = std::max(a.exponent, b.exponent);
-  const int shift_a = top - a.exponent;
-  const int shift_b = top - b.exponent;
-  d.bits = std::max(a.bits + shift_a, b.bits + shift_b) + 1;
-  d.fits = a.fits && b.fits && d.bits <= 62;
-  if (!d.fits) return d;
-  if (shift_a == 0 && shift_b == 0) {
-    for (std::size_t k = 0; k < N; ++k) d.num[k] = a.num[k] - b.num[k];
-  } else {
-    for (std::size_t k = 0; k < N; ++k) d.num[k] = a.num[k] * (std::int64_t{1} << shift_a) - b.num[k] * (std::int64_t{1} << shift_b);
-  }
-  d.exponent = top;
-  return d;
-}
-
-template <std::size_t N>
-word_value<N> operator+(const word_value<N>& a, const word_value<N>& b) {
-  word_value<N> negated = b;
-  for (std::int64_t& n : negated.num) n = -n;  // magnitudes below 2^62: no overflow
-  return a - negated;
-}
-
-// 2 a: one power of two less in the denominator, or the numerators doubled when there is none.
-template <std::size_t N>
-word_value<N> twice(word_value<N> a) {
-  if (!a.fits) return a;
-  if (a.exponent > 0) {
-    --a.exponent;
-    return a;
-  }
-  ++a.bits;
-  a.fits = a.bits <= 62;
-  if (a.fits)
-    for (std::int64_t& n : a.num) n *= 2;
-  return a;
+word_number<N> twice(const word_number<N>& a) {
+  return a.twice();
 }
 
 // a == b as values, or nullopt when either did not fit.
 template <std::size_t N>
-std::optional<bool> same_value(const word_value<N>& a, const word_value<N>& b) {
-  const word_value<N> d = a - b;
-  if (!d.fits) return std::nullopt;
-  std::int64_t any = 0;
-  for (const std::int64_t n : d.num) any |= n;
-  return any == 0;
+std::optional<bool> same_value(const word_number<N>& a, const word_number<N>& b) {
+  const word_number<N> d = a - b;
+  if (!d.fits()) return std::nullopt;
+  return d.is_zero();
 }
 
 // (w, x, y, z) times the elementary quaternion (c, s e) about one axis, written out for exact
@@ -150,12 +69,12 @@ std::array<V, 4> times_elementary(const std::array<V, 4>& q, axis about, const V
 // (every half-angle quaternion of the 15-degree lattice), each component made exact once at the
 // end instead of normalised after each of the 12 operations; in exact arithmetic otherwise.
 quaternion times_elementary(const quaternion& q, axis about, const exact& c, const exact& s) {
-  using word = word_value<8>;
+  using word = word_number<8>;
   const std::array<word, 4> out = times_elementary<word>(
       {word_of<8>(q.w), word_of<8>(q.x), word_of<8>(q.y), word_of<8>(q.z)}, about, word_of<8>(c), word_of<8>(s));
-  if (std::all_of(out.begin(), out.end(), [](const word& v) { return v.fits && v.exponent <= 62; })) {
+  if (std::all_of(out.begin(), out.end(), [](const word& v) { return v.fits(); })) {
     std::array<exact, 4> parts;
-    for (std::size_t k = 0; k < 4; ++k) parts[k] = exact::from_parts(out[k].num, std::int64_t{1} << out[k].exponent);
+    for (std::size_t k = 0; k < 4; ++k) parts[k] = exact::from_words(out[k]);
     return quaternion{parts[0], parts[1], parts[2], parts[3]};
   }
   const std::array<exact, 4> p = times_elementary<exact>({q.w, q.x, q.y, q.z}, about, c, s);
@@ -288,7 +207,7 @@ std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact
   const exact sigma_squared = by_sine ? sigma * sigma : exact();
   const exact& big_r = by_sine ? sigma_squared : r;
   const exact& big_s = by_sine ? sigma_squared : sigma;
-  using word = word_value<4>;
+  using word = word_number<4>;
   const word rw = word_of<4>(big_r);
   const word one_minus_c = word_of<4>(exact(1) - aa.cos_angle);
   const word one = word_of<4>(exact(1));
@@ -317,7 +236,7 @@ std::optional<bool> unit_and_rebuilds_on_words(const axis_angle& aa, const exact
 }
 
 std::optional<bool> unit_and_rebuilds_on_words(const quaternion& q, const exact_matrix& m) {
-  using word = word_value<8>;
+  using word = word_number<8>;
   const word w = word_of<8>(q.w), x = word_of<8>(q.x), y = word_of<8>(q.y), z = word_of<8>(q.z);
   const word one = word_of<8>(exact(1));
   const std::optional<bool> unit = same_value(w * w + x * x + y * y + z * z, one);
@@ -437,23 +356,21 @@ cosine_facts facts_of(const exact& c) {
   return f;
 }
 
-const cosine_facts& cached_facts_of(const exact& c) {
+// The facts of c, from a per-thread cache when c has been seen: returned by value, so that
+// nothing the caller holds depends on the cache's later state.
+cosine_facts cached_facts_of(const exact& c) {
   struct hash {
     std::size_t operator()(const exact& x) const { return x.representation_hash(); }
   };
   constexpr std::size_t bound = 4096;
   thread_local std::unordered_map<exact, cosine_facts, hash> cache;
-  thread_local cosine_facts unshared;
   const auto found = cache.find(c);
   if (found != cache.end()) return found->second;
   cosine_facts facts = facts_of(c);
   // The root is copied into the axis-angle pair, which other threads read: only a root in the
   // fast form (no reference-counted CLN number) may be shared that way, so any other is made
   // afresh for each pair (no such root arises on the lattice).
-  if (!facts.root.in_fast_form() || !c.in_fast_form()) {
-    unshared = std::move(facts);
-    return unshared;
-  }
+  if (!facts.root.in_fast_form() || !c.in_fast_form()) return facts;
   if (cache.size() >= bound) cache.clear();
   return cache.emplace(c, std::move(facts)).first->second;
 }
@@ -464,7 +381,7 @@ axis_angle to_axis_angle(const exact_matrix& m) {
   const exact trace = m[0][0] + m[1][1] + m[2][2];
   axis_angle aa;
   aa.cos_angle = (trace - exact(1)) * rational(1, 2);  // trace = 1 + 2 cos(angle)
-  const cosine_facts& facts = cached_facts_of(aa.cos_angle);
+  const cosine_facts facts = cached_facts_of(aa.cos_angle);
   aa.angle_known = facts.angle.has_value();
   aa.angle_degrees = facts.angle.value_or(0);
   if (aa.cos_angle == exact(1)) {

@@ -4,14 +4,16 @@
 /// used for every reported value.
 #pragma once
 
+#include "rotproof/word_number.hpp"
+
 #include <cln/rational.h>
 
 #include <array>
 #include <atomic>
 #include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <string>
-#include <cstring>
 
 namespace rotproof {
 
@@ -25,6 +27,71 @@ struct radical {
   friend bool operator==(const radical& a, const radical& b) { return a.radicand == b.radicand && a.nested == b.nested; }
 };
 
+namespace detail {
+
+// The fast form for Q(sqrt(2), sqrt(3), t) with small integers: (num[0] + num[1] sqrt(2) +
+// num[2] sqrt(3) + num[3] sqrt(6) + t (num[4] + ... + num[7] sqrt(6))) / den, reduced (gcd 1,
+// den > 0, every part within exact::fast_bits), the form of exact for values it can hold.
+struct fast_form {
+  std::array<std::int64_t, 8> num{};
+  std::int64_t den = 1;
+  /// Word by word, without branches or a call to memcmp (which std::array's == makes): the
+  /// printing caches and the grid's grouping compare fast forms hundreds of thousands of times.
+  friend bool operator==(const fast_form& a, const fast_form& b) {
+    std::uint64_t differ = static_cast<std::uint64_t>(a.den ^ b.den);
+    for (std::size_t k = 0; k < 8; ++k) differ |= static_cast<std::uint64_t>(a.num[k] ^ b.num[k]);
+    return differ == 0;
+  }
+};
+
+/// An immutable term map shared by reference count: one pointer wide (std::shared_ptr is
+/// two), so that exact stays 80 bytes; matrices copy their entries all the time. The count is
+/// atomic because copies of one value may be dropped on different threads.
+class shared_terms {
+ public:
+  using map = std::map<radical, cln::cl_RA>;
+  shared_terms() = default;
+  explicit shared_terms(map terms) : block_(new block{{1}, std::move(terms)}) {}
+  shared_terms(const shared_terms& other) noexcept : block_(other.block_) { retain(); }
+  shared_terms(shared_terms&& other) noexcept : block_(other.block_) { other.block_ = nullptr; }
+  shared_terms& operator=(const shared_terms& other) noexcept {
+    other.retain();  // first, so that self-assignment keeps the block
+    release();
+    block_ = other.block_;
+    return *this;
+  }
+  shared_terms& operator=(shared_terms&& other) noexcept {
+    if (this != &other) {
+      release();
+      block_ = other.block_;
+      other.block_ = nullptr;
+    }
+    return *this;
+  }
+  ~shared_terms() { release(); }
+
+  bool empty_handle() const { return block_ == nullptr; }
+  const map& terms() const { return block_->terms; }
+  bool same_block(const shared_terms& other) const { return block_ == other.block_; }
+
+ private:
+  struct block {
+    std::atomic<long> references;
+    map terms;
+  };
+  void retain() const {
+    if (block_ != nullptr) block_->references.fetch_add(1, std::memory_order_relaxed);
+  }
+  // Inline to the null test: nearly every exact is a fast form, destroyed by the million.
+  void release() noexcept {
+    if (block_ != nullptr) drop();
+  }
+  void drop() noexcept;  ///< gives up this handle's share of a block (exact_representation.cpp)
+  block* block_ = nullptr;
+};
+
+}  // namespace detail
+
 /// An element of M(t), M the multi-quadratic field Q(sqrt(2), sqrt(3), sqrt(5), ...) and
 /// t = sqrt(2 + sqrt(2)), so that cos and sin of every multiple of 7.5 degrees are exact.
 /// Square roots of distinct square-free integers are linearly independent over Q, and t is not
@@ -34,52 +101,48 @@ struct radical {
 class exact {
  public:
   exact() = default;
-  exact(const exact& other) noexcept : fast_value_(other.fast_value_) {
-    if (!fast()) retain();
-  }
-  exact(exact&& other) noexcept : fast_value_(other.fast_value_) {
-    if (!fast()) other.fast_value_ = fast_form{};
-  }
-  exact& operator=(const exact& other) noexcept {
-    if (!other.fast()) other.retain();  // first, so that self-assignment keeps the block
-    release();
-    fast_value_ = other.fast_value_;
-    return *this;
-  }
-  exact& operator=(exact&& other) noexcept {
-    if (this != &other) {
-      release();
-      fast_value_ = other.fast_value_;
-      if (!fast()) other.fast_value_ = fast_form{};
+  // Copies and moves are member-wise: a moved-from value keeps a zero fast form and no term
+  // map, which is 0.
+  // NOLINTNEXTLINE(google-explicit-constructor): integers read naturally in formulas
+  exact(long value) {
+    if (words::bit_length(words::magnitude(value)) <= fast_bits) {
+      fast_.num[0] = value;
+    } else {
+      set_large_integer(value);
     }
-    return *this;
   }
-  ~exact() { release(); }
-  exact(long value);  // NOLINT(google-explicit-constructor): integers read naturally in formulas
   explicit exact(const cln::cl_RA& value);
 
   /// sqrt(r) for a rational r >= 0; throws std::domain_error for r < 0.
   static exact sqrt_of(const cln::cl_RA& r);
 
-  bool is_zero() const;
+  bool is_zero() const {
+    if (const fast_form* f = fast()) {
+      std::int64_t any = 0;
+      for (const std::int64_t n : f->num) any |= n;
+      return any == 0;
+    }
+    return general().empty();
+  }
   /// True when the value is rational (no radical term).
   bool is_rational() const;
   /// True when the value is held in the fast form (Q(sqrt 2, sqrt 3, t) with small integers):
   /// such a value owns no reference-counted CLN number, so threads may share its copies.
-  bool in_fast_form() const { return fast(); }
+  bool in_fast_form() const { return general_.empty_handle(); }
   /// The value as a rational; precondition: is_rational().
   cln::cl_RA rational_value() const;
-  /// True, with the value in `value`, when it is an integer below 2^27 in magnitude, so that
-  /// integer-only work (the quarter-turn matrices) can run on machine words.
-  bool small_integer(long& value) const;
-  /// True, with value = (num[0] + num[1] sqrt(2) + num[2] sqrt(3) + num[3] sqrt(6) + t (num[4]
-  /// + ... + num[7] sqrt(6))) / 2^exponent, reduced, when the value is held in the fast form
-  /// over a power of two (every cosine of the lattice and their products), so that checks and
-  /// sums can run on machine words.
-  bool dyadic_parts(std::array<std::int64_t, 8>& num, int& exponent) const;
-  /// The value num / den on that basis (den > 0, else std::domain_error; reduced here, held in
-  /// whichever form fits).
-  static exact from_parts(std::array<std::int64_t, 8> num, std::int64_t den);
+  /// The value on machine words, on the basis of N elements (word_number.hpp): overflowed
+  /// unless it is in the fast form with no part outside that basis (N = 1: rational; N = 4: no
+  /// t; N = 8: any fast form).
+  template <std::size_t N>
+  word_number<N> words() const;
+  /// The value of w (precondition: w.fits(), else std::logic_error), reduced, held in
+  /// whichever form fits.
+  template <std::size_t N, typename Word>
+  static exact from_words(const word_number<N, Word>& w);
+  /// The value num / den on the fast form's basis (den > 0, else std::domain_error; reduced
+  /// here, held in whichever form fits).
+  static exact from_parts(const std::array<std::int64_t, 8>& num, std::int64_t den);
   /// -1, 0 or +1, decided exactly (the value is known to be non-zero before any rounding).
   int sign() const;
   double to_double() const;
@@ -88,8 +151,7 @@ class exact {
   /// denominator, e.g. "0", "-1", "1/2", "sqrt(2)/2", "-sqrt(3)/3", "(sqrt(2) + sqrt(6))/4",
   /// "sqrt(2 + sqrt(2))/2". SymPy and Maxima both parse it.
   std::string to_string() const;
-  /// Appends to_string() to out; values of the fast form are printed once per thread and then
-  /// copied from a cache (a step-15 report prints the same few hundred values millions of times).
+  /// Appends to_string() to out.
   void append_to(std::string& out) const;
 
   /// Basis element -> coefficient; {1, false} holds the rational part.
@@ -106,13 +168,10 @@ class exact {
   /// 1/x; throws std::domain_error for x = 0.
   exact inverse() const;
 
-  /// Inline because the grid's grouping and the theorems compare hundreds of thousands of
-  /// entries: equal words are the same fast form or a share of the same term map; otherwise two
-  /// fast forms differ, and only a value in the general form needs a closer look.
+  /// Equal values have one representation (see fast_), so this compares representations.
   friend bool operator==(const exact& a, const exact& b) {
-    if (a.fast_value_ == b.fast_value_) return true;
-    if (a.fast() && b.fast()) return false;
-    return general_equal(a, b);
+    if (!a.general_.empty_handle() || !b.general_.empty_handle()) return general_equal(a, b);
+    return a.fast_ == b.fast_;
   }
   /// A total order on representations (not on values): for maps and sorting, never for math.
   friend bool representation_less(const exact& a, const exact& b);
@@ -120,61 +179,77 @@ class exact {
   std::size_t representation_hash() const;
   friend bool operator!=(const exact& a, const exact& b) { return !(a == b); }
 
+  /// The fast form's limit: every numerator and the denominator have at most this many bits.
+  /// So the product of two fast forms always fits the wide word (2 * 56 + 6 <= 126 bits, see
+  /// word_number), and the fast arithmetic never needs CLN.
+  static constexpr int fast_bits = 56;
+  static_assert(2 * fast_bits + word_number<8>::product_bits + 1 <= word_number<8, int128>::capacity,
+                "fast forms multiply and add on the wide word");
+
  private:
-  // Two forms of one value, never both: the fast form for Q(sqrt(2), sqrt(3), t) with small
-  // integers, (num[0] + num[1] sqrt(2) + num[2] sqrt(3) + num[3] sqrt(6) + t (num[4] + ...
-  // + num[7] sqrt(6))) / den, reduced (gcd 1, den > 0, every entry below 2^56); and the
-  // general term map for everything else. A value the fast form can hold is always held in it,
-  // so each value has exactly one representation and == compares representations.
-  struct fast_form {
-    std::array<std::int64_t, 8> num{};
-    std::int64_t den = 1;
-    /// Word by word, without branches or a call to memcmp (which std::array's == makes): the
-    /// printing caches and the grid's grouping compare fast forms hundreds of thousands of times.
-    friend bool operator==(const fast_form& a, const fast_form& b) {
-      std::uint64_t differ = static_cast<std::uint64_t>(a.den ^ b.den);
-      for (std::size_t k = 0; k < 8; ++k) differ |= static_cast<std::uint64_t>(a.num[k] ^ b.num[k]);
-      return differ == 0;
-    }
-  };
-  struct fast_form_hash {
-    std::size_t operator()(const fast_form& f) const;
-  };
-  static const std::string& printed(const fast_form& f);
-  static bool general_equal(const exact& a, const exact& b);  ///< == once the fast forms differ
+  using fast_form = detail::fast_form;
+  /// The general form: the term map, shared (a value never changes once built, so copies cost
+  /// a reference count).
+  using general_form = detail::shared_terms;
+
+  /// Whether parts of these bit lengths fit the fast form: the one test both the word
+  /// arithmetic and the conversion from a term map apply, so that a value the fast form can
+  /// hold is always held in it, however it was made.
+  static bool fits_fast_form(int num_bits, int den_bits) { return num_bits <= fast_bits && den_bits <= fast_bits; }
+  static exact from_wide_words(const word_number<8, std::int64_t>& w);
+  static exact from_wide_words(const word_number<8, int128>& w);
+  static bool general_equal(const exact& a, const exact& b);  ///< == of two general forms
+  /// Appends the canonical string of a fast form to out (exact_printing.cpp caches them).
+  static void append_fast(const fast_form& f, std::string& out);
   static bool to_fast(const std::map<radical, cln::cl_RA>& terms, fast_form& out);
   friend exact rational(long p, long q);
   void set_terms(std::map<radical, cln::cl_RA> terms);  ///< stores in the fast form when it can
-  void add_term(std::map<radical, cln::cl_RA>& terms, const radical& r, const cln::cl_RA& coefficient) const;
-
-  // One value in 72 bytes: the fast form (den > 0), or, with den = 0 (which no fast form has),
-  // the general form: a pointer in num[0] to its term map, shared with a reference count
-  // because a value never changes once built, so that copies (matrices copy entries all the
-  // time) cost a pointer. Grids and tables hold tens of thousands of values, read over and
-  // over by every core, so the value stays this small (no flag or second pointer beside it).
-  struct general_block {
-    std::atomic<long> references;
-    std::map<radical, cln::cl_RA> terms;
-  };
-  bool fast() const { return fast_value_.den != 0; }
-  general_block* block() const {
-    general_block* b = nullptr;
-    std::memcpy(&b, fast_value_.num.data(), sizeof b);
-    return b;
+  void set_large_integer(long value);                   ///< an integer beyond fast_bits
+  const fast_form* fast() const { return general_.empty_handle() ? &fast_ : nullptr; }
+  /// Holds f (reduced, within fast_bits).
+  void set_fast(const fast_form& f) {
+    general_ = general_form();
+    fast_ = f;
   }
-  /// The term map of a value in the general form (precondition: !fast()).
-  const std::map<radical, cln::cl_RA>& general() const { return block()->terms; }
-  void retain() const { block()->references.fetch_add(1, std::memory_order_relaxed); }
-  /// Gives up this value's share of its term map, if any; the caller then overwrites fast_value_.
-  void release() noexcept {
-    if (fast()) return;
-    general_block* b = block();
-    if (b->references.fetch_sub(1, std::memory_order_acq_rel) == 1) delete b;
-  }
-  void set_general(std::map<radical, cln::cl_RA> terms);  ///< stores terms in the general form
+  /// Holds terms in the general form (precondition: the fast form cannot hold them).
+  void set_general(std::map<radical, cln::cl_RA> terms);
+  /// The term map of a value in the general form (precondition: !in_fast_form()).
+  const std::map<radical, cln::cl_RA>& general() const { return general_.terms(); }
 
-  fast_form fast_value_;
+  // Two members and no union, so that copying, moving and destroying stay the compiler's
+  // plain member-wise code. Exactly one representation per value: a value the fast form can
+  // hold (fits_fast_form) is held in fast_ with general_ empty; every other value in general_,
+  // with fast_ left 0 (so that a moved-from value, whose general_ is empty, is 0).
+  fast_form fast_;
+  general_form general_;
 };
+
+template <std::size_t N>
+word_number<N> exact::words() const {
+  const fast_form* f = fast();
+  if (f == nullptr) return word_number<N>::overflowed();
+  typename word_number<N>::numerators num{};
+  for (std::size_t k = 0; k < 8; ++k) {
+    if (k < N) {
+      num[k] = f->num[k];
+    } else if (f->num[k] != 0) {
+      return word_number<N>::overflowed();
+    }
+  }
+  return word_number<N>(num, f->den);
+}
+
+template <std::size_t N, typename Word>
+exact exact::from_words(const word_number<N, Word>& w) {
+  if (!w.fits()) throw std::logic_error("exact::from_words(): the words overflowed");
+  if constexpr (N == 8) {
+    return from_wide_words(w);
+  } else {
+    typename word_number<8, Word>::numerators num{};
+    for (std::size_t k = 0; k < N; ++k) num[k] = w.num()[k];
+    return from_wide_words(word_number<8, Word>(num, w.den()));
+  }
+}
 
 inline exact operator+(exact a, const exact& b) { return a += b; }
 inline exact operator-(exact a, const exact& b) { return a -= b; }

@@ -19,9 +19,9 @@ exact_matrix operator*(const exact_matrix& a, const exact_matrix& b);
 exact determinant(const exact_matrix& m);
 bool is_identity(const exact_matrix& m);
 
-/// Whether R^T R = I and det R = 1, decided on machine words when every entry is in
-/// Q(sqrt(2), sqrt(3)) over a power of two with small numerators (every matrix of the
-/// 15-degree grid); nullopt for any other matrix, which then needs exact arithmetic. Once
+/// Whether R^T R = I and det R = 1, decided on machine words (word_number) when every entry
+/// is a fast form in Q(sqrt(2), sqrt(3)) (every matrix of the 15-degree grid); nullopt when an
+/// entry is not or a word overflows, and the matrix then needs exact arithmetic. Once
 /// R^T R = I holds, det R = +-1 and r0 x r1 = det(R) r2 for the rows, so the sign is read from
 /// one component of that cross product.
 std::optional<bool> rotation_on_words(const exact_matrix& m);

@@ -2,7 +2,7 @@
 /// Polynomials and polynomial matrices: reading from GiNaC once, evaluating exactly many times.
 #include "rotproof/polynomial_matrix.hpp"
 
-#include "rotproof/basis_product.hpp"
+#include "rotproof/word_number.hpp"
 #include "rotproof/grid.hpp"
 #include "rotproof/parallel.hpp"
 
@@ -13,43 +13,16 @@
 namespace rotproof {
 namespace {
 
-// A value of Q(sqrt 2, sqrt 3) over a power of two with small numerators, on machine words:
-// every cosine and sine of a multiple of 15 degrees, and their products with the small
-// coefficients of a rotation polynomial. on_grid sums products of these without exact's
-// normalisation after each step, and makes one exact value per entry.
-struct plain_word {
-  std::array<std::int64_t, 4> num;  ///< on (1, sqrt 2, sqrt 3, sqrt 6)
-  int exponent;                     ///< the value is num / 2^exponent
-};
-
-constexpr std::int64_t word_limit = std::int64_t{1} << 20;
-
-std::optional<plain_word> plain_word_of(const exact& x) {
-  std::array<std::int64_t, 8> num{};
-  int exponent = 0;
-  if (!x.dyadic_parts(num, exponent) || !basis::no_nested_part(num)) return std::nullopt;
-  for (std::size_t k = 0; k < 4; ++k)
-    if (num[k] >= word_limit || num[k] <= -word_limit) return std::nullopt;
-  return plain_word{{num[0], num[1], num[2], num[3]}, exponent};
-}
-
-// sum_k p_k t_k over n terms, or nullopt when a factor lacks the form or the terms are too
-// many or too far apart in scale to sum on words. Factors below 2^20 give products below
-// 12 * 2^40 < 2^44; shifted by at most 8 bits and summed over at most 16 terms they stay below
-// 2^56.
-std::optional<exact> sum_on_words(const plain_word* p, const plain_word* t, std::size_t n) {
-  if (n > 16) return std::nullopt;
-  int top = 0;
-  for (std::size_t k = 0; k < n; ++k) top = std::max(top, p[k].exponent + t[k].exponent);
-  if (top > 56) return std::nullopt;  // the denominator 2^top must fit a word
-  std::array<std::int64_t, 8> sum{};
-  for (std::size_t k = 0; k < n; ++k) {
-    const int shift = top - p[k].exponent - t[k].exponent;
-    if (shift > 8) return std::nullopt;
-    const std::array<std::int64_t, 4> product = basis::multiply_plain<std::int64_t>(p[k].num.data(), t[k].num.data());
-    for (std::size_t i = 0; i < 4; ++i) sum[i] += product[i] * (std::int64_t{1} << shift);
-  }
-  return exact::from_parts(sum, std::int64_t{1} << top);
+// sum_k p_k t_k over n terms on words (word_number.hpp), or nullopt when a word overflowed:
+// on_grid sums products of cosines and sines this way, without exact's normalisation after
+// each step, and makes one exact value per entry.
+std::optional<exact> sum_on_words(const word_number<4>* p, const word_number<4>* t, std::size_t n) {
+  // The first product starts the sum: a sum with 0/1 would scale it to a second denominator.
+  if (n == 0) return exact();
+  word_number<4> sum = p[0] * t[0];
+  for (std::size_t k = 1; k < n; ++k) sum = sum + p[k] * t[k];
+  if (!sum.fits()) return std::nullopt;
+  return exact::from_words(sum);
 }
 
 }  // namespace
@@ -139,12 +112,11 @@ void polynomial_matrix::on_grid(int step, const std::function<exact_matrix&(std:
   // coefficient with the first two angles' (shared by the n triples (a, b, *)).
   struct factors {
     std::vector<exact> values;
-    std::vector<plain_word> words;
+    std::vector<word_number<4>> words;
     bool on_words = true;
     void add(exact value) {
-      const std::optional<plain_word> w = plain_word_of(value);
-      on_words = on_words && w.has_value();
-      words.push_back(w.value_or(plain_word{}));
+      words.push_back(value.words<4>());
+      on_words = on_words && words.back().fits();
       values.push_back(std::move(value));
     }
   };

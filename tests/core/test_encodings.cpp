@@ -162,9 +162,12 @@ TEST_CASE("encodings: the quaternion check on machine words agrees with exact ar
     INFO("step 15, orientation " << o.index);
     CHECK(unit_and_rebuilds_on_words(o.q, o.matrix) == true);
   }
-  // Off the form (a component of 1/3): left to exact arithmetic.
+  // Any fast form is on words, a component of 1/3 too (and that is no unit quaternion).
   const quaternion third{rational(1, 3), 0, 0, 0};
-  CHECK_FALSE(unit_and_rebuilds_on_words(third, identity_matrix()).has_value());
+  CHECK(unit_and_rebuilds_on_words(third, identity_matrix()) == false);
+  // Off the fast form (sqrt 5): left to exact arithmetic.
+  const quaternion root5{exact::sqrt_of(5) * rational(1, 5), exact::sqrt_of(5) * rational(2, 5), 0, 0};
+  CHECK_FALSE(unit_and_rebuilds_on_words(root5, identity_matrix()).has_value());
 }
 
 TEST_CASE("encodings: the axis-angle check on machine words agrees with Rodrigues in exact arithmetic", "[encodings]") {

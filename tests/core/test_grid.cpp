@@ -212,10 +212,14 @@ TEST_CASE("grid: rotation_on_words agrees with exact arithmetic and refutes wron
   CHECK(leading[0] > 0);
   CHECK(leading[1] > 0);
   CHECK(leading[2] > 0);
-  // Entries off Q(sqrt 2, sqrt 3) over a power of two are left to exact arithmetic.
+  // Any fast form of Q(sqrt 2, sqrt 3) is on words, over 3 too; entries with t or off the fast
+  // form are left to exact arithmetic.
   exact_matrix third = identity;
   third[0][0] = rational(1, 3);
-  CHECK_FALSE(rotation_on_words(third).has_value());
+  CHECK(rotation_on_words(third) == std::optional<bool>(false));
+  exact_matrix root5 = identity;
+  root5[2][2] = exact::sqrt_of(5);
+  CHECK_FALSE(rotation_on_words(root5).has_value());
   exact_matrix nested = identity;
   nested[1][1] = exact::nested_root();
   CHECK_FALSE(rotation_on_words(nested).has_value());
@@ -297,11 +301,10 @@ TEST_CASE("grid: on_grid agrees with exact evaluation for every convention", "[g
 }
 
 TEST_CASE("grid: rotation_on_words leaves large numerators to exact arithmetic", "[grid]") {
-  // An entry with a numerator near 2^55 beside one over 2^9: scaling to one denominator would
-  // overflow a word, so the words path must decline (and exact arithmetic refutes the matrix).
+  // An entry near 2^55: its square overflows a word, so the words path must decline (and
+  // exact arithmetic refutes the matrix).
   exact_matrix m = identity_matrix();
-  m[0][0] = rational(511, 512);
-  m[0][1] = exact(1L << 55);
+  m[0][0] = exact(1L << 55);
   CHECK_FALSE(rotation_on_words(m).has_value());
   exact_matrix near_limit = identity_matrix();
   near_limit[0][0] = rational(1, 1L << 13);  // the 1s scale to 2^13, just inside the words
