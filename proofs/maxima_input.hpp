@@ -3,7 +3,7 @@
 /// certifies (its closed form, its grid matrices and its table).
 #pragma once
 
-#include "report/maxima_script.hpp"
+#include "rotproof/maxima_input.hpp"
 #include "theorem.hpp"
 
 #include <string>
