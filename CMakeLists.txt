@@ -40,6 +40,18 @@ target_compile_options(rotproof_warnings INTERFACE
   -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
   $<$<BOOL:${ROTPROOF_WERROR}>:-Werror>)
 
+# Layers: core (src/rotproof) at the bottom; proofs, report and validate each on the core alone;
+# the cli on top. Each layer hands out an include root that holds its own headers and nothing
+# else, so including another layer's header fails to compile unless that layer is linked
+# (tests/layers also catches what compiles only by luck: a layer reached through another one,
+# a link nothing includes, a path climbing out with "..").
+# The sources stay where they are: core, report and validate keep their "rotproof/", "report/"
+# and "validate/" spellings through a per-layer root in the build tree holding one symbolic link
+# to the layer's directory, and proofs/ and src/cli/ are roots already, included by bare name.
+# Moving headers into per-layer include/ trees would have done the same at the price of moving
+# every header and editing the paths in every file that includes one.
+include(cmake/rotproof_layers.cmake)
+
 configure_file(src/rotproof/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rotproof/version.hpp @ONLY)
 
 add_subdirectory(src/rotproof)

@@ -13,5 +13,5 @@ add_library(rotproof_proofs
   twenty_four.cpp
   unit_determinant.cpp)
 add_library(rotproof::proofs ALIAS rotproof_proofs)
-target_include_directories(rotproof_proofs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+rotproof_layer(rotproof_proofs)
 target_link_libraries(rotproof_proofs PUBLIC rotproof::core PRIVATE rotproof_warnings)

@@ -2,7 +2,7 @@
 # Forked workers for --convention all, and the error reporting they share with main: a library
 # of their own, so that tests/cli can run them with jobs that fail on purpose.
 add_library(rotproof_cli_workers STATIC failure.cpp ordered_children.cpp)
-target_include_directories(rotproof_cli_workers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+rotproof_layer(rotproof_cli_workers)
 target_link_libraries(rotproof_cli_workers PRIVATE rotproof::core rotproof_warnings)
 
 add_executable(rotproof main.cpp convention_option.cpp conventions_command.cpp every_convention.cpp handout_command.cpp
@@ -11,5 +11,5 @@ add_executable(rotproof main.cpp convention_option.cpp conventions_command.cpp e
 target_sources(rotproof PRIVATE detect_command.cpp validate_command.cpp vectors_command.cpp)
 target_link_libraries(rotproof PRIVATE rotproof::validate rotproof_allocator rotproof_cli_workers)
 target_link_libraries(rotproof PRIVATE rotproof::core rotproof::proofs rotproof::report CLI11::CLI11
-                                       rotproof_warnings)
+                                       nlohmann_json::nlohmann_json ${ROTPROOF_FMT} rotproof_warnings)
 set_target_properties(rotproof PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,9 +15,10 @@ add_library(rotproof_report
   table_latex.cpp
   table_markdown.cpp)
 add_library(rotproof::report ALIAS rotproof_report)
+rotproof_layer(rotproof_report PREFIX report)
 target_link_libraries(rotproof_report
-  PUBLIC rotproof::core nlohmann_json::nlohmann_json
-  PRIVATE rotproof_warnings)
+  PUBLIC rotproof::core
+  PRIVATE nlohmann_json::nlohmann_json rotproof_warnings)
 # The handout's PDF and SVG are drawn with cairo (libcairo2-dev).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 rotproof_use_static_archives(CAIRO)

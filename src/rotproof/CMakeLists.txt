@@ -16,8 +16,9 @@ add_library(rotproof_core
   symbolic.cpp
   table_builder.cpp)
 add_library(rotproof::core ALIAS rotproof_core)
+rotproof_layer(rotproof_core PREFIX rotproof)
+# version.hpp is configured into generated/rotproof/, a root of its own with nothing else in it.
 target_include_directories(rotproof_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 # BUILD_INTERFACE: a static library exports even its PRIVATE links; the warnings stay ours.

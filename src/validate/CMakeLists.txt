@@ -29,6 +29,7 @@ add_library(rotproof_validate
   vectors.cpp
   verdict_report.cpp)
 add_library(rotproof::validate ALIAS rotproof_validate)
+rotproof_layer(rotproof_validate PREFIX validate)
 find_package(Threads REQUIRED)
 target_link_libraries(rotproof_validate
   PUBLIC rotproof::core

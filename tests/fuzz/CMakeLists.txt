@@ -15,10 +15,13 @@ if(ROTPROOF_FUZZ)
   endif()
   find_package(FastFloat REQUIRED)
   set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # The readers include validate's headers and no other layer's.
+  get_target_property(validate_root rotproof_validate ROTPROOF_LAYER_ROOT)
   foreach(reader csv jsonl)
-    # The reader sources compiled into the target itself, so that they are instrumented too.
+    # The reader sources compiled into the target itself, so that they are instrumented too:
+    # it takes validate's include root without linking validate.
     add_executable(fuzz_${reader}_reader fuzz_${reader}_reader.cpp ${ROTPROOF_VALIDATE_READER_SOURCES})
-    target_include_directories(fuzz_${reader}_reader PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_include_directories(fuzz_${reader}_reader PRIVATE ${validate_root})
     target_compile_options(fuzz_${reader}_reader PRIVATE ${fuzz_flags})
     target_link_options(fuzz_${reader}_reader PRIVATE ${fuzz_flags})
     target_link_libraries(fuzz_${reader}_reader PRIVATE FastFloat::fast_float rotproof_warnings)
