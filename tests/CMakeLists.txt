@@ -25,3 +25,4 @@ add_subdirectory(package)
 add_subdirectory(validate)
 add_subdirectory(fuzz)
 add_subdirectory(conventions)
+add_subdirectory(layers)  # last: it checks every target defined before it

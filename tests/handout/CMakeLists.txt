@@ -6,7 +6,7 @@ rotproof_catch_test(handout_tests
     test_handout_geometry.cpp
     test_handout_render.cpp
     test_handout_symbolic.cpp
-  LIBS rotproof::report)
+  LIBS rotproof::report rotproof::core)
 foreach(case cli reproducible convention pdflatex html)
   add_test(NAME handout:${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handout_test.sh $<TARGET_FILE:rotproof> ${case})

@@ -6,7 +6,7 @@ if(NOT ROTPROOF_MAXIMA)
   set(ROTPROOF_MAXIMA maxima)
 endif()
 add_executable(maxima_tests test_maxima.cpp)
-target_link_libraries(maxima_tests PRIVATE Catch2::Catch2WithMain rotproof_warnings rotproof::proofs rotproof::report)
+target_link_libraries(maxima_tests PRIVATE Catch2::Catch2WithMain rotproof_warnings rotproof::core rotproof::proofs rotproof::report)
 target_compile_definitions(maxima_tests PRIVATE ROTPROOF_MAXIMA="${ROTPROOF_MAXIMA}"
                                                 ROTPROOF_CLI="$<TARGET_FILE:rotproof>")
 add_dependencies(maxima_tests rotproof)
