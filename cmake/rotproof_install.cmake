@@ -1,4 +1,4 @@
-# Install rules: the rotproof binary, rotproof_core with its headers, and the CMake package
+# Install rules: the rotproof binary, rotproof_core with its public headers, and the CMake package
 # (rotproofConfig.cmake, version file, exported targets) so that find_package(rotproof) works.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -12,8 +12,19 @@ install(TARGETS rotproof_core EXPORT rotproofTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rotproof RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/rotproof/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotproof
-        FILES_MATCHING PATTERN "*.hpp")
+# The public headers only: what a user of rotproof::core includes (the orientation table of a
+# convention, as tests/package/consumer builds it) and every header those include in turn. The
+# rest of src/rotproof serves the other layers and is not promised to anyone. A header added here
+# must bring its own includes along: tests/package compiles each installed header on its own.
+set(ROTPROOF_PUBLIC_HEADERS
+  table_builder.hpp       # build_orientation_table: the consumer's entry point
+  convention.hpp          # included by table_builder.hpp, encodings.hpp
+  orientation_table.hpp   # included by table_builder.hpp
+  encodings.hpp           # included by orientation_table.hpp
+  exact_matrix.hpp        # included by orientation_table.hpp, encodings.hpp
+  exact.hpp)              # included by exact_matrix.hpp
+list(TRANSFORM ROTPROOF_PUBLIC_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/src/rotproof/)
+install(FILES ${ROTPROOF_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotproof)
 install(FILES ${PROJECT_BINARY_DIR}/generated/rotproof/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotproof)
 
 install(EXPORT rotproofTargets NAMESPACE rotproof:: DESTINATION ${ROTPROOF_CMAKE_DIR})

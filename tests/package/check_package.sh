@@ -16,6 +16,15 @@ cmake --install "$build_dir" --prefix "$tmp/prefix" >"$tmp/install.log" || { cat
 for f in bin/rotproof include/rotproof/table_builder.hpp include/rotproof/version.hpp; do
   [ -e "$tmp/prefix/$f" ] || fail "$f is not installed"
 done
+# Each installed header compiles on its own against the prefix alone: whatever a public header
+# includes of ours is installed too.
+read -r -a ginac_flags <<<"$(pkg-config --cflags ginac)"
+read -r -a extra_flags <<<"$flags"
+for header in "$tmp"/prefix/include/rotproof/*.hpp; do
+  name=rotproof/$(basename "$header")
+  echo "#include <$name>" | "$cxx" -std=c++17 -fsyntax-only "${extra_flags[@]}" -I"$tmp/prefix/include" "${ginac_flags[@]}" -x c++ - \
+    >"$tmp/header.log" 2>&1 || { cat "$tmp/header.log"; fail "the installed $name does not compile on its own"; }
+done
 # The library directory is lib/ or lib/<multiarch>/, depending on the configured prefix.
 config=$(find "$tmp/prefix" -name rotproofConfig.cmake)
 [ -n "$config" ] || fail "rotproofConfig.cmake is not installed"
