@@ -19,6 +19,8 @@ rotproof_layer(rotproof_report PREFIX report)
 target_link_libraries(rotproof_report
   PUBLIC rotproof::core
   PRIVATE nlohmann_json::nlohmann_json rotproof_warnings)
+# table_latex.cpp prints CLN integers itself; CLN comes with GiNaC's pkg-config module.
+target_link_libraries(rotproof_report PRIVATE PkgConfig::GINAC)
 # The handout's PDF and SVG are drawn with cairo (libcairo2-dev).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 rotproof_use_static_archives(CAIRO)

@@ -34,3 +34,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(rotproof_validate
   PUBLIC rotproof::core
   PRIVATE FastFloat::fast_float ${ROTPROOF_FMT} nlohmann_json::nlohmann_json Threads::Threads $<BUILD_INTERFACE:rotproof_warnings>)
+# precise.cpp re-checks in CLN floats itself; CLN comes with GiNaC's pkg-config module.
+target_link_libraries(rotproof_validate PRIVATE PkgConfig::GINAC)

@@ -2,4 +2,4 @@
 rotproof_catch_test(core_tests
   SOURCES test_convention.cpp test_exact.cpp test_angles.cpp test_encodings.cpp test_euler.cpp test_grid.cpp
           test_parallel.cpp test_symbolic.cpp test_table_builder.cpp
-  LIBS rotproof::core)
+  LIBS rotproof::core PkgConfig::GINAC)

@@ -9,4 +9,4 @@ rotproof_catch_test(report_tests
     test_table_json.cpp
     test_table_latex.cpp
     test_table_markdown.cpp
-  LIBS rotproof::report rotproof::core)
+  LIBS rotproof::report rotproof::core nlohmann_json::nlohmann_json)
