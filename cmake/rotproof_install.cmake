@@ -22,7 +22,9 @@ set(ROTPROOF_PUBLIC_HEADERS
   orientation_table.hpp   # included by table_builder.hpp
   encodings.hpp           # included by orientation_table.hpp
   exact_matrix.hpp        # included by orientation_table.hpp, encodings.hpp
-  exact.hpp)              # included by exact_matrix.hpp
+  exact.hpp               # included by exact_matrix.hpp
+  word_number.hpp         # included by exact.hpp
+  basis_product.hpp)      # included by word_number.hpp
 list(TRANSFORM ROTPROOF_PUBLIC_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/src/rotproof/)
 install(FILES ${ROTPROOF_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotproof)
 install(FILES ${PROJECT_BINARY_DIR}/generated/rotproof/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotproof)
