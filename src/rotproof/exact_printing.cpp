@@ -99,7 +99,7 @@ std::string fast_form_string(const std::array<std::int64_t, 8>& num, std::int64_
 void exact::append_fast(const fast_form& f, std::string& out) {
   // One cache per thread (reports print on every core), so no locking; bounded, because a
   // long validate run may meet values without end. Open addressing over a power of two of
-  // slots: a step-15 prove and table look up about 400,000 values among a few thousand.
+  // slots, kept at most half full: a report prints few distinct values very many times.
   struct entry {
     bool used = false;
     fast_form key;

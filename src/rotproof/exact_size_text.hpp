@@ -8,13 +8,11 @@
 
 namespace rotproof {
 
-/// What write(buffer) appends to an empty buffer, in a string holding exactly that many bytes.
-/// Why: the step-15 reports build tens of thousands of texts whose length is known only once
-/// written (a printed matrix, a JSON orientation, a certificate step). Grown in place, most
-/// outgrew any fixed reservation and were copied to twice the capacity, so that a quarter of
-/// the memory they took was never written. Here the growing happens in a buffer that each
-/// thread keeps (one per nesting depth, so write may itself call this), and each text is then
-/// copied once into its own allocation.
+/// What write(buffer) appends to an empty buffer, in a string holding exactly that many bytes:
+/// for the many texts (printed matrices, JSON orientations, certificate steps) whose length is
+/// known only once written and which are kept, so that each keeps no unwritten capacity. The
+/// growing happens in a buffer each thread keeps (one per nesting depth, so write may itself
+/// call this), and each text is then copied once into its own allocation.
 template <typename Write>
 std::string exact_size_text(const Write& write) {
   thread_local std::vector<std::unique_ptr<std::string>> buffers;  // unique_ptr: stable across growth

@@ -200,8 +200,9 @@ TEST_CASE("PDF pixels: pages are drawn, cells have ink, gutters between cells st
 TEST_CASE("SVG: one canvas with the pages stacked, byte-reproducible", "[handout][svg]") {
   const std::string a = handout_to_svg(test::hab_handout());
   const std::string b = handout_to_svg(test::hab_handout());
+  // cairo numbers its surfaces and glyphs process-wide, so the second drawing gets other ids
+  // from cairo: equal bytes show that the ids are renumbered by content (no test names them).
   CHECK((a == b));  // not CHECK(a == b): Catch would print the whole SVG on failure
-  CHECK(a.find("id=\"surface1\"") != std::string::npos);
   CHECK(a.rfind("<?xml", 0) == 0);
   CHECK(a.find("viewBox=\"0 0 595.276 2549.67\"") != std::string::npos);  // 3 pages and 2 rules of 12 pt
   CHECK(a.find("</svg>") != std::string::npos);
