@@ -12,10 +12,10 @@ namespace rotproof::cli {
 
 struct handout_options {
   convention_choice convention;
-  int step = 90;
-  unsigned threads = 0;          ///< --threads; 0: the default (ROTPROOF_THREADS, else one per core)  ///< grid step in degrees (validated by add_step_option)
-  std::string format = "pdf";  ///< pdf, svg, tex or html
-  std::string output;          ///< empty: stdout
+  int step = 90;                ///< grid step in degrees (validated by add_step_option)
+  unsigned threads = 0;         ///< --threads; 0: the default (ROTPROOF_THREADS, else one per core)
+  std::string format = "pdf";   ///< pdf, svg, tex or html
+  std::string output;           ///< empty: stdout
 };
 
 /// Registers the subcommand; returns it so main can tell whether it was chosen.
