@@ -5,9 +5,12 @@
 #include <nlohmann/json.hpp>
 
 namespace rotproof {
+namespace {
 
-std::string certificates_to_json(const std::vector<certificate>& certificates) {
-  using json = nlohmann::ordered_json;
+using json = nlohmann::ordered_json;
+
+// Adds "theorems" and "summary" to document, after whatever members it already has.
+void add_certificates(json& document, const std::vector<certificate>& certificates) {
   json theorems = json::array();
   int proven = 0;
   int refuted = 0;
@@ -30,13 +33,26 @@ std::string certificates_to_json(const std::vector<certificate>& certificates) {
       case verdict::undecided: ++undecided; break;
     }
   }
-  json document = json::object();
   document["theorems"] = std::move(theorems);
   document["summary"] = json{{"theorems", certificates.size()},
                              {"proven", proven},
                              {"refuted", refuted},
                              {"undecided", undecided}};
+}
+
+}  // namespace
+
+std::string certificates_to_json(const std::vector<certificate>& certificates) {
+  json document = json::object();
+  add_certificates(document, certificates);
   return document.dump(2) + "\n";
+}
+
+std::string certificates_to_json_element(const std::vector<certificate>& certificates, const std::string& convention_id) {
+  json element = json::object();
+  element["convention"] = convention_id;  // first: ordered_json keeps the order of insertion
+  add_certificates(element, certificates);
+  return element.dump(2);
 }
 
 }  // namespace rotproof

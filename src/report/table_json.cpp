@@ -104,9 +104,9 @@ void write_orientation(std::string& out, const orientation& o, const std::array<
   out += "\n    }";
 }
 
-}  // namespace
-
-std::vector<std::string> table_to_json_pieces(const orientation_table& table) {
+// The document's text in pieces; final_newline: as a document of its own, else as an array
+// element.
+std::vector<std::string> table_pieces(const orientation_table& table, bool final_newline) {
   json convention = json::object();
   convention["name"] = table.convention_name;
   convention["sequence"] = table.sequence;
@@ -158,8 +158,16 @@ std::vector<std::string> table_to_json_pieces(const orientation_table& table) {
     pieces.push_back("\n  ]");
   }
   pieces.back() += text.substr(at + quoted_marker.size());
-  pieces.back() += '\n';
+  if (final_newline) pieces.back() += '\n';
   return pieces;
+}
+
+}  // namespace
+
+std::vector<std::string> table_to_json_pieces(const orientation_table& table) { return table_pieces(table, true); }
+
+std::vector<std::string> table_to_json_element_pieces(const orientation_table& table) {
+  return table_pieces(table, false);
 }
 
 std::string table_to_json(const orientation_table& table) {

@@ -17,4 +17,8 @@ std::string table_to_json(const orientation_table& table);
 /// after another, a fine step's table is never copied into one string.
 std::vector<std::string> table_to_json_pieces(const orientation_table& table);
 
+/// The table as an element of `table --convention all`'s array (json_array.hpp): the pieces of
+/// table_to_json_pieces without the final newline (the object names its convention already).
+std::vector<std::string> table_to_json_element_pieces(const orientation_table& table);
+
 }  // namespace rotproof

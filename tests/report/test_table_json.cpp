@@ -1,7 +1,10 @@
 /// @file
-/// table_to_json: shape, key order and exact strings, on the real and a hand-made table.
+/// table_to_json: shape, key order and exact strings, on the real and a hand-made table; the
+/// table as an element of --convention all's array.
 #include "json_keys.hpp"
+#include "report/json_array.hpp"
 #include "report/table_json.hpp"
+#include "report/text_pieces.hpp"
 #include "rotproof/convention.hpp"
 #include "sample_tables.hpp"
 
@@ -13,6 +16,7 @@
 #include <vector>
 
 using rotproof::table_to_json;
+using rotproof::table_to_json_element_pieces;
 using rotproof::test::real_table;
 using rotproof::test::tricky_table;
 using ojson = nlohmann::ordered_json;
@@ -130,4 +134,24 @@ TEST_CASE("table_to_json: escaped angle names and an empty combination list prin
   text = table_to_json(table);
   CHECK(text.find("\"combinations\": []") != std::string::npos);
   CHECK(ojson::parse(text).dump(2) + "\n" == text);
+}
+
+TEST_CASE("table_to_json_element_pieces: the document without its final newline, framed into an array", "[report][json]") {
+  const rotproof::orientation_table real = real_table();
+  const rotproof::orientation_table tricky = tricky_table({"a", "b", "c"});
+  const std::string element = rotproof::joined(table_to_json_element_pieces(real));
+  // What `table --convention ID --format json` printed, up to its closing brace.
+  CHECK(element + "\n" == table_to_json(real));
+  const std::string array = std::string(rotproof::json_array_opening) + element +
+                            std::string(rotproof::json_array_separator) +
+                            rotproof::joined(table_to_json_element_pieces(tricky)) +
+                            std::string(rotproof::json_array_closing);
+  REQUIRE(array.compare(0, 3, "[\n{") == 0);
+  CHECK(array.compare(array.size() - 4, 4, "}\n]\n") == 0);
+  CHECK(array.find("\n},\n{\n") == element.size());  // the separator right after the first closing brace
+  const ojson parsed = ojson::parse(array);
+  REQUIRE(parsed.is_array());
+  REQUIRE(parsed.size() == 2);
+  CHECK(parsed[0] == ojson::parse(table_to_json(real)));
+  CHECK(parsed[1] == ojson::parse(table_to_json(tricky)));
 }
