@@ -6,26 +6,21 @@
 #include "ordered_children.hpp"
 #include "output.hpp"
 
+#include "report/json_array.hpp"
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
 #include <csignal>
 #include <iostream>
 #include <optional>
-#include <stdexcept>
 #include <string_view>
 #include <utility>
 
 namespace rotproof::cli {
 
 part_framing json_array_framing() {
-  return {"[\n", ",\n", [](const std::vector<int>&) { return std::string("\n]\n"); }};
-}
-
-void drop_final_newline(std::vector<std::string>& pieces, const char* source) {
-  while (!pieces.empty() && pieces.back().empty()) pieces.pop_back();
-  if (pieces.empty() || pieces.back().back() != '\n') throw std::logic_error(std::string(source) + ": unexpected shape");
-  pieces.back().pop_back();
+  return {std::string(json_array_opening), std::string(json_array_separator),
+          [](const std::vector<int>&) { return std::string(json_array_closing); }};
 }
 
 int write_every_convention(bool passive, const std::string& output, const part_framing& framing,
@@ -42,10 +37,16 @@ int write_every_convention(bool passive, const std::string& output, const part_f
         // with the others.
         set_thread_cap(1);
         convention_part part = make_part(conventions[index]);
-        if (index > 0) part.pieces.insert(part.pieces.begin(), framing.separator);
         return job_output{std::move(part.pieces), part.code};
       },
-      [&](const std::vector<std::string>& pieces) { out->write(std::vector<std::string_view>(pieces.begin(), pieces.end())); });
+      [&, written = std::size_t{0}](const std::vector<std::string>& pieces) mutable {
+        // Parts come in index order: every one but the first follows a separator.
+        std::vector<std::string_view> views;
+        views.reserve(pieces.size() + 1);
+        if (written++ > 0) views.emplace_back(framing.separator);
+        views.insert(views.end(), pieces.begin(), pieces.end());
+        out->write(views);
+      });
 
   int code = exit_ok;
   for (std::size_t i = 0; i < codes.size(); ++i) {

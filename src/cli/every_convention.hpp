@@ -25,14 +25,8 @@ struct part_framing {
   std::function<std::string(const std::vector<int>& codes)> closing;
 };
 
-/// The framing of a JSON array ("[", ",", "]" on lines of their own), for parts that are JSON
-/// values without a final newline (see drop_final_newline).
+/// The framing of a JSON array of the report layer's array elements (report/json_array.hpp).
 part_framing json_array_framing();
-
-/// Removes the newline that ends a text in pieces (empty last pieces dropped first), so that an
-/// array separator can follow its closing brace; throws std::logic_error naming `source` when
-/// the text does not end with one.
-void drop_final_newline(std::vector<std::string>& pieces, const char* source);
 
 /// Writes make_part(c) for every convention c of all_conventions() (passive when asked) to
 /// output (stdout when empty or "-", else a file replaced atomically once all is written),

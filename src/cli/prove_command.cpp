@@ -12,7 +12,6 @@
 #include "theorem.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace rotproof::cli {
 
@@ -68,12 +67,7 @@ int prove_every_convention(const prove_options& options, const std::vector<const
     for (const certificate& c : certificates)
       if (c.outcome != verdict::proven) part.code = exit_refuted;
     if (json) {
-      const std::string object = certificates_to_json(certificates);
-      // The object opens with "{\n": splice the name in after the brace. An id is letters, '-',
-      // ',' and ' ': nothing JSON escapes.
-      if (object.rfind("{\n", 0) != 0) throw std::logic_error("certificates_to_json(): unexpected shape");
-      part.pieces.push_back("{\n  \"convention\": \"" + conv.full_id() + "\",\n" + object.substr(2));
-      drop_final_newline(part.pieces, "certificates_to_json()");
+      part.pieces.push_back(certificates_to_json_element(certificates, conv.full_id()));
     } else {
       part.pieces = certificates_to_text_pieces(certificates);
       part.pieces.insert(part.pieces.begin(), "convention: " + conv.full_id() + "\n\n");

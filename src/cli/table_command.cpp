@@ -42,8 +42,7 @@ int table_every_convention(const table_options& options) {
     const orientation_table table = build_orientation_table(conv, options.step);
     convention_part part;
     if (json) {
-      part.pieces = table_to_json_pieces(table);
-      drop_final_newline(part.pieces, "table_to_json_pieces()");
+      part.pieces = table_to_json_element_pieces(table);
     } else {
       part.pieces.push_back(table_to_markdown(table));
     }
