@@ -36,8 +36,7 @@ int write_every_convention(bool passive, const std::string& output, const part_f
         // The workers already keep the cores busy: more threads in each would only take turns
         // with the others.
         set_thread_cap(1);
-        convention_part part = make_part(conventions[index]);
-        return job_output{std::move(part.pieces), part.code};
+        return make_part(conventions[index]);
       },
       [&, written = std::size_t{0}](const std::vector<std::string>& pieces) mutable {
         // Parts come in index order: every one but the first follows a separator.

@@ -2,6 +2,8 @@
 /// `--convention all`: one subcommand's output for each of the 24 conventions, computed two (or as many as there are cores) at a time.
 #pragma once
 
+#include "convention_part.hpp"
+
 #include "rotproof/convention.hpp"
 
 #include <functional>
@@ -9,13 +11,6 @@
 #include <vector>
 
 namespace rotproof::cli {
-
-/// One convention's part of the output, and its exit code (0, or 1 for prove when a theorem
-/// is refuted or undecided).
-struct convention_part {
-  std::vector<std::string> pieces;
-  int code = 0;
-};
 
 /// How the parts are framed: opening, then the parts with separator between them, then
 /// closing(codes) made from the parts' exit codes (index-aligned with all_conventions()).

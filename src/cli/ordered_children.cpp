@@ -97,15 +97,15 @@ bool write_pieces_fully(int fd, const std::vector<std::string>& pieces) {
 bool is_result(int code) { return code == exit_ok || code == exit_refuted; }
 
 // A worker: jobs in, outputs out, until its job pipe ends. Never returns into the parent's code.
-[[noreturn]] void run_worker(int jobs_fd, int results_fd, const std::function<job_output(std::size_t)>& job) {
+[[noreturn]] void run_worker(int jobs_fd, int results_fd, const std::function<convention_part(std::size_t)>& job) {
   try {
     std::uint32_t index = 0;
     while (read_fully(jobs_fd, &index, sizeof index)) {
-      job_output output;
+      convention_part output;
       try {
         output = job(index);
       } catch (...) {
-        output = job_output{{}, report_current_exception()};
+        output = convention_part{{}, report_current_exception()};
       }
       if (std::fflush(nullptr) != 0 && is_result(output.code)) {
         std::fputs("rotproof: cannot flush the output streams\n", stderr);
@@ -151,7 +151,7 @@ int reap(pid_t pid) {
 }  // namespace
 
 std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
-                                         const std::function<job_output(std::size_t index)>& job,
+                                         const std::function<convention_part(std::size_t index)>& job,
                                          const std::function<void(const std::vector<std::string>& pieces)>& write) {
   if (n == 0) return {};
   if (n >= UINT32_MAX) throw std::logic_error("run_ordered_in_children(): too many jobs");

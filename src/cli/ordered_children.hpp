@@ -2,6 +2,8 @@
 /// Runs numbered jobs in a few forked worker processes and writes their outputs in index order.
 #pragma once
 
+#include "convention_part.hpp"
+
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -9,16 +11,11 @@
 
 namespace rotproof::cli {
 
-/// What a job made: its text in pieces, and its exit code.
-struct job_output {
-  std::vector<std::string> pieces;
-  int code = 0;
-};
-
-/// Runs job(0) ... job(n - 1) in `workers` (at least 1) child processes forked from this one,
-/// each worker given the next job not yet started whenever it is free. Each finished output is
-/// streamed back to this process, which calls write(pieces) for every job in index order,
-/// holding an output until the jobs before it are written.
+/// Runs job(0) ... job(n - 1), each making one convention's part (its text and its exit code),
+/// in `workers` (at least 1) child processes forked from this one, each worker given the next
+/// job not yet started whenever it is free. Each finished output is streamed back to this
+/// process, which calls write(pieces) for every job in index order, holding an output until the
+/// jobs before it are written.
 ///
 /// Returns each job's exit code. Codes 0 and 1 are results (a verdict); any other is a
 /// failure: an exception from job or write (what report_current_exception() returned for it),
@@ -29,7 +26,7 @@ struct job_output {
 /// by fork(), which copies only the calling thread: call this before this process starts any
 /// thread. Throws std::logic_error when no worker can be started.
 std::vector<int> run_ordered_in_children(std::size_t n, std::size_t workers,
-                                         const std::function<job_output(std::size_t index)>& job,
+                                         const std::function<convention_part(std::size_t index)>& job,
                                          const std::function<void(const std::vector<std::string>& pieces)>& write);
 
 }  // namespace rotproof::cli

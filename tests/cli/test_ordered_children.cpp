@@ -20,7 +20,7 @@
 
 namespace {
 
-using rotproof::cli::job_output;
+using rotproof::cli::convention_part;
 using rotproof::cli::run_ordered_in_children;
 
 // A file the workers append to through the descriptor they inherit, read back afterwards.
@@ -65,7 +65,7 @@ TEST_CASE("ordered children: every output in index order, whatever the finishing
         13, workers,
         [](std::size_t i) {
           uneven_pause(i);
-          return job_output{{std::to_string(i), "\n"}, i == 5 ? rotproof::cli::exit_refuted : rotproof::cli::exit_ok};
+          return convention_part{{std::to_string(i), "\n"}, i == 5 ? rotproof::cli::exit_refuted : rotproof::cli::exit_ok};
         },
         writer_to(out));
     INFO("workers " << workers);
@@ -83,7 +83,7 @@ TEST_CASE("ordered children: an exception stops the run after the jobs before it
       [](std::size_t i) {
         uneven_pause(i);
         if (i == 4) throw std::runtime_error("job 4 fails on purpose");
-        return job_output{{std::to_string(i) + "\n"}, 0};
+        return convention_part{{std::to_string(i) + "\n"}, 0};
       },
       writer_to(out));
   CHECK(out.text() == numbers(0, 4));
@@ -94,7 +94,7 @@ TEST_CASE("ordered children: a worker killed by a signal is reported with it", "
   const auto job = [](std::size_t i) {
     uneven_pause(i);
     if (i == 6) ::raise(SIGKILL);
-    return job_output{{std::to_string(i) + "\n"}, 0};
+    return convention_part{{std::to_string(i) + "\n"}, 0};
   };
   SECTION("one worker: everything before the job it died in is written") {
     shared_file out;
@@ -124,7 +124,7 @@ TEST_CASE("ordered children: a worker that fails still writes the jobs it finish
       [](std::size_t i) {
         if (i == 0) ::usleep(60000);
         if (i == 2) throw std::runtime_error("job 2 fails on purpose");
-        return job_output{{std::to_string(i) + "\n"}, 0};
+        return convention_part{{std::to_string(i) + "\n"}, 0};
       },
       writer_to(out));
   CHECK(out.text() == numbers(0, 2));
@@ -136,7 +136,7 @@ TEST_CASE("ordered children: a failed write and an error code are failures too",
     shared_file out;
     const auto write = writer_to(out);
     const std::vector<int> codes = run_ordered_in_children(
-        5, 3, [](std::size_t i) { return job_output{{std::to_string(i) + "\n"}, 0}; },
+        5, 3, [](std::size_t i) { return convention_part{{std::to_string(i) + "\n"}, 0}; },
         [&](const std::vector<std::string>& pieces) {
           if (pieces.front() == "2\n") throw rotproof::io_error("cannot write on purpose");
           write(pieces);
@@ -147,7 +147,7 @@ TEST_CASE("ordered children: a failed write and an error code are failures too",
   SECTION("job 0 returns the internal-error code") {
     shared_file out;
     const std::vector<int> codes = run_ordered_in_children(
-        4, 2, [](std::size_t i) { return job_output{{std::to_string(i) + "\n"}, i == 0 ? rotproof::cli::exit_internal : 0}; },
+        4, 2, [](std::size_t i) { return convention_part{{std::to_string(i) + "\n"}, i == 0 ? rotproof::cli::exit_internal : 0}; },
         writer_to(out));
     CHECK(out.text().empty());
     CHECK(codes == std::vector<int>{rotproof::cli::exit_internal, -1, -1, -1});
@@ -156,10 +156,10 @@ TEST_CASE("ordered children: a failed write and an error code are failures too",
 
 TEST_CASE("ordered children: no jobs, and more workers than jobs", "[cli][workers]") {
   shared_file out;
-  CHECK(run_ordered_in_children(0, 2, [](std::size_t) { return job_output{}; }, writer_to(out)).empty());
-  CHECK(run_ordered_in_children(2, 0, [](std::size_t i) { return job_output{{std::to_string(i) + "\n"}, 0}; },
+  CHECK(run_ordered_in_children(0, 2, [](std::size_t) { return convention_part{}; }, writer_to(out)).empty());
+  CHECK(run_ordered_in_children(2, 0, [](std::size_t i) { return convention_part{{std::to_string(i) + "\n"}, 0}; },
                                 writer_to(out)) == std::vector<int>{0, 0});
-  CHECK(run_ordered_in_children(1, 8, [](std::size_t i) { return job_output{{std::to_string(i) + "\n"}, 0}; },
+  CHECK(run_ordered_in_children(1, 8, [](std::size_t i) { return convention_part{{std::to_string(i) + "\n"}, 0}; },
                                 writer_to(out)) == std::vector<int>{0});
   CHECK(out.text() == "0\n1\n0\n");
 }
