@@ -1,5 +1,6 @@
 /// @file
-/// parallel_for on std::thread: chunks taken from a shared counter, the caller's thread included.
+/// parallel_for on std::thread: chunks taken from a shared counter, the caller's thread included;
+/// ordered_pipeline on the same threads.
 #include "rotproof/parallel.hpp"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <mutex>
 #include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace rotproof {
@@ -190,6 +192,109 @@ void parallel_for_after(const std::function<void()>& first, std::size_t n, std::
   const std::function<void()> on_this_thread = [&] { serially(job); };
   if (inside_parallel_body || !worker_pool::instance().run(threads - 1, job, on_this_thread)) on_this_thread();
   if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace rotproof
+
+namespace rotproof {
+
+void ordered_pipeline(std::size_t threads, std::size_t in_flight, const std::function<bool(std::size_t slot)>& produce,
+                      const std::function<void(std::size_t slot)>& work,
+                      const std::function<void(std::size_t slot)>& emit) {
+  const auto serially = [&] {
+    while (produce(0)) {
+      work(0);
+      emit(0);
+    }
+  };
+  if (threads <= 1 || in_flight <= 1 || inside_parallel_body) {
+    serially();
+    return;
+  }
+  // Items are numbered in the order they are made; item k lives in slot k % in_flight. Counts
+  // and flags are guarded by `guard`; a slot's contents belong to whoever the counts say: the
+  // calling thread until made passes it, one worker from taking it until done, then the
+  // calling thread again.
+  std::mutex guard;
+  std::condition_variable item_ready;     // workers wait here for an item to take, or the end
+  std::condition_variable item_finished;  // the calling thread waits here for the oldest item
+  std::size_t made = 0;
+  std::size_t taken = 0;
+  std::vector<char> done(in_flight, 0);
+  std::vector<std::exception_ptr> failure(in_flight);
+  bool closing = false;  // no item is taken any more
+
+  // Works on the oldest item not yet taken; called, and returns, with the lock held.
+  const auto take_one = [&](std::unique_lock<std::mutex>& lock) {
+    const std::size_t slot = taken++ % in_flight;
+    lock.unlock();
+    std::exception_ptr failed;
+    try {
+      work(slot);
+    } catch (...) {
+      failed = std::current_exception();  // kept for the item's turn, so errors come in file order
+    }
+    lock.lock();
+    failure[slot] = failed;
+    done[slot] = 1;
+    item_finished.notify_one();
+  };
+  const std::function<void()> worker = [&] {
+    std::unique_lock<std::mutex> lock(guard);
+    for (;;) {
+      item_ready.wait(lock, [&] { return closing || taken < made; });
+      if (closing) return;
+      take_one(lock);
+    }
+  };
+  const std::function<void()> caller = [&] {
+    // However this ends, the workers must stop taking items: the pool waits for them.
+    struct close_on_exit {
+      std::mutex& guard;
+      bool& closing;
+      std::condition_variable& item_ready;
+      ~close_on_exit() {
+        {
+          const std::lock_guard<std::mutex> lock(guard);
+          closing = true;
+        }
+        item_ready.notify_all();
+      }
+    } close{guard, closing, item_ready};
+    std::size_t emitted = 0;
+    bool more = true;
+    std::unique_lock<std::mutex> lock(guard);
+    for (;;) {
+      // The oldest item first, as soon as it is done: it frees a slot and keeps the output
+      // flowing. Then the next item made, so that the workers never run dry, and only then a
+      // share of the work.
+      const std::size_t oldest = emitted % in_flight;
+      if (emitted < made && done[oldest] != 0) {
+        done[oldest] = 0;
+        if (failure[oldest]) std::rethrow_exception(std::exchange(failure[oldest], nullptr));
+        lock.unlock();
+        emit(oldest);
+        lock.lock();
+        ++emitted;
+      } else if (more && made - emitted < in_flight) {
+        lock.unlock();
+        more = produce(made % in_flight);
+        lock.lock();
+        if (more) {
+          ++made;
+          item_ready.notify_one();
+        }
+      } else if (taken < made) {
+        take_one(lock);
+      } else if (!more && emitted == made) {
+        return;
+      } else {
+        // The oldest item is in a worker's hands (every item is taken): wait for it.
+        item_finished.wait(lock, [&] { return done[oldest] != 0; });
+      }
+    }
+  };
+  if (!worker_pool::instance().run(threads - 1, worker, caller)) serially();
 }
 
 }  // namespace rotproof

@@ -1,5 +1,5 @@
 /// @file
-/// Spreads independent pieces of exact work over the machine's cores.
+/// Spreads independent pieces of exact work over the machine's cores, on one pool of threads.
 #pragma once
 
 #include <cstddef>
@@ -35,5 +35,21 @@ void parallel_for(std::size_t n, std::size_t min_per_thread, const std::function
 /// finished (and wins over one from body), and body's indices all still run.
 void parallel_for_after(const std::function<void()>& first, std::size_t n, std::size_t min_per_thread,
                         const std::function<void(std::size_t)>& body);
+
+/// A stream of items made, worked on and handed back in order, on up to `threads` threads (the
+/// calling thread one of them) with at most `in_flight` items made and not yet handed back: for
+/// input read in blocks, whose memory stays bounded however long the input is. The items live
+/// in slots 0 .. in_flight - 1 that the caller keeps: produce(slot) makes the next item in that
+/// slot, or returns false when there are no more; work(slot) turns it into its result, on any
+/// of the threads; emit(slot) takes the result. produce and emit run on the calling thread only,
+/// emit in the order the items were made; a slot is made again only after its emit returned.
+/// An exception from work is rethrown when its item's turn to be emitted comes (every item
+/// before it emitted, none after it), one from produce or emit at once, in both cases after
+/// every work under way has finished. work must not touch GiNaC objects or shared general-form
+/// exact values (see parallel_for). With threads <= 1, in_flight <= 1, or inside a parallel_for
+/// body or another pipeline, every item is made, worked on and emitted in turn on this thread.
+void ordered_pipeline(std::size_t threads, std::size_t in_flight, const std::function<bool(std::size_t slot)>& produce,
+                      const std::function<void(std::size_t slot)>& work,
+                      const std::function<void(std::size_t slot)>& emit);
 
 }  // namespace rotproof

@@ -1,6 +1,7 @@
 /// @file
-/// parallel_for and parallel_for_after: every index exactly once, the same results on one thread
-/// as on all, and exceptions carried back to the caller.
+/// parallel_for, parallel_for_after and ordered_pipeline: every index (item) exactly once, the
+/// same results on one thread as on all, order and bounds kept, and exceptions carried back to
+/// the caller.
 #include "rotproof/exact.hpp"
 #include "rotproof/parallel.hpp"
 #include "rotproof/polynomial_matrix.hpp"
@@ -152,4 +153,177 @@ TEST_CASE("parallel_for_after: first's exception comes back once every index has
     });
     CHECK(threads.size() == 2);
   }
+}
+
+namespace {
+
+// One slot of a pipeline under test: which item it holds and how far that item has got.
+struct pipeline_slot {
+  enum class stage { empty, made, worked } at = stage::empty;
+  std::size_t item = 0;
+  std::size_t result = 0;
+};
+
+// Uneven work: every seventh item takes longer, so that later items finish before earlier ones.
+void uneven_pause(std::size_t item) {
+  if (item % 7 == 3) std::this_thread::sleep_for(std::chrono::microseconds(300));
+}
+
+}  // namespace
+
+TEST_CASE("ordered_pipeline: every item worked on once, emitted in order on the calling thread, within its bound", "[parallel]") {
+  const std::thread::id caller = std::this_thread::get_id();
+  for (const std::size_t threads : {1UL, 2UL, 4UL}) {
+    for (const std::size_t in_flight : {1UL, 3UL, 8UL}) {
+      INFO("threads " << threads << ", in flight " << in_flight);
+      const std::size_t n = 400;
+      std::vector<pipeline_slot> slots(in_flight);
+      std::vector<std::atomic<int>> worked(n);
+      std::size_t made = 0;
+      std::size_t emitted = 0;
+      bool slots_respected = true;  // a slot made again before its emit, or emitted unworked
+      bool bound_kept = true;
+      bool on_caller = true;
+      std::vector<std::size_t> order;
+      ordered_pipeline(
+          threads, in_flight,
+          [&](std::size_t slot) {
+            if (made == n) return false;
+            on_caller = on_caller && std::this_thread::get_id() == caller;
+            slots_respected = slots_respected && slots[slot].at == pipeline_slot::stage::empty;
+            bound_kept = bound_kept && made - emitted < in_flight;
+            slots[slot] = {pipeline_slot::stage::made, made++, 0};
+            return true;
+          },
+          [&](std::size_t slot) {
+            pipeline_slot& s = slots[slot];
+            uneven_pause(s.item);
+            worked[s.item].fetch_add(1);
+            s.result = s.item * s.item;
+            s.at = pipeline_slot::stage::worked;
+          },
+          [&](std::size_t slot) {
+            on_caller = on_caller && std::this_thread::get_id() == caller;
+            slots_respected = slots_respected && slots[slot].at == pipeline_slot::stage::worked &&
+                              slots[slot].result == slots[slot].item * slots[slot].item;
+            order.push_back(slots[slot].item);
+            slots[slot].at = pipeline_slot::stage::empty;
+            ++emitted;
+          });
+      CHECK(slots_respected);
+      CHECK(bound_kept);
+      CHECK(on_caller);
+      REQUIRE(order.size() == n);
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(order[i] == i);
+      for (const auto& w : worked) REQUIRE(w.load() == 1);
+    }
+  }
+}
+
+TEST_CASE("ordered_pipeline: the work is shared with the pool's threads", "[parallel]") {
+  if (std::thread::hardware_concurrency() < 2) return;
+  std::mutex guard;
+  std::set<std::thread::id> threads;
+  std::size_t made = 0;
+  ordered_pipeline(
+      2, 4, [&](std::size_t) { return made++ < 200; },
+      [&](std::size_t) {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        const std::lock_guard<std::mutex> lock(guard);
+        threads.insert(std::this_thread::get_id());
+      },
+      [](std::size_t) {});
+  CHECK(threads.size() == 2);
+}
+
+TEST_CASE("ordered_pipeline: a failed item's exception comes at its turn, after the items before it", "[parallel]") {
+  for (const std::size_t threads : {1UL, 4UL}) {
+    INFO("threads " << threads);
+    std::vector<std::size_t> item_in(8);
+    std::size_t made = 0;
+    std::atomic<int> running{0};
+    std::vector<std::size_t> order;
+    // Item 10 fails late, item 30 at once: a pipeline passing on the first failure to finish
+    // would report item 30's.
+    REQUIRE_THROWS_WITH(ordered_pipeline(
+                            threads, item_in.size(),
+                            [&](std::size_t slot) {
+                              item_in[slot] = made++;
+                              return made <= 100;
+                            },
+                            [&](std::size_t slot) {
+                              running.fetch_add(1);
+                              const std::size_t item = item_in[slot];
+                              if (item == 10) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                              running.fetch_sub(1);
+                              if (item == 10) throw std::runtime_error("item 10");
+                              if (item == 30) throw std::runtime_error("item 30");
+                            },
+                            [&](std::size_t slot) { order.push_back(item_in[slot]); }),
+                        "item 10");
+    CHECK(running.load() == 0);  // no work left running behind the caller's back
+    CHECK(made <= 10 + item_in.size() + 1);
+    REQUIRE(order.size() == 10);
+    for (std::size_t i = 0; i < order.size(); ++i) CHECK(order[i] == i);
+  }
+}
+
+TEST_CASE("ordered_pipeline: an exception from emit or produce comes at once, once the work under way is done", "[parallel]") {
+  for (const bool from_emit : {true, false}) {
+    INFO((from_emit ? "emit" : "produce"));
+    std::vector<std::size_t> item_in(8);
+    std::size_t made = 0;
+    std::atomic<int> running{0};
+    std::size_t emitted = 0;
+    REQUIRE_THROWS_WITH(ordered_pipeline(
+                            4, item_in.size(),
+                            [&](std::size_t slot) {
+                              if (!from_emit && made == 20) throw std::runtime_error("stop");
+                              item_in[slot] = made++;
+                              return true;  // endless: only the exception ends it
+                            },
+                            [&](std::size_t) {
+                              running.fetch_add(1);
+                              std::this_thread::sleep_for(std::chrono::microseconds(500));
+                              running.fetch_sub(1);
+                            },
+                            [&](std::size_t slot) {
+                              if (from_emit && item_in[slot] == 5) throw std::runtime_error("stop");
+                              ++emitted;
+                            }),
+                        "stop");
+    CHECK(running.load() == 0);
+    if (from_emit) CHECK(emitted == 5);
+    else CHECK(made == 20);
+  }
+  // Nor is the pool left busy: the next parallel_for still has its helper.
+  if (std::thread::hardware_concurrency() >= 2) {
+    const thread_cap cap("2");
+    std::mutex guard;
+    std::set<std::thread::id> threads;
+    parallel_for(200, 1, [&](std::size_t) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      const std::lock_guard<std::mutex> lock(guard);
+      threads.insert(std::this_thread::get_id());
+    });
+    CHECK(threads.size() == 2);
+  }
+}
+
+TEST_CASE("ordered_pipeline: inside a parallel_for body, all on that body's thread", "[parallel]") {
+  const thread_cap cap("4");
+  std::atomic<bool> elsewhere{false};
+  std::vector<std::atomic<int>> emitted(8);
+  parallel_for(8, 1, [&](std::size_t i) {
+    const std::thread::id here = std::this_thread::get_id();
+    int made = 0;
+    ordered_pipeline(
+        4, 8, [&](std::size_t) { return made++ < 50; },
+        [&](std::size_t) {
+          if (std::this_thread::get_id() != here) elsewhere = true;
+        },
+        [&](std::size_t) { emitted[i].fetch_add(1); });
+  });
+  CHECK_FALSE(elsewhere.load());
+  for (const auto& e : emitted) CHECK(e.load() == 50);
 }
