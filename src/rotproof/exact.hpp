@@ -242,6 +242,10 @@ word_number<N> exact::words() const {
 template <std::size_t N, typename Word>
 exact exact::from_words(const word_number<N, Word>& w) {
   if (!w.fits()) throw std::logic_error("exact::from_words(): the words overflowed");
+  if constexpr (N == 1 && std::is_same_v<Word, std::int64_t>) {
+    // An integer (every entry of a quarter-turn product) is already in lowest terms.
+    if (w.den() == 1) return exact(static_cast<long>(w.num()[0]));
+  }
   if constexpr (N == 8) {
     return from_wide_words(w);
   } else {
