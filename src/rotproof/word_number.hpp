@@ -166,14 +166,6 @@ class word_number {
     return r;
   }
 
-  /// The same value in lowest terms (gcd of the numerators and the denominator 1), its bounds
-  /// made exact; zero becomes 0/1. Precondition: fits().
-  word_number reduced() const {
-    word_number r;
-    reduce_into(r.num_, r.den_, r.bits_, r.den_bits_);
-    return r;
-  }
-
   /// The value in lowest terms written to num / den (64-bit words), true when every part
   /// then has at most max_bits bits (and at most 62); false, with num and den unspecified,
   /// otherwise. Precondition: fits(). For a caller that keeps the parts in a form of its own.
@@ -201,17 +193,6 @@ class word_number {
     typename word_number<N, int128>::numerators wide{};
     for (std::size_t k = 0; k < N; ++k) wide[k] = num_[k];
     return word_number<N, int128>(wide, den_);
-  }
-
-  /// The same value on 64-bit words, overflowed unless every part has at most `bits` bits
-  /// (and at most 62). Precondition: fits().
-  word_number<N, std::int64_t> narrowed(int bits = word_number<N, std::int64_t>::capacity) const {
-    using narrow = word_number<N, std::int64_t>;
-    bits = std::min(bits, narrow::capacity);
-    if (!fits_ || bits_ > bits || den_bits_ > bits) return narrow::overflowed();
-    typename narrow::numerators out{};
-    for (std::size_t k = 0; k < N; ++k) out[k] = static_cast<std::int64_t>(num_[k]);
-    return narrow(out, static_cast<std::int64_t>(den_));
   }
 
   /// A value that does not fit (what an overflowing operation gives).

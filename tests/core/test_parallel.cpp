@@ -36,6 +36,22 @@ std::vector<exact_matrix> grid_with(const char* threads) {
   return polynomial_matrix(rotation_matrix(conv, sym), sym).on_grid(30);
 }
 
+// With two threads allowed, a parallel_for of slow indices (so that the caller cannot take them
+// all before its helper wakes) runs on two threads: the pool is not left busy by what came
+// before.
+void check_pool_has_its_helper() {
+  if (std::thread::hardware_concurrency() < 2) return;
+  const thread_cap cap("2");
+  std::mutex guard;
+  std::set<std::thread::id> threads;
+  parallel_for(200, 1, [&](std::size_t) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    const std::lock_guard<std::mutex> lock(guard);
+    threads.insert(std::this_thread::get_id());
+  });
+  CHECK(threads.size() == 2);
+}
+
 }  // namespace
 
 TEST_CASE("parallel_for: every index exactly once, also when the work is split", "[parallel]") {
@@ -140,19 +156,8 @@ TEST_CASE("parallel_for_after: first's exception comes back once every index has
                         "first failed");
     REQUIRE_THROWS_WITH(parallel_for_after([] {}, 100, 1, fail_at_5), "body failed");
   }
-  // Nor do those failures leave the pool busy: the next call still has its helper (slow
-  // indices, so that the caller cannot take them all before it wakes).
-  if (std::thread::hardware_concurrency() >= 2) {
-    const thread_cap cap("2");
-    std::mutex guard;
-    std::set<std::thread::id> threads;
-    parallel_for(200, 1, [&](std::size_t) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-      const std::lock_guard<std::mutex> lock(guard);
-      threads.insert(std::this_thread::get_id());
-    });
-    CHECK(threads.size() == 2);
-  }
+  // Nor do those failures leave the pool busy: the next call still has its helper.
+  check_pool_has_its_helper();
 }
 
 namespace {
@@ -297,17 +302,7 @@ TEST_CASE("ordered_pipeline: an exception from emit or produce comes at once, on
     else CHECK(made == 20);
   }
   // Nor is the pool left busy: the next parallel_for still has its helper.
-  if (std::thread::hardware_concurrency() >= 2) {
-    const thread_cap cap("2");
-    std::mutex guard;
-    std::set<std::thread::id> threads;
-    parallel_for(200, 1, [&](std::size_t) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-      const std::lock_guard<std::mutex> lock(guard);
-      threads.insert(std::this_thread::get_id());
-    });
-    CHECK(threads.size() == 2);
-  }
+  check_pool_has_its_helper();
 }
 
 TEST_CASE("ordered_pipeline: inside a parallel_for body, all on that body's thread", "[parallel]") {

@@ -41,11 +41,20 @@ TEST_CASE("word_number: sums and products agree with exact arithmetic", "[exact]
   const word_number<8> t({0, 0, 0, 0, 1, 0, 0, 0}, 1);
   CHECK(exact::from_words(t * t) == exact(2) + exact::sqrt_of(2));
   CHECK(exact::from_words(t * t) == exact::nested_root() * exact::nested_root());
-  // Reduced to lowest terms, the denominator positive.
-  const word_number<4> r = plain(6, 0, -4, 2, 8).reduced();
-  CHECK(r.num() == word_number<4>::numerators{3, 0, -2, 1});
-  CHECK(r.den() == 4);
-  CHECK(plain(0, 0, 0, 0, 7).reduced().den() == 1);
+  // Reduced to lowest terms, over a power of two (a shift) and over another denominator.
+  std::array<std::int64_t, 4> num{};
+  std::int64_t den = 0;
+  REQUIRE(plain(6, 0, -4, 2, 8).reduce_into(num, den, 62));
+  CHECK(num == std::array<std::int64_t, 4>{3, 0, -2, 1});
+  CHECK(den == 4);
+  REQUIRE(plain(-9, 3, 0, 6, 12).reduce_into(num, den, 62));
+  CHECK(num == std::array<std::int64_t, 4>{-3, 1, 0, 2});
+  CHECK(den == 4);
+  REQUIRE(plain(0, 0, 0, 0, 7).reduce_into(num, den, 62));
+  CHECK(den == 1);
+  // The bound asked for is the reduced value's: 2^20/2 fits 20 bits, 2^20 does not.
+  CHECK(plain(std::int64_t{1} << 20, 0, 0, 0, 2).reduce_into(num, den, 20));
+  CHECK_FALSE(plain(std::int64_t{1} << 20, 0, 0, 0, 1).reduce_into(num, den, 20));
 }
 
 TEST_CASE("word_number: an operation whose bound passes 62 bits overflows, and stays overflowed", "[exact]") {
@@ -78,12 +87,18 @@ TEST_CASE("word_number: an operation whose bound passes 62 bits overflows, and s
   CHECK_FALSE((gone * plain(0, 0, 0, 0, 1)).fits());
   CHECK_FALSE(gone.twice().fits());
   CHECK_THROWS_AS(exact::from_words(gone), std::logic_error);
-  // The wide word takes what 64 bits cannot, and narrows back only when it fits.
+  // The wide word takes what 64 bits cannot, and comes back to 64 bits only when it fits.
   const word_number<4, int128> wide = plain(b30, 0, 0, 0, 1).widened() * plain(b30, 0, 0, 0, 1).widened();
   REQUIRE(wide.fits());
   CHECK(exact::from_words(wide) == exact(b30) * exact(b30));
-  CHECK_FALSE(wide.narrowed().fits());
-  CHECK(plain(5, 0, 0, 0, 1).widened().narrowed().fits());
+  std::array<std::int64_t, 4> num{};
+  std::int64_t den = 0;
+  CHECK(wide.reduce_into(num, den, 62));  // 2^58
+  CHECK(num[0] == b30 * b30);
+  CHECK_FALSE(wide.reduce_into(num, den, 56));
+  const word_number<4, int128> wider = wide * plain(b30, 0, 0, 0, 1).widened();  // 2^87: past 64 bits
+  REQUIRE(wider.fits());
+  CHECK_FALSE(wider.reduce_into(num, den, 62));
 }
 
 TEST_CASE("word_number: the fast form holds exactly the values within 56 bits, however they are made", "[exact]") {
