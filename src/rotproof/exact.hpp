@@ -192,9 +192,10 @@ class exact {
   /// a reference count).
   using general_form = detail::shared_terms;
 
-  /// Whether parts of these bit lengths fit the fast form: the one test both the word
-  /// arithmetic and the conversion from a term map apply, so that a value the fast form can
-  /// hold is always held in it, however it was made.
+  /// Whether parts of these bit lengths fit the fast form, for a value made from CLN numbers
+  /// (to_fast). A value made on words is held to the same limit by reduce_into(..., fast_bits)
+  /// (from_wide_words): both test "bit length at most fast_bits", so that a value the fast
+  /// form can hold is always held in it, however it was made.
   static bool fits_fast_form(int num_bits, int den_bits) { return num_bits <= fast_bits && den_bits <= fast_bits; }
   static exact from_wide_words(const word_number<8, std::int64_t>& w);
   static exact from_wide_words(const word_number<8, int128>& w);

@@ -116,9 +116,6 @@ class word_number {
   /// The numerators and the denominator (meaningful when fits()).
   const numerators& num() const { return num_; }
   Word den() const { return den_; }
-  /// Upper bounds on the bit lengths of the numerators and of the denominator.
-  int bits() const { return bits_; }
-  int den_bits() const { return den_bits_; }
   /// Zero, as a value (precondition: fits()).
   bool is_zero() const {
     return std::all_of(num_.begin(), num_.end(), [](Word n) { return n == 0; });
