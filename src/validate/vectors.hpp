@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace rotproof::validate {
 
@@ -19,6 +20,23 @@ struct vectors_request {
   bool jsonl = false;       ///< JSON Lines (with the exact strings of grid rows) instead of CSV
   bool stress = false;      ///< then the stress families, and a "family" column on every row
 };
+
+/// One test vector: angles with the expected values. Numbers as make_vectors writes them
+/// (correctly rounded); exact strings for rows on the quarter-turn or finer lattice.
+struct test_vector {
+  std::string family;                  ///< "grid", "random", or a stress family
+  std::array<double, 3> angles{};      ///< degrees, the convention's order
+  std::array<double, 9> matrix{};      ///< row-major
+  std::array<double, 4> quaternion{};  ///< w x y z, canonical sign (first non-zero positive)
+  std::array<double, 4> axis_angle{};  ///< axis x y z, angle in degrees in [0, 180] (canonical)
+  bool exact = false;                  ///< the strings below are set (the angles are then whole degrees)
+  std::array<std::string, 9> matrix_exact;
+  std::array<std::string, 4> quaternion_exact;  ///< of the canonical sign, as the doubles
+};
+
+/// The rows of make_vectors as values, in the same order: the grid, the random triples, then
+/// (with stress) the stress families. request.jsonl is ignored.
+std::vector<test_vector> vector_set(const vectors_request& request);
 
 /// The vectors as text: CSV with a header (angles by the convention's names, m00 ... m22,
 /// qw qx qy qz) or JSON Lines with the same keys and, for grid rows, an "exact" object of the
