@@ -13,10 +13,13 @@ set(ROTPROOF_VALIDATE_READER_SOURCES
 
 add_library(rotproof_validate
   ${ROTPROOF_VALIDATE_READER_SOURCES}
+  array_rows.cpp
+  arrays.cpp
   block_reader.cpp
   cause_summary.cpp
   causes.cpp
   checker.cpp
+  conformance.cpp
   detect.cpp
   diagnosis.cpp
   diagnosis_pole.cpp
@@ -24,6 +27,7 @@ add_library(rotproof_validate
   euler_decode.cpp
   fast_rotation.cpp
   precise.cpp
+  row_tally.cpp
   validation.cpp
   stress_vectors.cpp
   vectors.cpp

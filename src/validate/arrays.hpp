@@ -9,6 +9,7 @@
 #include "validate/detect.hpp"
 #include "validate/validation.hpp"
 
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -66,6 +67,9 @@ array_validation validate_arrays(const rotation_arrays& input, const check_optio
 /// The text `rotproof validate` prints for the same rows, with "row N" (0-based) for "line N":
 /// the first show_rows failing rows in detail, notes, the causes at a glance, the summary line.
 std::string verdict_text(const array_validation& result, const check_options& options, long show_rows = 5);
+/// The same, each row named "row N (detail(N))".
+std::string verdict_text(const array_validation& result, const check_options& options, long show_rows,
+                         const std::function<std::string(long)>& row_detail);
 
 /// `rotproof detect` on arrays: the conventions (active or passive, degrees or radians) that fit
 /// every row of angles and a matrix or quaternion within tolerance. Throws array_error.

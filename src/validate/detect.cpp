@@ -1,7 +1,10 @@
 /// @file
-/// Convention detection: every candidate tried on every row until it fails, in parallel blocks.
+/// Convention detection: every candidate tried on every row until it fails, in parallel blocks
+/// of a file or of arrays.
 #include "validate/detect.hpp"
 
+#include "validate/array_rows.hpp"
+#include "validate/arrays.hpp"
 #include "validate/fast_rotation.hpp"
 #include "validate/input_error.hpp"
 #include "validate/validation.hpp"
@@ -44,20 +47,47 @@ bool fits_row(const candidate& c, const row& r, const schema& s, double tol) {
   return true;
 }
 
+// The candidates still alive after rows: every one at first, each dropped at the first row it
+// does not fit. Blocks of rows are filtered on their own (in parallel) and intersected in order.
+class candidate_filter {
+ public:
+  candidate_filter() {
+    for (bool degrees : {true, false})
+      for (bool passive : {false, true})
+        for (const convention& base : all_conventions()) {
+          convention c = base;
+          c.passive = passive;
+          candidates_.push_back(candidate{c, make_fast_convention(c), degrees});
+        }
+    alive_ = every();
+  }
+  std::bitset<max_candidates> every() const {
+    std::bitset<max_candidates> all;
+    for (std::size_t i = 0; i < candidates_.size(); ++i) all.set(i);
+    return all;
+  }
+  // Drops from alive the candidates that do not fit r.
+  void filter(const row& r, const schema& s, double tolerance, std::bitset<max_candidates>& alive) const {
+    for (std::size_t i = 0; i < candidates_.size(); ++i)
+      if (alive.test(i) && !fits_row(candidates_[i], r, s, tolerance)) alive.reset(i);
+  }
+  void intersect(const std::bitset<max_candidates>& block) { alive_ &= block; }
+  std::vector<detect_fit> fits() const {
+    std::vector<detect_fit> out;
+    for (std::size_t i = 0; i < candidates_.size(); ++i)
+      if (alive_.test(i)) out.push_back(detect_fit{candidates_[i].conv, candidates_[i].degrees});
+    return out;
+  }
+
+ private:
+  std::vector<candidate> candidates_;
+  std::bitset<max_candidates> alive_;
+};
+
 }  // namespace
 
 detect_result detect_conventions(const std::string& path, double tolerance, unsigned threads) {
-  std::vector<candidate> candidates;
-  for (bool degrees : {true, false})
-    for (bool passive : {false, true})
-      for (const convention& base : all_conventions()) {
-        convention c = base;
-        c.passive = passive;
-        candidates.push_back(candidate{c, make_fast_convention(c), degrees});
-      }
-  std::bitset<max_candidates> alive;
-  for (std::size_t i = 0; i < candidates.size(); ++i) alive.set(i);
-
+  candidate_filter filter;
   detect_result result;
   schema s;
   input_format format = input_format::csv;
@@ -73,22 +103,44 @@ detect_result detect_conventions(const std::string& path, double tolerance, unsi
         result.angle_names = sc.angle_names;
       },
       [&](std::vector<row>&& rows) -> merge_step {
-        // Each block starts from every candidate (blocks run in parallel); the merge intersects.
-        std::bitset<max_candidates> block_alive;
-        for (std::size_t i = 0; i < candidates.size(); ++i) block_alive.set(i);
+        std::bitset<max_candidates> block_alive = filter.every();
         for (const row& r : rows) {
           if (block_alive.none()) break;
-          for (std::size_t i = 0; i < candidates.size(); ++i)
-            if (block_alive.test(i) && !fits_row(candidates[i], r, s, tolerance)) block_alive.reset(i);
+          filter.filter(r, s, tolerance, block_alive);
         }
         const long count = static_cast<long>(rows.size());
-        return [&alive, &result, block_alive, count](long) {
-          alive &= block_alive;
+        return [&filter, &result, block_alive, count](long) {
+          filter.intersect(block_alive);
           result.rows += count;
         };
       });
-  for (std::size_t i = 0; i < candidates.size(); ++i)
-    if (alive.test(i)) result.fits.push_back(detect_fit{candidates[i].conv, candidates[i].degrees});
+  result.fits = filter.fits();
+  return result;
+}
+
+detect_result detect_arrays(const rotation_arrays& input, double tolerance, unsigned threads) {
+  if (input.angles == nullptr) throw array_error("detect needs angles besides the matrices or quaternions");
+  if (input.matrices == nullptr && input.quaternions == nullptr)
+    throw array_error("detect needs matrices or quaternions besides the angles");
+  // The angle names are the default convention's; detect tries every convention on them.
+  const schema s = array_schema(input, convention{});
+  candidate_filter filter;
+  detect_result result;
+  result.angle_names = {"angle0", "angle1", "angle2"};
+  for_each_array_chunk(input.rows, threads, [&](long begin, long end) -> merge_step {
+    std::bitset<max_candidates> block_alive = filter.every();
+    row r;
+    for (long i = begin; i < end && block_alive.any(); ++i) {
+      gather_row(input, s, i, r);
+      filter.filter(r, s, tolerance, block_alive);
+    }
+    const long count = end - begin;
+    return [&filter, &result, block_alive, count](long) {
+      filter.intersect(block_alive);
+      result.rows += count;
+    };
+  });
+  result.fits = filter.fits();
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include "validate/input_error.hpp"
 #include "validate/jsonl_reader.hpp"
 #include "validate/parallel_blocks.hpp"
+#include "validate/row_tally.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -87,21 +88,6 @@ validation_summary run_validation(const validation_request& request,
   const angle_naming naming = request.angles_named ? angle_naming{request.angle_columns, false, false}
                                                   : angle_naming{request.options.conv.angle_names, false, true};
   const row_stream stream{request.path, naming, request.threads, request.progress};
-  // Counters of one block, merged into the summary in file order.
-  struct block_stats {
-    long rows = 0, failed = 0, notes = 0, precise = 0, translation = 0;
-    double max_error = 0;
-    long max_line = 0;
-    std::vector<validation_summary::family_count> families;  // files with a family column
-  };
-  // Adds to the count of a family (a handful per file: a linear search is enough).
-  const auto tally = [](std::vector<validation_summary::family_count>& list, std::string_view family, long rows,
-                        long failed) {
-    auto it = std::find_if(list.begin(), list.end(), [&](const auto& f) { return f.family == family; });
-    if (it == list.end()) it = list.insert(list.end(), {std::string(family), 0, 0});
-    it->rows += rows;
-    it->failed += failed;
-  };
   for_each_row_block(
       stream, format,
       [&](const schema& s) {
@@ -112,33 +98,14 @@ validation_summary run_validation(const validation_request& request,
       },
       [&](std::vector<row>&& rows) -> merge_step {
         auto kept = std::make_shared<std::vector<row_outcome>>();
-        block_stats stats;
+        row_tally tally;
         for (const row& r : rows) {
           row_outcome o = checker->check(r);
-          ++stats.rows;
-          if (o.failed()) ++stats.failed;
-          stats.notes += static_cast<long>(o.notes.size());
-          if (o.precise) ++stats.precise;
-          if (o.translation) ++stats.translation;
-          if (o.max_error > stats.max_error || stats.max_line == 0) {
-            stats.max_error = o.max_error;
-            stats.max_line = o.line;
-          }
-          if (checker_schema_has_family) tally(stats.families, r.family, 1, o.failed() ? 1 : 0);
+          tally.add(o, r.family, checker_schema_has_family);
           if (o.failed() || !o.notes.empty()) kept->push_back(std::move(o));
         }
-        return [kept, stats, &summary, &sink, &tally](long offset) {
-          for (const auto& f : stats.families) tally(summary.families, f.family, f.rows, f.failed);
-          summary.rows += stats.rows;
-          summary.failed += stats.failed;
-          summary.passed += stats.rows - stats.failed;
-          summary.notes += stats.notes;
-          summary.precise_rows += stats.precise;
-          summary.translation_rows += stats.translation;
-          if (stats.rows > 0 && (stats.max_error > summary.max_error || summary.max_error_line == 0)) {
-            summary.max_error = stats.max_error;
-            summary.max_error_line = stats.max_line + offset;
-          }
+        return [kept, tally = std::move(tally), &summary, &sink](long offset) {
+          tally.merge_into(summary, offset);
           for (row_outcome& o : *kept) {
             o.line += offset;
             sink(o);

@@ -57,10 +57,59 @@ std::array<double, 3> random_angles(std::uint64_t seed, long index, bool proper_
   return a;
 }
 
-std::string make_vectors(const vectors_request& request) {
+std::vector<test_vector> vector_set(const vectors_request& request) {
   const convention& conv = request.conv;
+  std::vector<test_vector> out;
+  const auto add = [&](std::string_view family, const std::array<double, 3>& angles, const mat3& m, quat q,
+                       const lattice_entry* exact) {
+    canonical_sign(q);
+    test_vector v;
+    v.family = std::string(family);
+    v.angles = angles;
+    v.matrix = m;
+    v.quaternion = q;
+    v.axis_angle = axis_angle_of(q);
+    if (exact != nullptr) {
+      bool negated = false;
+      for (std::size_t i = 0; i < 4; ++i)
+        if (q[i] != exact->q[i]) negated = true;
+      v.exact = true;
+      v.matrix_exact = exact->m_exact;
+      for (std::size_t i = 0; i < 4; ++i) v.quaternion_exact[i] = negated ? exact->q_negated[i] : exact->q_exact[i];
+    }
+    out.push_back(std::move(v));
+  };
+  const lattice_cache cache(conv);
+  for (const std::array<int, 3>& t : grid_triples(request.step)) {
+    const lattice_entry& e = cache.get(t);
+    add("grid", {static_cast<double>(t[0]), static_cast<double>(t[1]), static_cast<double>(t[2])}, e.m, e.q, &e);
+  }
+  for (long i = 0; i < request.random; ++i) {
+    const std::array<double, 3> a = random_angles(request.seed, i, conv.is_proper_euler());
+    mat3 m{};
+    quat q{};
+    correctly_rounded_reference(conv, true, a, m, q);
+    add("random", a, m, q, nullptr);
+  }
+  if (!request.stress) return out;
+  for (const stress_case& c : stress_cases(conv)) {
+    std::array<int, 3> lattice{};
+    if (on_lattice(c.degrees, lattice)) {
+      const lattice_entry& e = cache.get(lattice);
+      add(c.family, c.degrees, e.m, e.q, &e);
+      continue;
+    }
+    mat3 m{};
+    quat q{};
+    correctly_rounded_reference(conv, true, c.degrees, m, q);
+    add(c.family, c.degrees, m, q, nullptr);
+  }
+  return out;
+}
+
+std::string make_vectors(const vectors_request& request) {
+  const auto& names = request.conv.angle_names;
   std::string out;
-  const auto& names = conv.angle_names;
   if (!request.jsonl) {
     if (request.stress) out += "family,";
     out += names[0] + "," + names[1] + "," + names[2];
@@ -68,69 +117,34 @@ std::string make_vectors(const vectors_request& request) {
       for (int c = 0; c < 3; ++c) out += fmt::format(",m{}{}", r, c);
     out += request.stress ? ",qw,qx,qy,qz,axis_x,axis_y,axis_z,angle\n" : ",qw,qx,qy,qz\n";
   }
-  const auto write_row = [&](std::string_view family, const std::array<double, 3>& angles, const mat3& m, quat q,
-                             const lattice_entry* exact) {
-    canonical_sign(q);
-    bool negated = false;
-    if (exact != nullptr) {
-      for (std::size_t i = 0; i < 4; ++i)
-        if (q[i] != exact->q[i]) negated = true;
-    }
+  for (const test_vector& v : vector_set(request)) {
     if (!request.jsonl) {
-      if (request.stress) out += std::string(family) + ",";
-      out += num(angles[0]) + "," + num(angles[1]) + "," + num(angles[2]);
-      for (double v : m) out += "," + num(v);
-      for (double v : q) out += "," + num(v);
+      if (request.stress) out += v.family + ",";
+      out += num(v.angles[0]) + "," + num(v.angles[1]) + "," + num(v.angles[2]);
+      for (double x : v.matrix) out += "," + num(x);
+      for (double x : v.quaternion) out += "," + num(x);
       if (request.stress)
-        for (double v : axis_angle_of(q)) out += "," + num(v);
+        for (double x : v.axis_angle) out += "," + num(x);
       out += "\n";
-      return;
+      continue;
     }
     static const char* const qn[4] = {"qw", "qx", "qy", "qz"};
-    out += request.stress ? fmt::format("{{\"family\": \"{}\", ", family) : "{";
-    out += fmt::format("\"{}\": {}, \"{}\": {}, \"{}\": {}", names[0], num(angles[0]), names[1], num(angles[1]),
-                       names[2], num(angles[2]));
-    for (std::size_t i = 0; i < 9; ++i) out += fmt::format(", \"m{}{}\": {}", i / 3, i % 3, num(m[i]));
-    for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", qn[i], num(q[i]));
+    out += request.stress ? fmt::format("{{\"family\": \"{}\", ", v.family) : "{";
+    out += fmt::format("\"{}\": {}, \"{}\": {}, \"{}\": {}", names[0], num(v.angles[0]), names[1], num(v.angles[1]),
+                       names[2], num(v.angles[2]));
+    for (std::size_t i = 0; i < 9; ++i) out += fmt::format(", \"m{}{}\": {}", i / 3, i % 3, num(v.matrix[i]));
+    for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", qn[i], num(v.quaternion[i]));
     if (request.stress) {
       static const char* const an[4] = {"axis_x", "axis_y", "axis_z", "angle"};
-      const std::array<double, 4> aa = axis_angle_of(q);
-      for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", an[i], num(aa[i]));
+      for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": {}", an[i], num(v.axis_angle[i]));
     }
-    if (exact != nullptr) {
+    if (v.exact) {
       out += ", \"exact\": {";
-      for (std::size_t i = 0; i < 9; ++i) out += fmt::format("{}\"m{}{}\": \"{}\"", i ? ", " : "", i / 3, i % 3, exact->m_exact[i]);
-      for (std::size_t i = 0; i < 4; ++i)
-        out += fmt::format(", \"{}\": \"{}\"", qn[i], negated ? exact->q_negated[i] : exact->q_exact[i]);
+      for (std::size_t i = 0; i < 9; ++i) out += fmt::format("{}\"m{}{}\": \"{}\"", i ? ", " : "", i / 3, i % 3, v.matrix_exact[i]);
+      for (std::size_t i = 0; i < 4; ++i) out += fmt::format(", \"{}\": \"{}\"", qn[i], v.quaternion_exact[i]);
       out += "}";
     }
     out += "}\n";
-  };
-
-  const lattice_cache cache(conv);
-  for (const std::array<int, 3>& t : grid_triples(request.step)) {
-    const lattice_entry& e = cache.get(t);
-    write_row("grid", {static_cast<double>(t[0]), static_cast<double>(t[1]), static_cast<double>(t[2])}, e.m, e.q, &e);
-  }
-  for (long i = 0; i < request.random; ++i) {
-    const std::array<double, 3> a = random_angles(request.seed, i, conv.is_proper_euler());
-    mat3 m{};
-    quat q{};
-    correctly_rounded_reference(conv, true, a, m, q);
-    write_row("random", a, m, q, nullptr);
-  }
-  if (!request.stress) return out;
-  for (const stress_case& c : stress_cases(conv)) {
-    std::array<int, 3> lattice{};
-    if (on_lattice(c.degrees, lattice)) {
-      const lattice_entry& e = cache.get(lattice);
-      write_row(c.family, c.degrees, e.m, e.q, &e);
-      continue;
-    }
-    mat3 m{};
-    quat q{};
-    correctly_rounded_reference(conv, true, c.degrees, m, q);
-    write_row(c.family, c.degrees, m, q, nullptr);
   }
   return out;
 }

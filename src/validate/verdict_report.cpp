@@ -2,6 +2,8 @@
 /// Text and JSON verdicts; numbers with 17 significant digits so nothing is lost in printing.
 #include "validate/verdict_report.hpp"
 
+#include "validate/row_tally.hpp"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -21,13 +23,6 @@ std::string joined_causes(const row_outcome& o) {
   std::string out;
   for (const cause& c : o.causes) out += (out.empty() ? "" : "; ") + c.text;
   return out;
-}
-
-// A row can fail only --canonical's checks: no cause is sought for those, and none is missing.
-bool numeric_failure(const row_outcome& o) {
-  for (const failure& f : o.failures)
-    if (f.kind != check_kind::canonical_range && f.kind != check_kind::free_angle) return true;
-  return false;
 }
 
 std::string line_list(const std::vector<long>& lines, long rows) {
@@ -54,6 +49,17 @@ std::string angles_by_position_note(const schema& s, const convention& conv) {
 verdict_writer::verdict_writer(std::ostream& out, bool json, const check_options& options, std::string input_name,
                                long show_rows)
     : out_(out), json_(json), options_(options), input_(std::move(input_name)), show_rows_(show_rows) {}
+
+void verdict_writer::name_rows(std::string word, std::function<std::string(long)> detail) {
+  row_word_ = std::move(word);
+  row_detail_ = std::move(detail);
+}
+
+std::string verdict_writer::label(long n) const {
+  std::string text = row_word_ + " " + std::to_string(n);
+  if (row_detail_) text += " (" + row_detail_(n) + ")";
+  return text;
+}
 
 void verdict_writer::begin(const schema& s) {
   begun_ = true;
@@ -90,16 +96,16 @@ void verdict_writer::text_row(const row_outcome& o) {
     }
     if (!largest) continue;
     const bool exact_differs = !f.expected_exact.empty() && f.expected_exact != number(f.expected);
-    out_ << "line " << o.line << ": FAIL " << check_name(f.kind) << " " << f.item << ": expected "
+    out_ << label(o.line) << ": FAIL " << check_name(f.kind) << " " << f.item << ": expected "
          << (exact_differs ? f.expected_exact + " = " : "") << number(f.expected) << ", found " << number(f.found)
          << ", error " << fmt::format("{:.3g}", f.error);
     if (f.allowed != options_.tolerance) out_ << fmt::format(" (allowed {:.3g})", f.allowed);
     if (others > 0) out_ << " (and " << others << " more " << (others == 1 ? "entry" : "entries") << ")";
     out_ << "\n";
   }
-  if (!o.causes.empty()) out_ << "line " << o.line << ": likely cause: " << joined_causes(o) << "\n";
-  else if (numeric_failure(o))
-    out_ << "line " << o.line << ": likely cause: none found (no single known mistake explains the values)\n";
+  if (!o.causes.empty()) out_ << label(o.line) << ": likely cause: " << joined_causes(o) << "\n";
+  else if (has_numeric_failure(o))
+    out_ << label(o.line) << ": likely cause: none found (no single known mistake explains the values)\n";
 }
 
 void verdict_writer::row(const row_outcome& o) {
@@ -109,11 +115,11 @@ void verdict_writer::row(const row_outcome& o) {
       if (notes_seen_ <= notes_in_json)
         notes_json_ += (notes_json_.empty() ? "" : ",\n") + nlohmann::ordered_json{{"line", o.line}, {"note", note}}.dump();
     } else if (notes_seen_ <= notes_shown) {
-      out_ << "line " << o.line << ": note: " << note << "\n";
+      out_ << label(o.line) << ": note: " << note << "\n";
     }
   }
   if (!o.failed()) return;
-  if (numeric_failure(o)) causes_.add(o);
+  if (has_numeric_failure(o)) causes_.add(o);
   ++failing_rows_;
   if (!json_) {
     if (failing_rows_ <= show_rows_) text_row(o);
@@ -136,12 +142,13 @@ void verdict_writer::row(const row_outcome& o) {
   }
 }
 
-void verdict_writer::end(const validation_summary& s) {
+void verdict_writer::end(const validation_summary& s, const cause_summary* all_causes) {
+  const cause_summary& tallies = all_causes != nullptr ? *all_causes : causes_;
   if (json_) {
     nlohmann::ordered_json causes = nlohmann::ordered_json::array();
     for (int k = 0; k < cause_kind_count; ++k) {
       const auto kind = static_cast<cause_kind>(k);
-      const cause_tally& t = causes_.of(kind);
+      const cause_tally& t = tallies.of(kind);
       if (t.rows == 0) continue;
       nlohmann::ordered_json j{{"id", cause_id(kind)}, {"title", cause_title(kind)}};
       j.update(tally_json(t));
@@ -160,7 +167,7 @@ void verdict_writer::end(const validation_summary& s) {
                                    {"precise_rows", s.precise_rows}};
     if (s.matrix_size == 4) summary["translation_rows"] = s.translation_rows;
     out_ << (failures_written_ ? "\n" : "") << "],\"notes\":[" << notes_json_ << "],\"causes\":" << causes.dump()
-         << ",\"unexplained\":" << tally_json(causes_.unexplained()).dump() << ",\"families\":" << families.dump()
+         << ",\"unexplained\":" << tally_json(tallies.unexplained()).dump() << ",\"families\":" << families.dump()
          << ",\"summary\":" << summary.dump() << "}\n";
     return;
   }
@@ -168,18 +175,19 @@ void verdict_writer::end(const validation_summary& s) {
     out_ << "... " << failing_rows_ - show_rows_ << " more failing rows not shown (--show all lists them; --format json "
          << "has every failure)\n";
   if (notes_seen_ > notes_shown) out_ << "... " << notes_seen_ - notes_shown << " more notes\n";
-  if (!causes_.empty()) {
+  if (!tallies.empty()) {
     out_ << "causes:\n";
+    const std::string lines = row_word_ + "s";
     for (int k = 0; k < cause_kind_count; ++k) {
       const auto kind = static_cast<cause_kind>(k);
-      const cause_tally& t = causes_.of(kind);
+      const cause_tally& t = tallies.of(kind);
       if (t.rows == 0) continue;
-      out_ << "  " << t.rows << (t.rows == 1 ? " row: " : " rows: ") << cause_summary::describe(kind, t) << " (lines "
+      out_ << "  " << t.rows << (t.rows == 1 ? " row: " : " rows: ") << cause_summary::describe(kind, t) << " (" << lines << " "
            << line_list(t.first_lines, t.rows) << ")\n";
     }
-    const cause_tally& u = causes_.unexplained();
+    const cause_tally& u = tallies.unexplained();
     if (u.rows > 0)
-      out_ << "  " << u.rows << (u.rows == 1 ? " row" : " rows") << " with no known cause (lines "
+      out_ << "  " << u.rows << (u.rows == 1 ? " row" : " rows") << " with no known cause (" << lines << " "
            << line_list(u.first_lines, u.rows) << ")\n";
   }
   std::string failing_families;
@@ -187,7 +195,7 @@ void verdict_writer::end(const validation_summary& s) {
     if (f.failed > 0) failing_families += fmt::format("{}{} {} of {}", failing_families.empty() ? "" : ", ", f.family, f.failed, f.rows);
   if (!failing_families.empty()) out_ << "failing rows by family: " << failing_families << "\n";
   out_ << "rows: " << s.rows << ", passed: " << s.passed << ", failed: " << s.failed << ", largest error: "
-       << fmt::format("{:.3g}", s.max_error) << " at line " << s.max_error_line << "\n";
+       << fmt::format("{:.3g}", s.max_error) << " at " << row_word_ << " " << s.max_error_line << "\n";
   if (s.notes > 0)
     out_ << "notes: " << s.notes << " (angles outside the canonical ranges or another free angle at a singularity; "
          << "not failures, --canonical makes them failures)\n";

@@ -10,6 +10,7 @@
 #include "validate/input_error.hpp"
 #include "validate/validation.hpp"
 
+#include <functional>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -23,9 +24,14 @@ class verdict_writer {
   /// streamed as rows come; else text lines, the first `show_rows` failing rows in detail.
   verdict_writer(std::ostream& out, bool json, const check_options& options, std::string input_name,
                  long show_rows = std::numeric_limits<long>::max());
+  /// Rows named by something other than their line: word "row" for arrays (0-based indices),
+  /// detail(n) (when set) added in parentheses, as "row 17 (pole: 90, 90, 0)".
+  void name_rows(std::string word, std::function<std::string(long)> detail = {});
   void begin(const schema& s);
   void row(const row_outcome& outcome);
-  void end(const validation_summary& summary);
+  /// all_causes: the causes of every failing row when not every row was handed to row() (arrays
+  /// with a cap on the rows kept); by default those of the rows seen.
+  void end(const validation_summary& summary, const cause_summary* all_causes = nullptr);
   /// Bad input met after (or before) begin(): in JSON the document is still closed, with an
   /// "error" object ({"line", "column", "message"}) in place of "summary", so a consumer
   /// never reads half a document. Text output has nothing to add (the error goes to stderr).
@@ -36,6 +42,7 @@ class verdict_writer {
 
  private:
   void text_row(const row_outcome& o);
+  std::string label(long n) const;
   void write_json_head();
   std::ostream& out_;
   bool json_;
@@ -48,6 +55,8 @@ class verdict_writer {
   long notes_seen_ = 0;
   std::string notes_json_;
   cause_summary causes_;
+  std::string row_word_ = "line";
+  std::function<std::string(long)> row_detail_;
 };
 
 /// The note validate gives when it took the angle columns by position.
