@@ -58,6 +58,7 @@ add_subdirectory(src/rotproof)
 add_subdirectory(proofs)
 add_subdirectory(src/report)
 add_subdirectory(src/validate)
+add_subdirectory(src/testing)
 add_subdirectory(src/cli)
 include(cmake/rotproof_install.cmake)
 # Unity builds for the targets whose files share heavy headers (CLI11 in every subcommand,

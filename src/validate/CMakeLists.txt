@@ -35,8 +35,12 @@ add_library(rotproof_validate
 add_library(rotproof::validate ALIAS rotproof_validate)
 rotproof_layer(rotproof_validate PREFIX validate)
 find_package(Threads REQUIRED)
+# The installed archive's private links become its users' link dependencies. fast_float and
+# nlohmann_json are headers only, compiled in already: BUILD_INTERFACE keeps them out of the export,
+# so a user needs neither installed; fmt is a real library, found again by rotproofConfig.cmake.
 target_link_libraries(rotproof_validate
   PUBLIC rotproof::core
-  PRIVATE FastFloat::fast_float ${ROTPROOF_FMT} nlohmann_json::nlohmann_json Threads::Threads $<BUILD_INTERFACE:rotproof_warnings>)
+  PRIVATE $<BUILD_INTERFACE:FastFloat::fast_float> ${ROTPROOF_FMT} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+          Threads::Threads $<BUILD_INTERFACE:rotproof_warnings>)
 # precise.cpp re-checks in CLN floats itself; CLN comes with GiNaC's pkg-config module.
 target_link_libraries(rotproof_validate PRIVATE PkgConfig::GINAC)

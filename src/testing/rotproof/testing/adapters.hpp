@@ -77,6 +77,16 @@ template <class T>
 struct glm_length<T, void_t<decltype(T::length()), decltype(double(std::declval<const T&>()[0])), typename T::bool_type>>
     : std::integral_constant<int, int(T::length())> {};
 
+// The rows of an Eigen or glm square matrix.
+template <class M>
+constexpr int square_size() {
+  if constexpr (is_eigen_matrix<M>::value) {
+    return int(M::RowsAtCompileTime);
+  } else {
+    return int(M::length());
+  }
+}
+
 template <class T>
 struct always_false : std::false_type {};
 
@@ -137,7 +147,7 @@ M make_matrix(const std::array<double, 9>& rows) {
     return m;
   } else if constexpr (detail::is_eigen_matrix<M>::value || detail::is_glm_matrix<M>::value) {
     M m{};
-    constexpr int n = detail::is_eigen_matrix<M>::value ? int(M::RowsAtCompileTime) : int(M::length());
+    constexpr int n = detail::square_size<M>();
     static_assert(n == 3 || n == 4, "rotproof::testing: a rotation matrix is 3x3 or 4x4");
     for (int r = 0; r < n; ++r)
       for (int c = 0; c < n; ++c) {

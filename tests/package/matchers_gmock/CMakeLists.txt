@@ -1,0 +1,17 @@
+# A project outside rotproof testing real libraries (Eigen, glm) with rotproof's GoogleMock
+# matchers, built against the installed package (tests/package/check_matchers.sh).
+cmake_minimum_required(VERSION 3.20)
+project(rotproof_matchers_gmock LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(rotproof 0.1 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+
+add_executable(gmock_matchers eigen_test.cpp glm_test.cpp wrong_adapters_test.cpp)
+target_include_directories(gmock_matchers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../library_adapters)
+target_link_libraries(gmock_matchers PRIVATE rotproof::testing GTest::gmock_main Eigen3::Eigen glm::glm)
+# A user's strict warnings: rotproof's headers must be clean under them.
+target_compile_options(gmock_matchers PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Werror)

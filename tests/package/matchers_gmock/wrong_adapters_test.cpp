@@ -1,0 +1,57 @@
+// Adapters with a deliberate mistake must fail, and the failure must name the mistake with
+// validate's words: a transposed matrix (active and passive mixed up) and a reversed axis order
+// (intrinsic read as extrinsic).
+#include "eigen_rotations.hpp"
+#include "glm_rotations.hpp"
+
+#include <rotproof/testing/gmock.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <gtest/gtest-spi.h>
+
+#include <string>
+
+namespace {
+
+using namespace rotproof::testing::gmock;
+using rotproof::testing::conformance;
+using testing::HasSubstr;
+
+// Every row fails and is diagnosed: a small set of vectors keeps that quick.
+conformance few(const char* name) { return conformance(name).radians().step(90).random(20).stress(false); }
+
+// What EXPECT_THAT would print after "Actual: ...": the matcher's explanation, or "" when it matches.
+template <class M, class T>
+std::string explanation(const M& matcher, const T& value) {
+  testing::StringMatchResultListener why;
+  return testing::ExplainMatchResult(matcher, value, &why) ? std::string() : why.str();
+}
+
+// Eigen's matrix transposed: the frame rotation, where the active one is claimed.
+TEST(WrongAdapters, TransposedEigenMatrixFailsAsTransposed) {
+  const auto transposed = [](double a, double b, double c) {
+    return eigen_rotations::intrinsic_matrix(2, 1, 0, a, b, c).transpose().eval();
+  };
+  const std::string why = explanation(ConformsAsAnglesToMatrix(few("intrinsic-ZYX")), transposed);
+  EXPECT_THAT(why, HasSubstr("the transposed matrix: active and passive mixed up"));
+  EXPECT_THAT(why, HasSubstr("FAIL matrix-vs-angles"));
+  // The same function is right for the passive convention.
+  EXPECT_THAT(transposed, ConformsAsAnglesToMatrix(few("intrinsic-ZYX").passive()));
+}
+
+// glm's eulerAngleZYX is intrinsic Z-Y-X; claiming extrinsic-ZYX is the reversed order.
+TEST(WrongAdapters, GlmIntrinsicClaimedExtrinsicFailsAsReversedOrder) {
+  const auto glm_zyx = [](double a, double b, double c) { return glm::eulerAngleZYX(a, b, c); };
+  const std::string why = explanation(ConformsAsAnglesToMatrix(few("extrinsic-ZYX")), glm_zyx);
+  EXPECT_THAT(why, HasSubstr("the same axes in reversed order"));
+}
+
+// A decoder with the reversed order: glm's extractEulerAngleZYX claimed as extrinsic-ZYX.
+TEST(WrongAdapters, GlmDecoderClaimedExtrinsicFailsAsReversedOrder) {
+  const auto decode = [](const glm::dmat4& m) { return glm_rotations::extract(glm::extractEulerAngleZYX<double>, m); };
+  const std::string why = explanation(ConformsAsMatrixToAngles(few("extrinsic-ZYX")), decode);
+  EXPECT_THAT(why, HasSubstr("the same axes in reversed order"));
+}
+
+}  // namespace
