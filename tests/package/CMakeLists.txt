@@ -1,7 +1,18 @@
-# Package test: install this build into a temporary prefix and build a consumer against it.
-# Sanitized builds pass their flags on, since the installed static library needs the runtime.
+# Package tests: install this build into a temporary prefix and build consumers against it.
+# Sanitized builds pass their flags on, since the installed static libraries need the runtime.
 string(JOIN " " consumer_flags ${ROTPROOF_SANITIZE_FLAGS})
 add_test(NAME package:consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_package.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CXX_COMPILER} "${consumer_flags}" ${PROJECT_VERSION})
 set_tests_properties(package:consumer PROPERTIES TIMEOUT 120)
+
+# The test matchers (rotproof::testing) in projects that test Eigen and glm with GoogleMock and
+# with Catch2. Each compiles four files against gmock or Catch2, Eigen and glm (about 15 s on two
+# cores) and runs in a few seconds.
+foreach(framework gmock catch2)
+  add_test(NAME package:matchers-${framework}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_matchers.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/matchers_${framework} ${framework}_matchers ${CMAKE_CXX_COMPILER}
+                   "${consumer_flags}")
+  set_tests_properties(package:matchers-${framework} PROPERTIES TIMEOUT 120)
+endforeach()

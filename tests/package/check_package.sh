@@ -13,18 +13,28 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 cmake --install "$build_dir" --prefix "$tmp/prefix" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install"; }
-for f in bin/rotproof include/rotproof/table_builder.hpp include/rotproof/version.hpp; do
+for f in bin/rotproof include/rotproof/table_builder.hpp include/rotproof/version.hpp \
+         include/rotproof_validate/validate/arrays.hpp include/rotproof_validate/validate/conformance.hpp \
+         include/rotproof/testing/gmock.hpp include/rotproof/testing/catch2.hpp; do
   [ -e "$tmp/prefix/$f" ] || fail "$f is not installed"
 done
 # Each installed header compiles on its own against the prefix alone: whatever a public header
-# includes of ours is installed too.
+# includes of ours is installed too. The include roots are those the exported targets hand out:
+# include/ (rotproof::core, rotproof::testing) and include/rotproof_validate/ (rotproof::validate).
+# The matcher headers also include their framework's (gtest, gmock; Debian's, in /usr/include).
 read -r -a ginac_flags <<<"$(pkg-config --cflags ginac)"
 read -r -a extra_flags <<<"$flags"
-for header in "$tmp"/prefix/include/rotproof/*.hpp; do
-  name=rotproof/$(basename "$header")
-  echo "#include <$name>" | "$cxx" -std=c++17 -fsyntax-only "${extra_flags[@]}" -I"$tmp/prefix/include" "${ginac_flags[@]}" -x c++ - \
+headers=0
+for header in "$tmp"/prefix/include/rotproof/*.hpp "$tmp"/prefix/include/rotproof/testing/*.hpp \
+              "$tmp"/prefix/include/rotproof_validate/validate/*.hpp; do
+  name=${header#"$tmp"/prefix/include/}
+  name=${name#rotproof_validate/}
+  echo "#include <$name>" | "$cxx" -std=c++17 -fsyntax-only "${extra_flags[@]}" -I"$tmp/prefix/include" \
+      -I"$tmp/prefix/include/rotproof_validate" "${ginac_flags[@]}" -x c++ - \
     >"$tmp/header.log" 2>&1 || { cat "$tmp/header.log"; fail "the installed $name does not compile on its own"; }
+  headers=$((headers + 1))
 done
+echo "package: $headers installed headers compile on their own"
 # The library directory is lib/ or lib/<multiarch>/, depending on the configured prefix.
 config=$(find "$tmp/prefix" -name rotproofConfig.cmake)
 [ -n "$config" ] || fail "rotproofConfig.cmake is not installed"
@@ -32,7 +42,9 @@ package_dir=$(dirname "$config")
 for f in rotproofConfigVersion.cmake rotproofTargets.cmake; do
   [ -e "$package_dir/$f" ] || fail "$f is not installed beside rotproofConfig.cmake"
 done
-[ -n "$(find "$tmp/prefix" -name 'librotproof_core.*')" ] || fail "the library is not installed"
+for lib in core validate; do
+  [ -n "$(find "$tmp/prefix" -name "librotproof_$lib.*")" ] || fail "the library rotproof_$lib is not installed"
+done
 # Nothing of the build tree or of the private warning target leaks into the exported package.
 ! grep -q "rotproof_warnings\|$build_dir" "$package_dir"/*.cmake || fail "the export names build-only things"
 [ "$("$tmp/prefix/bin/rotproof" --version)" = "rotproof $version" ] || fail "installed rotproof --version"

@@ -1,0 +1,16 @@
+# A project outside rotproof testing real libraries (Eigen, glm) with rotproof's Catch2 (2.x)
+# matchers, built against the installed package (tests/package/check_matchers.sh).
+cmake_minimum_required(VERSION 3.20)
+project(rotproof_matchers_catch2 LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(rotproof 0.1 REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+
+add_executable(catch2_matchers eigen_test.cpp glm_test.cpp values_test.cpp wrong_adapters_test.cpp)
+target_include_directories(catch2_matchers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../library_adapters)
+target_link_libraries(catch2_matchers PRIVATE rotproof::testing Catch2::Catch2WithMain Eigen3::Eigen glm::glm)
+target_compile_options(catch2_matchers PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Werror)
