@@ -13,4 +13,10 @@ find_package(glm REQUIRED)
 add_executable(catch2_matchers eigen_test.cpp glm_test.cpp values_test.cpp wrong_adapters_test.cpp)
 target_include_directories(catch2_matchers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../library_adapters)
 target_link_libraries(catch2_matchers PRIVATE rotproof::testing Catch2::Catch2WithMain Eigen3::Eigen glm::glm)
-target_compile_options(catch2_matchers PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Werror)
+# A user's strict warnings, and rotproof's headers held to them: imported targets' headers are not
+# system headers here (which would silence them), except Eigen's, which are not rotproof's to fix.
+target_compile_options(catch2_matchers PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Wconversion
+                                                -Wdouble-promotion -Werror)
+set_target_properties(catch2_matchers PROPERTIES NO_SYSTEM_FROM_IMPORTED ON)
+get_target_property(eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(catch2_matchers SYSTEM PRIVATE ${eigen_dirs})

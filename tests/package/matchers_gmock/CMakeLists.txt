@@ -13,5 +13,10 @@ find_package(glm REQUIRED)
 add_executable(gmock_matchers eigen_test.cpp glm_test.cpp values_test.cpp wrong_adapters_test.cpp)
 target_include_directories(gmock_matchers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../library_adapters)
 target_link_libraries(gmock_matchers PRIVATE rotproof::testing GTest::gmock_main Eigen3::Eigen glm::glm)
-# A user's strict warnings: rotproof's headers must be clean under them.
-target_compile_options(gmock_matchers PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Werror)
+# A user's strict warnings, and rotproof's headers held to them: imported targets' headers are not
+# system headers here (which would silence them), except Eigen's, which are not rotproof's to fix.
+target_compile_options(gmock_matchers PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Wconversion
+                                                -Wdouble-promotion -Werror)
+set_target_properties(gmock_matchers PROPERTIES NO_SYSTEM_FROM_IMPORTED ON)
+get_target_property(eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(gmock_matchers SYSTEM PRIVATE ${eigen_dirs})
