@@ -72,7 +72,23 @@ TEST(IsSameRotationAs, Matrices) {
 
 TEST(IsSameRotationAs, ConjugateFailsAsConjugate) {
   const glm::dquat q = glm::quat_cast(glm::eulerAngleZYX(0.4, -0.5, 0.6));
-  EXPECT_THAT(explanation(IsSameRotationAs(q), glm::conjugate(q)), HasSubstr("conjugate"));
+  const std::string why = explanation(IsSameRotationAs(q), glm::conjugate(q));
+  EXPECT_THAT(why, HasSubstr("likely cause: the conjugate quaternion"));
+  // "expected" is the expected quaternion's entry, "found" the one found.
+  EXPECT_THAT(why, HasSubstr("expected " + std::to_string(q.x).substr(0, 6)));
+}
+
+TEST(IsSameRotationAs, XyzwOrderAgainstAMatrixFailsAsSuch) {
+  const Eigen::Quaterniond q = eigen_rotations::intrinsic_quaternion(2, 0, 1, 0.4, -0.5, 0.6);
+  const std::array<double, 4> coeffs{q.coeffs()[0], q.coeffs()[1], q.coeffs()[2], q.coeffs()[3]};  // Eigen's x y z w
+  EXPECT_THAT(explanation(IsSameRotationAs(q.toRotationMatrix()), coeffs), HasSubstr("(x, y, z, w) order"));
+}
+
+TEST(IsSameRotationAs, FoundMustBeARotation) {
+  Eigen::Matrix3d m = eigen_rotations::intrinsic_matrix(2, 0, 1, 0.4, -0.5, 0.6);
+  const Eigen::Matrix3d expected = m;
+  m *= 1.01;
+  EXPECT_THAT(explanation(IsSameRotationAs(expected), m), HasSubstr("not a rotation"));
 }
 
 TEST(MatchesEulerAngles, ConventionsAsTheCliSpellsThem) {

@@ -56,6 +56,17 @@ inline std::array<double, 9> matrix_of(const std::array<double, 4>& q) {
           double(2 * (x * z - w * y)),     double(2 * (y * z + w * x)),     double(1 - 2 * (x * x + y * y))};
 }
 
+/// The axis-angle of a quaternion (axis x y z, angle in degrees in [0, 360)), in long double. The
+/// quaternion counts as the rotation it normalises to; at the identity the axis is (1, 0, 0).
+inline std::array<double, 4> axis_angle_of(const std::array<double, 4>& q) {
+  const long double w = q[0], x = q[1], y = q[2], z = q[3];
+  const long double v = std::sqrt(x * x + y * y + z * z);
+  constexpr long double degrees_per_radian = 57.295779513082320876798154814105170332L;
+  const long double angle = 2 * std::atan2(v, w) * degrees_per_radian;
+  if (v == 0) return {1, 0, 0, double(angle)};
+  return {double(x / v), double(y / v), double(z / v), double(angle)};
+}
+
 inline validate::rotation_arrays one_row() {
   validate::rotation_arrays a;
   a.rows = 1;
@@ -82,36 +93,53 @@ verdict check_is_rotation(const R& value, double tolerance = 1e-9) {
   return detail::run_validate(a, detail::options_without_angles(tolerance), "");
 }
 
-/// Do the two describe the same rotation, each within T of it (quaternions: q and -q alike)? Both
-/// land in one validate row: a matrix and a quaternion, compared by validate's own check. Two of
-/// the same kind cannot share a row, so the expected one goes in as the other kind (its
-/// quaternion, or its matrix R(q), computed in long double); the text says which is which.
+/// Do the two describe the same rotation, each within T of it (quaternions: q and -q alike)? First
+/// the value found must be a rotation by itself (as check_is_rotation). Then both land in one
+/// validate row, compared by validate's own check and diagnosed by its causes, the expected one
+/// where that check keeps its reference (so "expected" and "found" in the text mean what they
+/// say): against a matrix, the matrix found goes in as its quaternion; against a quaternion, a
+/// quaternion found goes in as its axis-angle (a matrix found as its quaternion, the expected
+/// quaternion as R(q)). Conversions are in long double; the text's first line says what the row
+/// holds. Causes follow: a matrix found transposed, a quaternion found conjugate (against a
+/// matrix validate names that "the transposed matrix", the same mistake) or, against a matrix, in
+/// (x, y, z, w) order. Two quaternions in (x, y, z, w) order against each other are not named.
 template <class A, class E>
 verdict check_same_rotation(const A& actual, const E& expected, double tolerance = 1e-9) {
+  verdict valid = check_is_rotation(actual, tolerance);
+  if (!valid.ok) {
+    valid.text = "the value found is not a rotation within " + detail::tolerance_string(tolerance) + ":\n" + valid.text;
+    return valid;
+  }
   validate::rotation_arrays a = detail::one_row();
   matrix_entries m;
   std::array<double, 4> q{};
+  std::array<double, 4> axis_angle{};
   std::string note;
-  if constexpr (is_matrix_v<A> && is_matrix_v<E>) {
-    m = read_matrix(actual);
-    q = detail::quaternion_of(read_matrix(expected));
-    note = "the row holds the matrix found and, as its quaternion, the expected matrix's quaternion";
-  } else if constexpr (is_matrix_v<A>) {
-    m = read_matrix(actual);
-    q = read_quaternion(expected);
-    note = "the row holds the matrix found and the expected quaternion";
+  if constexpr (is_matrix_v<A>) {
+    if constexpr (is_matrix_v<E>) {
+      m = read_matrix(expected);
+      note = "the row holds the expected matrix and, as its quaternion, the matrix found";
+    } else {
+      const std::array<double, 9> r = detail::matrix_of(read_quaternion(expected));
+      for (std::size_t k = 0; k < 9; ++k) m.rows[k] = r[k];
+      note = "the row holds, as its matrix, R(q) of the expected quaternion and, as its quaternion, the matrix found";
+    }
+    q = detail::quaternion_of(read_matrix(actual));
   } else if constexpr (is_matrix_v<E>) {
     m = read_matrix(expected);
     q = read_quaternion(actual);
     note = "the row holds the expected matrix and the quaternion found";
   } else {
-    q = read_quaternion(actual);
-    const std::array<double, 9> r = detail::matrix_of(read_quaternion(expected));
-    for (std::size_t k = 0; k < 9; ++k) m.rows[k] = r[k];
-    note = "the row holds the quaternion found and, as its matrix, R(q) of the expected quaternion";
+    q = read_quaternion(expected);
+    axis_angle = detail::axis_angle_of(read_quaternion(actual));
+    note = "the row holds the expected quaternion and, as its axis-angle (degrees), the quaternion found";
   }
-  a.matrices = m.rows.data();
-  a.matrix_size = m.size;
+  if constexpr (is_matrix_v<A> || is_matrix_v<E>) {
+    a.matrices = m.rows.data();
+    a.matrix_size = m.size;
+  } else {
+    a.axis_angles = axis_angle.data();
+  }
   a.quaternions = q.data();
   return detail::run_validate(a, detail::options_without_angles(tolerance), note);
 }
