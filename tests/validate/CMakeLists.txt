@@ -1,6 +1,6 @@
 # validate, detect and vectors: unit tests, CLI cases, and real implementations (Eigen, glm).
 rotproof_catch_test(validate_tests
-  SOURCES test_fast_rotation.cpp test_readers.cpp test_checks.cpp test_diagnosis.cpp test_vectors.cpp
+  SOURCES test_arrays.cpp test_fast_rotation.cpp test_readers.cpp test_checks.cpp test_diagnosis.cpp test_vectors.cpp
   LIBS rotproof::validate rotproof::core)
 
 # CLI cases: one CTest test per case of validate_cli_test.sh.
