@@ -20,18 +20,15 @@ array_validation validate_arrays(const rotation_arrays& input, const check_optio
   result.summary.matrix_size = s.matrix_size;
   const row_checker checker(s, options);
   for_each_array_chunk(input.rows, threads, [&](long begin, long end) -> merge_step {
-    auto kept = std::make_shared<std::vector<row_outcome>>();
-    row_tally tally;
+    auto block = std::make_shared<checked_block>();
     row r;
     for (long i = begin; i < end; ++i) {
       gather_row(input, s, i, r);
-      row_outcome o = checker.check(r);
-      tally.add(o, r.family, s.has_family);
-      if (o.failed() || !o.notes.empty()) kept->push_back(std::move(o));
+      check_into(checker, r, s.has_family, *block);
     }
-    return [kept, tally = std::move(tally), &result, keep_rows](long offset) {
-      tally.merge_into(result.summary, offset);
-      for (row_outcome& o : *kept) {
+    return [block, &result, keep_rows](long offset) {
+      block->tally.merge_into(result.summary, offset);
+      for (row_outcome& o : block->kept) {
         if (o.failed() && has_numeric_failure(o)) result.causes.add(o);
         if (static_cast<long>(result.reported.size()) < keep_rows) result.reported.push_back(std::move(o));
       }

@@ -45,6 +45,12 @@ void row_tally::merge_into(validation_summary& summary, long line_offset) const 
   summary.translation_rows += translation;
 }
 
+void check_into(const row_checker& checker, const row& r, bool count_family, checked_block& block) {
+  row_outcome o = checker.check(r);
+  block.tally.add(o, r.family, count_family);
+  if (o.failed() || !o.notes.empty()) block.kept.push_back(std::move(o));
+}
+
 bool has_numeric_failure(const row_outcome& o) {
   for (const failure& f : o.failures)
     if (f.kind != check_kind::canonical_range && f.kind != check_kind::free_angle) return true;

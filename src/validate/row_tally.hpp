@@ -25,6 +25,14 @@ struct row_tally {
   void merge_into(validation_summary& summary, long line_offset) const;
 };
 
+/// A block of rows checked: their tally and the outcomes worth reporting (failed or with notes).
+struct checked_block {
+  row_tally tally;
+  std::vector<row_outcome> kept;
+};
+/// Checks r and counts it into block: the one step of files and arrays alike.
+void check_into(const row_checker& checker, const row& r, bool count_family, checked_block& block);
+
 /// A failing row that fails more than --canonical's checks: one that a cause is sought for.
 bool has_numeric_failure(const row_outcome& o);
 

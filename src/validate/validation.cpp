@@ -97,16 +97,11 @@ validation_summary run_validation(const validation_request& request,
         if (schema_ready) schema_ready(s, format);
       },
       [&](std::vector<row>&& rows) -> merge_step {
-        auto kept = std::make_shared<std::vector<row_outcome>>();
-        row_tally tally;
-        for (const row& r : rows) {
-          row_outcome o = checker->check(r);
-          tally.add(o, r.family, checker_schema_has_family);
-          if (o.failed() || !o.notes.empty()) kept->push_back(std::move(o));
-        }
-        return [kept, tally = std::move(tally), &summary, &sink](long offset) {
-          tally.merge_into(summary, offset);
-          for (row_outcome& o : *kept) {
+        auto block = std::make_shared<checked_block>();
+        for (const row& r : rows) check_into(*checker, r, checker_schema_has_family, *block);
+        return [block, &summary, &sink](long offset) {
+          block->tally.merge_into(summary, offset);
+          for (row_outcome& o : block->kept) {
             o.line += offset;
             sink(o);
           }
