@@ -48,6 +48,17 @@ std::array<double, 9> laid_out(const std::array<double, 9>& m, matrix_layout lay
   return t;
 }
 
+// fn(angles) for every row, its `width` values one row after another.
+template <std::size_t width>
+std::vector<double> results_of(const std::function<std::array<double, width>(const std::array<double, 3>&)>& fn,
+                               const driven_rows& rows) {
+  std::vector<double> out;
+  out.reserve(width * rows.vectors.size());
+  for (std::size_t i = 0; i < rows.vectors.size(); ++i)
+    for (double x : fn(angles_of(rows, i))) out.push_back(x);
+  return out;
+}
+
 conformance_report finish(driven_rows&& rows, rotation_arrays& arrays, const conformance_options& options) {
   arrays.rows = static_cast<long>(rows.vectors.size());
   arrays.families = rows.families.data();
@@ -70,10 +81,7 @@ std::string conformance_report::text(long show_rows) const {
 conformance_report check_angles_to_matrix(const angles_to_matrix_fn& fn, const conformance_options& options,
                                           matrix_layout layout) {
   driven_rows rows = make_rows(options);
-  std::vector<double> matrices;
-  matrices.reserve(9 * rows.vectors.size());
-  for (std::size_t i = 0; i < rows.vectors.size(); ++i)
-    for (double x : fn(angles_of(rows, i))) matrices.push_back(x);
+  const std::vector<double> matrices = results_of<9>(fn, rows);
   rotation_arrays arrays;
   arrays.angles = rows.angles.data();
   arrays.matrices = matrices.data();
@@ -84,10 +92,7 @@ conformance_report check_angles_to_matrix(const angles_to_matrix_fn& fn, const c
 conformance_report check_angles_to_quaternion(const angles_to_quaternion_fn& fn, const conformance_options& options,
                                               quaternion_layout order) {
   driven_rows rows = make_rows(options);
-  std::vector<double> quaternions;
-  quaternions.reserve(4 * rows.vectors.size());
-  for (std::size_t i = 0; i < rows.vectors.size(); ++i)
-    for (double x : fn(angles_of(rows, i))) quaternions.push_back(x);
+  const std::vector<double> quaternions = results_of<4>(fn, rows);
   rotation_arrays arrays;
   arrays.angles = rows.angles.data();
   arrays.quaternions = quaternions.data();
