@@ -7,8 +7,8 @@ add_test(NAME package:consumer
 set_tests_properties(package:consumer PROPERTIES TIMEOUT 120)
 
 # The test matchers (rotproof::testing) in projects that test Eigen and glm with GoogleMock and
-# with Catch2. Each compiles four files against gmock or Catch2, Eigen and glm (about 15 s on two
-# cores) and runs in a few seconds.
+# with Catch2. Each builds one translation unit (gmock about 16 s of CPU, Catch2 about 7 s) and runs
+# in about 3 s.
 foreach(framework gmock catch2)
   add_test(NAME package:matchers-${framework}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_matchers.sh ${PROJECT_BINARY_DIR}

@@ -20,3 +20,6 @@ target_compile_options(catch2_matchers PRIVATE -Wall -Wextra -Wpedantic -Wshadow
 set_target_properties(catch2_matchers PROPERTIES NO_SYSTEM_FROM_IMPORTED ON)
 get_target_property(eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(catch2_matchers SYSTEM PRIVATE ${eigen_dirs})
+# One translation unit, as a user's test program might be built: gtest, Eigen and glm are parsed
+# once instead of once per file (about half the build time).
+set_target_properties(catch2_matchers PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

@@ -1,6 +1,7 @@
 // Eigen 3.4's rotations through the GoogleMock matchers: AngleAxis products as angles -> matrix and
 // angles -> quaternion, Matrix3d::eulerAngles as matrix -> angles, for several conventions.
 #include "eigen_rotations.hpp"
+#include "explanation.hpp"
 
 #include <rotproof/testing/gmock.hpp>
 
@@ -15,49 +16,49 @@ using eigen_rotations::extrinsic_matrix;
 using eigen_rotations::intrinsic_matrix;
 using eigen_rotations::intrinsic_quaternion;
 
-// Fewer random rows than the default: the grid of 15 degrees and the stress rows cover the poles.
-conformance in_radians(const char* name) { return conformance(name).radians().random(200); }
+// Fewer vectors than the default (grid of 15 degrees, 1000 random): the grid of 30 degrees and the
+// stress rows still cover every pole, and the suite stays quick.
+conformance eigen_vectors(const char* name) { return conformance(name).radians().step(30).random(200); }
 
 TEST(EigenAngleAxis, ProductsAreTheIntrinsicMatrices) {
   EXPECT_THAT([](double a, double b, double c) { return intrinsic_matrix(2, 1, 0, a, b, c); },
-              ConformsAsAnglesToMatrix(in_radians("intrinsic-ZYX")));
+              ConformsAsAnglesToMatrix(eigen_vectors("intrinsic-ZYX")));
   EXPECT_THAT([](double a, double b, double c) { return intrinsic_matrix(1, 2, 0, a, b, c); },
-              ConformsAsAnglesToMatrix(in_radians("YZX")));  // scipy's spelling: heading-attitude-bank
+              ConformsAsAnglesToMatrix(eigen_vectors("YZX")));  // scipy's spelling: heading-attitude-bank
   EXPECT_THAT([](double a, double b, double c) { return intrinsic_matrix(2, 0, 2, a, b, c); },
-              ConformsAsAnglesToMatrix(in_radians("intrinsic-zxz")));
+              ConformsAsAnglesToMatrix(eigen_vectors("intrinsic-zxz")));
 }
 
 TEST(EigenAngleAxis, ReversedProductsAreTheExtrinsicMatrices) {
   EXPECT_THAT([](double a, double b, double c) { return extrinsic_matrix(0, 1, 2, a, b, c); },
-              ConformsAsAnglesToMatrix(in_radians("extrinsic-XYZ")));
+              ConformsAsAnglesToMatrix(eigen_vectors("extrinsic-XYZ")));
   EXPECT_THAT([](double a, double b, double c) { return extrinsic_matrix(1, 0, 1, a, b, c); },
-              ConformsAsAnglesToMatrix(in_radians("yxy")));  // scipy: lowercase is extrinsic
+              ConformsAsAnglesToMatrix(eigen_vectors("yxy")));  // scipy: lowercase is extrinsic
 }
 
 TEST(EigenAngleAxis, ProductsAreTheIntrinsicQuaternions) {
   EXPECT_THAT([](double a, double b, double c) { return intrinsic_quaternion(2, 1, 0, a, b, c); },
-              ConformsAsAnglesToQuaternion(in_radians("3-2-1")));  // aerospace yaw, pitch, roll
+              ConformsAsAnglesToQuaternion(eigen_vectors("3-2-1")));  // aerospace yaw, pitch, roll
   EXPECT_THAT([](double a, double b, double c) { return intrinsic_quaternion(0, 2, 0, a, b, c); },
-              ConformsAsAnglesToQuaternion(in_radians("intrinsic-XZX")));
+              ConformsAsAnglesToQuaternion(eigen_vectors("intrinsic-XZX")));
 }
 
 // eulerAngles(a0, a1, a2) gives angles with M = R_a0(e0) R_a1(e1) R_a2(e2), the first in [0, pi]:
 // the matrices they give back are checked, so they pass though they are often not canonical.
 TEST(EigenEulerAngles, DecodesIntrinsicSequences) {
   EXPECT_THAT([](const Eigen::Matrix3d& m) { return m.eulerAngles(2, 1, 0); },
-              ConformsAsMatrixToAngles(in_radians("intrinsic-ZYX")));
+              ConformsAsMatrixToAngles(eigen_vectors("intrinsic-ZYX")));
   EXPECT_THAT([](const Eigen::Matrix3d& m) { return m.eulerAngles(1, 2, 0); },
-              ConformsAsMatrixToAngles(in_radians("intrinsic-YZX")));
+              ConformsAsMatrixToAngles(eigen_vectors("intrinsic-YZX")));
   EXPECT_THAT([](const Eigen::Matrix3d& m) { return m.eulerAngles(2, 0, 2); },
-              ConformsAsMatrixToAngles(in_radians("intrinsic-ZXZ")));
+              ConformsAsMatrixToAngles(eigen_vectors("intrinsic-ZXZ")));
 }
 
 // The same decoder is not canonical: its first angle lies in [0, pi], rotproof's in (-pi, pi].
 TEST(EigenEulerAngles, IsNotCanonical) {
   const auto decode = [](const Eigen::Matrix3d& m) { return m.eulerAngles(2, 1, 0); };
-  testing::StringMatchResultListener why;
-  EXPECT_FALSE(testing::ExplainMatchResult(ConformsAsMatrixToAngles(in_radians("intrinsic-ZYX").canonical()), decode, &why));
-  EXPECT_THAT(why.str(), testing::HasSubstr("canonical"));
+  EXPECT_THAT(explanation(ConformsAsMatrixToAngles(eigen_vectors("intrinsic-ZYX").canonical()), decode),
+              testing::HasSubstr("FAIL canonical-range"));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // glm 0.9.9's rotations through the GoogleMock matchers: eulerAngle* and extractEulerAngle* for all
 // twelve sequences, yawPitchRoll, the quaternion from Euler angles and back, single precision.
+#include "explanation.hpp"
 #include "glm_rotations.hpp"
 
 #include <rotproof/testing/gmock.hpp>
@@ -14,13 +15,8 @@ using rotproof::testing::conformance;
 using glm_rotations::sequence;
 using testing::HasSubstr;
 
-conformance in_radians(const std::string& name) { return conformance(name).radians().step(30).random(200); }
+conformance glm_vectors(const std::string& name) { return conformance(name).radians().step(30).random(200); }
 
-template <class M, class T>
-std::string explanation(const M& matcher, const T& value) {
-  testing::StringMatchResultListener why;
-  return testing::ExplainMatchResult(matcher, value, &why) ? std::string() : why.str();
-}
 
 class GlmSequence : public testing::TestWithParam<sequence> {};
 
@@ -28,14 +24,14 @@ class GlmSequence : public testing::TestWithParam<sequence> {};
 TEST_P(GlmSequence, EulerAngleIsTheIntrinsicMatrix) {
   const sequence s = GetParam();
   EXPECT_THAT([s](double a, double b, double c) { return s.build(a, b, c); },
-              ConformsAsAnglesToMatrix(in_radians(glm_rotations::intrinsic(s))));
+              ConformsAsAnglesToMatrix(glm_vectors(glm_rotations::intrinsic(s))));
 }
 
 // extractEulerAngleSEQ decodes every test matrix, poles included (it uses atan2 throughout).
 TEST_P(GlmSequence, ExtractEulerAngleDecodesTheIntrinsicSequence) {
   const sequence s = GetParam();
   EXPECT_THAT([s](const glm::dmat4& m) { return glm_rotations::extract(s.extract, m); },
-              ConformsAsMatrixToAngles(in_radians(glm_rotations::intrinsic(s))));
+              ConformsAsMatrixToAngles(glm_vectors(glm_rotations::intrinsic(s))));
 }
 
 // ... but not into rotproof's canonical ranges (the free angle at the poles, and for proper Euler
@@ -43,7 +39,7 @@ TEST_P(GlmSequence, ExtractEulerAngleDecodesTheIntrinsicSequence) {
 TEST_P(GlmSequence, ExtractEulerAngleIsNotCanonical) {
   const sequence s = GetParam();
   const auto decode = [s](const glm::dmat4& m) { return glm_rotations::extract(s.extract, m); };
-  EXPECT_THAT(explanation(ConformsAsMatrixToAngles(in_radians(glm_rotations::intrinsic(s)).canonical().random(0)), decode),
+  EXPECT_THAT(explanation(ConformsAsMatrixToAngles(glm_vectors(glm_rotations::intrinsic(s)).canonical().random(0)), decode),
               HasSubstr("FAIL free-angle"));
 }
 
@@ -52,13 +48,13 @@ INSTANTIATE_TEST_SUITE_P(AllTwelve, GlmSequence, testing::ValuesIn(glm_rotations
 
 TEST(Glm, YawPitchRollIsIntrinsicYXZ) {
   EXPECT_THAT([](double y, double p, double r) { return glm::yawPitchRoll(y, p, r); },
-              ConformsAsAnglesToMatrix(in_radians("intrinsic-YXZ")));
+              ConformsAsAnglesToMatrix(glm_vectors("intrinsic-YXZ")));
 }
 
 // dquat(dvec3(x, y, z)) rotates about x, then the fixed y, then the fixed z: extrinsic X-Y-Z.
 TEST(Glm, QuaternionFromEulerAnglesIsExtrinsicXYZ) {
   EXPECT_THAT([](double x, double y, double z) { return glm::dquat(glm::dvec3(x, y, z)); },
-              ConformsAsAnglesToQuaternion(in_radians("extrinsic-XYZ")));
+              ConformsAsAnglesToQuaternion(glm_vectors("extrinsic-XYZ")));
 }
 
 // eulerAngles(q), meant as the inverse of dquat(dvec3), is right away from the gimbal lock ...
@@ -83,8 +79,8 @@ TEST(Glm, FloatMatricesAreFloat32Output) {
   const auto build = [](double a, double b, double c) {
     return glm::eulerAngleYZX(static_cast<float>(a), static_cast<float>(b), static_cast<float>(c));
   };
-  EXPECT_THAT(build, ConformsAsAnglesToMatrix(in_radians("intrinsic-YZX").tolerance(1e-6)));
-  EXPECT_THAT(explanation(ConformsAsAnglesToMatrix(in_radians("intrinsic-YZX").random(20)), build), HasSubstr("float32"));
+  EXPECT_THAT(build, ConformsAsAnglesToMatrix(glm_vectors("intrinsic-YZX").tolerance(1e-6)));
+  EXPECT_THAT(explanation(ConformsAsAnglesToMatrix(glm_vectors("intrinsic-YZX").random(20)), build), HasSubstr("float32"));
 }
 
 }  // namespace

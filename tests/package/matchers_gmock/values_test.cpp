@@ -2,6 +2,7 @@
 // IsSameRotationAs, MatchesEulerAngles, each passing on a true case and failing, with validate's
 // cause, on a wrong one; and the whole message of a failing EXPECT_THAT as a user sees it.
 #include "eigen_rotations.hpp"
+#include "explanation.hpp"
 #include "glm_rotations.hpp"
 
 #include <rotproof/testing/gmock.hpp>
@@ -23,11 +24,6 @@ using testing::Not;
 
 constexpr double pi = 3.14159265358979323846;
 
-template <class M, class T>
-std::string explanation(const M& matcher, const T& value) {
-  testing::StringMatchResultListener why;
-  return testing::ExplainMatchResult(matcher, value, &why) ? std::string() : why.str();
-}
 
 // Heading 90 about y: x goes to -z, z to x (rotproof's table, row-major).
 const std::array<double, 9> heading_90{0, 0, 1, 0, 1, 0, -1, 0, 0};

@@ -2,6 +2,7 @@
 // validate's words: a transposed matrix (active and passive mixed up) and a reversed axis order
 // (intrinsic read as extrinsic).
 #include "eigen_rotations.hpp"
+#include "explanation.hpp"
 #include "glm_rotations.hpp"
 
 #include <rotproof/testing/gmock.hpp>
@@ -20,13 +21,6 @@ using testing::HasSubstr;
 
 // Every row fails and is diagnosed: a small set of vectors keeps that quick.
 conformance few(const char* name) { return conformance(name).radians().step(90).random(20).stress(false); }
-
-// What EXPECT_THAT would print after "Actual: ...": the matcher's explanation, or "" when it matches.
-template <class M, class T>
-std::string explanation(const M& matcher, const T& value) {
-  testing::StringMatchResultListener why;
-  return testing::ExplainMatchResult(matcher, value, &why) ? std::string() : why.str();
-}
 
 // Eigen's matrix transposed: the frame rotation, where the active one is claimed.
 TEST(WrongAdapters, TransposedEigenMatrixFailsAsTransposed) {
