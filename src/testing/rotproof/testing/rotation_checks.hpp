@@ -50,7 +50,8 @@ inline std::array<double, 4> quaternion_of(const matrix_entries& e) {
 
 /// R(q) row-major, in long double; q as given (not normalised, so that a bad q shows).
 inline std::array<double, 9> matrix_of(const std::array<double, 4>& q) {
-  const long double w = q[0], x = q[1], y = q[2], z = q[3];
+  const auto ld = [](double v) { return static_cast<long double>(v); };
+  const long double w = ld(q[0]), x = ld(q[1]), y = ld(q[2]), z = ld(q[3]);
   return {double(1 - 2 * (y * y + z * z)), double(2 * (x * y - w * z)),     double(2 * (x * z + w * y)),
           double(2 * (x * y + w * z)),     double(1 - 2 * (x * x + z * z)), double(2 * (y * z - w * x)),
           double(2 * (x * z - w * y)),     double(2 * (y * z + w * x)),     double(1 - 2 * (x * x + y * y))};
@@ -59,7 +60,8 @@ inline std::array<double, 9> matrix_of(const std::array<double, 4>& q) {
 /// The axis-angle of a quaternion (axis x y z, angle in degrees in [0, 360)), in long double. The
 /// quaternion counts as the rotation it normalises to; at the identity the axis is (1, 0, 0).
 inline std::array<double, 4> axis_angle_of(const std::array<double, 4>& q) {
-  const long double w = q[0], x = q[1], y = q[2], z = q[3];
+  const auto ld = [](double v) { return static_cast<long double>(v); };
+  const long double w = ld(q[0]), x = ld(q[1]), y = ld(q[2]), z = ld(q[3]);
   const long double v = std::sqrt(x * x + y * y + z * z);
   constexpr long double degrees_per_radian = 57.295779513082320876798154814105170332L;
   const long double angle = 2 * std::atan2(v, w) * degrees_per_radian;
