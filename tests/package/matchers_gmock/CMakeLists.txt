@@ -10,7 +10,7 @@ find_package(GTest REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
 
-add_executable(gmock_matchers eigen_test.cpp glm_test.cpp values_test.cpp wrong_adapters_test.cpp)
+add_executable(gmock_matchers eigen_test.cpp glm_test.cpp readme_test.cpp values_test.cpp wrong_adapters_test.cpp)
 target_include_directories(gmock_matchers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../library_adapters)
 target_link_libraries(gmock_matchers PRIVATE rotproof::testing GTest::gmock_main Eigen3::Eigen glm::glm)
 # A user's strict warnings, and rotproof's headers held to them: imported targets' headers are not
