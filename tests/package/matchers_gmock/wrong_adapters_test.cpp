@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <gtest/gtest-spi.h>
 
+#include <cmath>
 #include <string>
 
 namespace {
@@ -46,6 +47,16 @@ TEST(WrongAdapters, GlmDecoderClaimedExtrinsicFailsAsReversedOrder) {
   const auto decode = [](const glm::dmat4& m) { return glm_rotations::extract(glm::extractEulerAngleZYX<double>, m); };
   const std::string why = explanation(ConformsAsMatrixToAngles(few("extrinsic-ZYX")), decode);
   EXPECT_THAT(why, HasSubstr("the same axes in reversed order"));
+}
+
+// A function that returns NaN somewhere fails, naming the row and entry, instead of throwing.
+TEST(WrongAdapters, NanFailsNamingTheEntry) {
+  const auto nan_at_the_pole = [](double a, double b, double c) {
+    Eigen::Matrix3d m = eigen_rotations::intrinsic_matrix(2, 1, 0, a, b, c);
+    if (std::abs(std::cos(b)) < 1e-12) m(1, 2) = std::nan("");
+    return m;
+  };
+  EXPECT_THAT(explanation(ConformsAsAnglesToMatrix(few("intrinsic-ZYX")), nan_at_the_pole), HasSubstr("is nan"));
 }
 
 }  // namespace

@@ -132,8 +132,16 @@ decltype(auto) call_with_angles(const F& fn, const std::array<double, 3>& t) {
   }
 }
 
-inline verdict report_verdict(const validate::conformance_report& report, const conformance& c) {
-  return verdict{report.ok(), report.text(c.shown_rows())};
+/// A driver's report as a verdict. A NaN or infinity from the function is a failing verdict
+/// naming the row and entry (validate's array_error), not an exception in the test.
+template <class Drive>
+verdict run_driver(const Drive& drive, const conformance& c) {
+  try {
+    const validate::conformance_report report = drive();
+    return verdict{report.ok(), report.text(c.shown_rows())};
+  } catch (const validate::array_error& e) {
+    return verdict{false, std::string("not checked: ") + e.what()};
+  }
 }
 
 }  // namespace detail
@@ -149,7 +157,7 @@ verdict check_conforms_as_angles_to_matrix(const F& fn, const conformance& c) {
   using result = std::decay_t<decltype(detail::call_with_angles(fn, std::array<double, 3>{}))>;
   const validate::matrix_layout layout =
       std::is_same_v<result, std::array<double, 9>> ? c.layout() : validate::matrix_layout::row_major;
-  return detail::report_verdict(validate::check_angles_to_matrix(adapted, c.options(), layout), c);
+  return detail::run_driver([&] { return validate::check_angles_to_matrix(adapted, c.options(), layout); }, c);
 }
 
 /// fn(angles) -> a quaternion (std::array<double, 4> w first, Eigen, glm) on every vector: unit,
@@ -159,7 +167,7 @@ verdict check_conforms_as_angles_to_quaternion(const F& fn, const conformance& c
   const validate::angles_to_quaternion_fn adapted = [&fn](const std::array<double, 3>& t) {
     return read_quaternion(detail::call_with_angles(fn, t));
   };
-  return detail::report_verdict(validate::check_angles_to_quaternion(adapted, c.options()), c);
+  return detail::run_driver([&] { return validate::check_angles_to_quaternion(adapted, c.options()); }, c);
 }
 
 /// fn(matrix) -> three angles (std::array<double, 3>, an Eigen or glm vector) on every vector's
@@ -174,7 +182,7 @@ verdict check_conforms_as_matrix_to_angles(const F& fn, const conformance& c) {
   };
   const validate::matrix_layout layout =
       std::is_same_v<matrix, std::array<double, 9>> ? c.layout() : validate::matrix_layout::row_major;
-  return detail::report_verdict(validate::check_matrix_to_angles(adapted, c.options(), layout), c);
+  return detail::run_driver([&] { return validate::check_matrix_to_angles(adapted, c.options(), layout); }, c);
 }
 
 }  // namespace rotproof::testing
