@@ -56,7 +56,9 @@ TEST(WrongAdapters, NanFailsNamingTheEntry) {
     if (std::abs(std::cos(b)) < 1e-12) m(1, 2) = std::nan("");
     return m;
   };
-  EXPECT_THAT(explanation(ConformsAsAnglesToMatrix(few("intrinsic-ZYX")), nan_at_the_pole), HasSubstr("is nan"));
+  const std::string why = explanation(ConformsAsAnglesToMatrix(few("intrinsic-ZYX")), nan_at_the_pole);
+  EXPECT_THAT(why, HasSubstr("matrices[4, 5] is nan"));
+  EXPECT_THAT(why, HasSubstr("the function returned it for the angles (0, 1.5707963267948966, 0)"));
 }
 
 }  // namespace

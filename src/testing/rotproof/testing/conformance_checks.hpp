@@ -10,6 +10,7 @@
 #include "validate/conformance.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -132,15 +133,35 @@ decltype(auto) call_with_angles(const F& fn, const std::array<double, 3>& t) {
   }
 }
 
+/// The first input for which the function returned a NaN or an infinity, as the text names it.
+class first_non_finite {
+ public:
+  template <class Input, class Output>
+  void check(const Input& input, int input_count, const Output& output) {
+    if (!where_.empty()) return;
+    for (const double x : output)
+      if (!std::isfinite(x)) {
+        where_ = numbers_string(input, input_count);
+        return;
+      }
+  }
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
+
 /// A driver's report as a verdict. A NaN or infinity from the function is a failing verdict
-/// naming the row and entry (validate's array_error), not an exception in the test.
+/// naming the row and entry (validate's array_error) and the function's input, not an exception.
 template <class Drive>
-verdict run_driver(const Drive& drive, const conformance& c) {
+verdict run_driver(const Drive& drive, const first_non_finite& bad, const char* input_name, const conformance& c) {
   try {
     const validate::conformance_report report = drive();
     return verdict{report.ok(), report.text(c.shown_rows())};
   } catch (const validate::array_error& e) {
-    return verdict{false, std::string("not checked: ") + e.what()};
+    std::string text = std::string("not checked: ") + e.what();
+    if (!bad.where().empty()) text += "; the function returned it for the " + std::string(input_name) + " " + bad.where();
+    return verdict{false, text};
   }
 }
 
@@ -150,24 +171,30 @@ verdict run_driver(const Drive& drive, const conformance& c) {
 /// on every vector: orthogonal, determinant 1, the convention's matrix of the angles.
 template <class F>
 verdict check_conforms_as_angles_to_matrix(const F& fn, const conformance& c) {
-  const validate::angles_to_matrix_fn adapted = [&fn](const std::array<double, 3>& t) {
-    return rotation_block(detail::call_with_angles(fn, t));
+  detail::first_non_finite bad;
+  const validate::angles_to_matrix_fn adapted = [&fn, &bad](const std::array<double, 3>& t) {
+    const std::array<double, 9> m = rotation_block(detail::call_with_angles(fn, t));
+    bad.check(t, 3, m);
+    return m;
   };
   // A raw std::array keeps the layout the settings say; every other type was read row-major.
   using result = std::decay_t<decltype(detail::call_with_angles(fn, std::array<double, 3>{}))>;
   const validate::matrix_layout layout =
       std::is_same_v<result, std::array<double, 9>> ? c.layout() : validate::matrix_layout::row_major;
-  return detail::run_driver([&] { return validate::check_angles_to_matrix(adapted, c.options(), layout); }, c);
+  return detail::run_driver([&] { return validate::check_angles_to_matrix(adapted, c.options(), layout); }, bad, "angles", c);
 }
 
 /// fn(angles) -> a quaternion (std::array<double, 4> w first, Eigen, glm) on every vector: unit,
 /// the convention's quaternion of the angles (q and -q alike).
 template <class F>
 verdict check_conforms_as_angles_to_quaternion(const F& fn, const conformance& c) {
-  const validate::angles_to_quaternion_fn adapted = [&fn](const std::array<double, 3>& t) {
-    return read_quaternion(detail::call_with_angles(fn, t));
+  detail::first_non_finite bad;
+  const validate::angles_to_quaternion_fn adapted = [&fn, &bad](const std::array<double, 3>& t) {
+    const std::array<double, 4> q = read_quaternion(detail::call_with_angles(fn, t));
+    bad.check(t, 3, q);
+    return q;
   };
-  return detail::run_driver([&] { return validate::check_angles_to_quaternion(adapted, c.options()); }, c);
+  return detail::run_driver([&] { return validate::check_angles_to_quaternion(adapted, c.options()); }, bad, "angles", c);
 }
 
 /// fn(matrix) -> three angles (std::array<double, 3>, an Eigen or glm vector) on every vector's
@@ -177,12 +204,16 @@ verdict check_conforms_as_angles_to_quaternion(const F& fn, const conformance& c
 template <class F>
 verdict check_conforms_as_matrix_to_angles(const F& fn, const conformance& c) {
   using matrix = typename detail::parameter_of<F>::type;
-  const validate::matrix_to_angles_fn adapted = [&fn](const std::array<double, 9>& m) {
-    return read_angles(fn(make_matrix<matrix>(m)));
+  detail::first_non_finite bad;
+  const validate::matrix_to_angles_fn adapted = [&fn, &bad](const std::array<double, 9>& m) {
+    const std::array<double, 3> t = read_angles(fn(make_matrix<matrix>(m)));
+    bad.check(m, 9, t);
+    return t;
   };
   const validate::matrix_layout layout =
       std::is_same_v<matrix, std::array<double, 9>> ? c.layout() : validate::matrix_layout::row_major;
-  return detail::run_driver([&] { return validate::check_matrix_to_angles(adapted, c.options(), layout); }, c);
+  return detail::run_driver([&] { return validate::check_matrix_to_angles(adapted, c.options(), layout); }, bad,
+                            layout == validate::matrix_layout::row_major ? "matrix (row-major)" : "matrix (column-major)", c);
 }
 
 }  // namespace rotproof::testing
