@@ -14,9 +14,11 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 cmake --install "$build_dir" --prefix "$tmp/prefix" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install"; }
-# -O1: the programs call the libraries a few times per vector, and compile a third faster than at -O3.
+# No build type, so no optimisation: the programs' own code is a few calls per vector (the checks
+# run in the installed library, optimised as this build is), and unoptimised they build fastest
+# (g++: 18 s against 36 s at Release's -O3; clang with sanitizers: 14 s against 28 s at -O1).
 cmake -S "$consumer" -B "$tmp/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" \
-      -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="-O1 $flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
+      -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
       >"$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log"; fail "configuring $(basename "$consumer")"; }
 cmake --build "$tmp/consumer" >"$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; fail "building $(basename "$consumer")"; }
 # Its own output (each test, and the one meant to fail with the message a user sees) goes to the log.

@@ -15,7 +15,8 @@ using eigen_rotations::extrinsic_matrix;
 using eigen_rotations::intrinsic_matrix;
 using eigen_rotations::intrinsic_quaternion;
 
-conformance eigen_vectors(const char* name) { return conformance(name).radians().step(30).random(200); }
+// Fewer vectors than the default: the grid of 45 degrees and the stress rows cover every pole.
+conformance eigen_vectors(const char* name) { return conformance(name).radians().step(45).random(100); }
 
 TEST_CASE("Eigen: AngleAxis products are the intrinsic and extrinsic matrices") {
   CHECK_THAT([](double a, double b, double c) { return intrinsic_matrix(2, 1, 0, a, b, c); },

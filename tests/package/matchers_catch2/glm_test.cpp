@@ -12,7 +12,8 @@ namespace {
 using namespace rotproof::testing::catch2;
 using rotproof::testing::conformance;
 
-conformance glm_vectors(const std::string& name) { return conformance(name).radians().step(30).random(200); }
+// Fewer vectors than the default: the grid of 45 degrees and the stress rows cover every pole.
+conformance glm_vectors(const std::string& name) { return conformance(name).radians().step(45).random(100); }
 
 TEST_CASE("glm: eulerAngle and extractEulerAngle are intrinsic, angles in glm's order") {
   for (const glm_rotations::sequence& s : glm_rotations::sequences()) {

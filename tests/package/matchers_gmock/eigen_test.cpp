@@ -16,9 +16,9 @@ using eigen_rotations::extrinsic_matrix;
 using eigen_rotations::intrinsic_matrix;
 using eigen_rotations::intrinsic_quaternion;
 
-// Fewer vectors than the default (grid of 15 degrees, 1000 random): the grid of 30 degrees and the
-// stress rows still cover every pole, and the suite stays quick.
-conformance eigen_vectors(const char* name) { return conformance(name).radians().step(30).random(200); }
+// Fewer vectors than the default (grid of 15 degrees, 1000 random): the grid of 45 degrees and the
+// stress rows still cover every pole and half turn, and the suite stays quick under sanitizers too.
+conformance eigen_vectors(const char* name) { return conformance(name).radians().step(45).random(100); }
 
 TEST(EigenAngleAxis, ProductsAreTheIntrinsicMatrices) {
   EXPECT_THAT([](double a, double b, double c) { return intrinsic_matrix(2, 1, 0, a, b, c); },

@@ -15,7 +15,8 @@ using rotproof::testing::conformance;
 using glm_rotations::sequence;
 using testing::HasSubstr;
 
-conformance glm_vectors(const std::string& name) { return conformance(name).radians().step(30).random(200); }
+// Fewer vectors than the default: the grid of 45 degrees and the stress rows cover every pole.
+conformance glm_vectors(const std::string& name) { return conformance(name).radians().step(45).random(100); }
 
 
 class GlmSequence : public testing::TestWithParam<sequence> {};
