@@ -12,6 +12,7 @@ endif()
 option(ROTPROOF_WERROR "Treat warnings as errors" OFF)
 option(ROTPROOF_FUZZ "Build the libFuzzer targets of the validate readers (clang++ only)" OFF)
 option(ROTPROOF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROTPROOF_PYTHON "Build the Python module rotproof (pybind11) when pybind11 and Python are found; skipped with sanitizers or fuzzing" ON)
 if(ROTPROOF_SANITIZE)
   # Any undefined behaviour aborts (no recovery), so a sanitizer finding fails the test.
   set(ROTPROOF_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -59,6 +60,7 @@ add_subdirectory(proofs)
 add_subdirectory(src/report)
 add_subdirectory(src/validate)
 add_subdirectory(src/cli)
+add_subdirectory(python)
 include(cmake/rotproof_install.cmake)
 # Unity builds for the targets whose files share heavy headers (CLI11 in every subcommand,
 # GiNaC in the core and the proofs): about a minute less per build, and ./run test builds three

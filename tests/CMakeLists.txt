@@ -25,4 +25,7 @@ add_subdirectory(package)
 add_subdirectory(validate)
 add_subdirectory(fuzz)
 add_subdirectory(conventions)
+if(TARGET rotproof_python)
+  add_subdirectory(python)
+endif()
 add_subdirectory(layers)  # last: it checks every target defined before it
