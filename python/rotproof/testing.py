@@ -30,7 +30,7 @@ def _driver(convention, passive, degrees, tolerance, canonical, step, random, se
 
 
 def _name(fn) -> str:
-    return getattr(fn, "__qualname__", None) or repr(fn)
+    return getattr(fn, "__name__", None) or repr(fn)
 
 
 def _output(value, fn, rows: int, what: str) -> np.ndarray:
@@ -72,16 +72,15 @@ def _verdict(native, header: str, show: int) -> ValidationResult:
 
 def assert_euler_to_matrix(fn: Callable[[np.ndarray], np.ndarray], convention: str = DEFAULT_CONVENTION, *,
                            degrees: bool = True, tolerance: float = 1e-9, step: int = 15, random: int = 1000,
-                           seed: int = 1, stress: bool = True, passive: bool = False, canonical: bool = False,
-                           scalar_first: bool = True, column_major: bool = False, show: int = 5,
-                           threads: int = 0) -> ValidationResult:
+                           seed: int = 1, stress: bool = True, passive: bool = False, scalar_first: bool = True,
+                           column_major: bool = False, show: int = 5, threads: int = 0) -> ValidationResult:
     """fn(angles) -> matrices, vectorised: angles n x 3 (degrees, or radians with degrees=False, in the
     convention's order); fn returns n x 3 x 3 (or n x 4 x 4; column_major for Eigen's or glm's memory)
     matrices, or n x 4 quaternions ((w, x, y, z); scalar_first=False for scipy's as_quat). Every row must
     be the convention's rotation of its angles within tolerance: the grid of multiples of step, `random`
     random triples and (stress) the rows at and near the poles, half turns, ... Returns the result when
     every row passes, else raises AssertionError with validate's text."""
-    driver = _driver(convention, passive, degrees, tolerance, canonical, step, random, seed, stress, threads)
+    driver = _driver(convention, passive, degrees, tolerance, False, step, random, seed, stress, threads)
     angles = driver.angles()
     header = _header(fn, "angles -> matrix", _rotproof.find_convention(convention, bool(passive))["id"], passive,
                      degrees, float(tolerance))

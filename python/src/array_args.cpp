@@ -2,6 +2,8 @@
 /// Shapes, row counts and layouts of the arrays handed to validate and detect.
 #include "array_args.hpp"
 
+#include <pybind11/stl.h>
+
 #include <stdexcept>
 
 namespace py = pybind11;
@@ -89,6 +91,8 @@ input_arrays read_arrays(const array_arguments& args) {
     try {
       in.families = args.family.cast<std::vector<std::string>>();
     } catch (const py::cast_error&) {
+      throw std::invalid_argument("family: expected a sequence of strings, one per row");
+    } catch (const py::error_already_set&) {  // len() or iteration failed inside the cast (a 0-d array)
       throw std::invalid_argument("family: expected a sequence of strings, one per row");
     }
     if (static_cast<long>(in.families.size()) != rows)

@@ -13,6 +13,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -24,6 +25,16 @@ namespace rotproof::python {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
+
+// The angles were rotproof's own vectors (the grid runs over [0, 360)): notes on their ranges or
+// free angles say nothing about the function under test and would bury its failures in the text.
+void drop_notes(validate::array_validation& result) {
+  auto& rows = result.reported;
+  rows.erase(std::remove_if(rows.begin(), rows.end(), [](const validate::row_outcome& o) { return !o.failed(); }),
+             rows.end());
+  for (validate::row_outcome& o : rows) o.notes.clear();
+  result.summary.notes = 0;
+}
 
 class conformance_driver {
  public:
@@ -85,14 +96,19 @@ class conformance_driver {
       in.view.layout = validate::matrix_layout::row_major;
     }
     in.view.families = families_.data();
+    // Angles from the vectors are not the function's: no canonical-range verdicts on them.
+    const bool given_angles = angles.is_none();
+    validate::check_options options = options_;
+    if (given_angles) options.canonical = false;
     auto out = std::make_unique<validation_result>();
     out->report.vectors = vectors_;
-    out->report.options = options_;
+    out->report.options = options;
     out->pointers = in.pointers;
     {
       py::gil_scoped_release unlocked;
-      out->report.result = validate::validate_arrays(in.view, options_, threads_);
+      out->report.result = validate::validate_arrays(in.view, options, threads_);
     }
+    if (given_angles) drop_notes(out->report.result);
     return out;
   }
 

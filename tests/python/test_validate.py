@@ -78,8 +78,12 @@ def test_no_copy_of_c_contiguous_float64(vec):
     assert r._native.pointers["matrix"] == matrix.ctypes.data
     # a strided view or another dtype is copied (and still checked right)
     view = np.asfortranarray(vec.matrix)
-    r = rotproof.validate(angles=angles.astype(np.float32).astype(np.float64), matrix=view, convention="YZX")
+    r = rotproof.validate(angles=angles, matrix=view, convention="YZX")
     assert r._native.pointers["matrix"] != view.ctypes.data and r.ok
+    grid = [i for i, f in enumerate(vec.family) if f == "grid"]
+    whole = vec.angles[grid].astype(np.int64)  # the grid's angles are whole degrees
+    r = rotproof.validate(angles=whole, matrix=vec.matrix[grid], convention="YZX")
+    assert r._native.pointers["angles"] != whole.ctypes.data and r.ok
     r = rotproof.validate(angles=vec.angles.tolist(), matrix=vec.matrix.tolist(), convention="YZX")
     assert r.ok
 
