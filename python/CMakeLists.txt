@@ -81,6 +81,8 @@ if(NOT python_install_dir)
     set(python_install_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
   endif()
 endif()
+# For tests/python/check_install.sh: where the package lands under the configured prefix.
+set(ROTPROOF_PYTHON_INSTALLED_DIR ${python_install_dir} CACHE INTERNAL "the package's install directory, relative to the prefix")
 install(TARGETS rotproof_python LIBRARY DESTINATION ${python_install_dir}/rotproof)
 install(FILES ${ROTPROOF_PYTHON_SOURCES} DESTINATION ${python_install_dir}/rotproof)
 message(STATUS "Python module: rotproof for ${Python3_EXECUTABLE} (${Python3_VERSION}), installed into "

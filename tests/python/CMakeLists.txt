@@ -11,3 +11,8 @@ foreach(file IN LISTS ROTPROOF_PYTEST_FILES)
   set_tests_properties(python:${name} PROPERTIES LABELS python
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTPROOF_CLI=$<TARGET_FILE:rotproof>;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+
+add_test(NAME python:install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE}
+                 ${CMAKE_INSTALL_PREFIX} ${ROTPROOF_PYTHON_INSTALLED_DIR})
+set_tests_properties(python:install PROPERTIES LABELS python TIMEOUT 120)
