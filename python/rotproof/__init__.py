@@ -94,10 +94,12 @@ def validate(angles=None, matrix=None, quaternion=None, axis_angle=None, *, conv
     return ValidationResult(native, _count(show, "show"))
 
 
-def detect(angles, matrix=None, quaternion=None, *, tolerance: float = 1e-9, threads: int = 0) -> List[Fit]:
+def detect(angles, matrix=None, quaternion=None, *, tolerance: float = 1e-9, scalar_first: bool = True,
+           threads: int = 0) -> List[Fit]:
     """`rotproof detect` on arrays: the conventions (of 24, active or passive, degrees or radians) that fit every
-    row of angles and a matrix (n x 3 x 3) or quaternion (n x 4, w first)."""
-    found = _rotproof.detect(angles, matrix, quaternion, _tolerance(tolerance), _count(threads, "threads"))
+    row of angles and a matrix (n x 3 x 3) or quaternion (n x 4, w first; scalar_first=False for x, y, z, w)."""
+    found = _rotproof.detect(angles, matrix, quaternion, _tolerance(tolerance), bool(scalar_first),
+                             _count(threads, "threads"))
     return [Fit(f["id"], f["name"], f["passive"], f["degrees"], f["sequence"], f["frame"], f["matrix"], tuple(f["aliases"]))
             for f in found["fits"]]
 

@@ -53,11 +53,11 @@ std::unique_ptr<validation_result> validate_call(const py::object& angles, const
 }
 
 py::dict detect_call(const py::object& angles, const py::object& matrix, const py::object& quaternion, double tolerance,
-                     unsigned threads) {
+                     bool scalar_first, unsigned threads) {
   if (angles.is_none()) throw std::invalid_argument("detect: angles are required (an n x 3 array)");
   if (matrix.is_none() && quaternion.is_none())
     throw std::invalid_argument("detect: give a matrix or a quaternion beside the angles");
-  const input_arrays in = read_arrays({angles, matrix, quaternion, py::none(), py::none(), true, false});
+  const input_arrays in = read_arrays({angles, matrix, quaternion, py::none(), py::none(), scalar_first, false});
   const double tol = checked_tolerance(tolerance);
   validate::detect_result result;
   {
@@ -91,7 +91,7 @@ void bind_validate(py::module_& m) {
         py::arg("canonical"), py::arg("scalar_first"), py::arg("column_major"), py::arg("threads"), py::arg("keep"),
         "validate_arrays: see rotproof.validate");
   m.def("detect", &detect_call, py::arg("angles"), py::arg("matrix"), py::arg("quaternion"), py::arg("tolerance"),
-        py::arg("threads"), "detect_arrays: see rotproof.detect");
+        py::arg("scalar_first"), py::arg("threads"), "detect_arrays: see rotproof.detect");
 }
 
 }  // namespace rotproof::python

@@ -90,5 +90,7 @@ def test_detect_names_the_convention():
     passive = rotproof.detect(np.radians(v.angles), v.matrix.transpose(0, 2, 1), tolerance=1e-9)
     assert [(f.convention, f.passive, f.degrees) for f in passive] == [("intrinsic-ZXY", True, False)]
     assert rotproof.detect(v.angles, quaternion=v.quaternion)[0].convention == "intrinsic-ZXY"
+    xyzw = v.quaternion[:, [1, 2, 3, 0]]
+    assert rotproof.detect(v.angles, quaternion=xyzw, scalar_first=False)[0].convention == "intrinsic-ZXY"
     with pytest.raises(ValueError, match="matrix or a quaternion"):
         rotproof.detect(v.angles)

@@ -114,6 +114,26 @@ def test_gil_released_while_checking():
     assert end - start < 0.02 or len(inside) >= 3, (end - start, len(inside))
 
 
+def test_calls_from_several_python_threads_at_once():
+    v = rotproof.vectors("ZYX", step=30, random=5000, stress=True)
+    m = v.matrix.copy()
+    m[::7] = m[::7].transpose(0, 2, 1)
+    expected = rotproof.validate(angles=v.angles, matrix=m, convention="ZYX")
+    same = []
+
+    def work():
+        for _ in range(5):
+            r = rotproof.validate(angles=v.angles, matrix=m, convention="ZYX")
+            same.append(r.summary == expected.summary and r.failures == expected.failures)
+
+    threads = [threading.Thread(target=work) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(same) == 20 and all(same) and expected.summary.failed > 0
+
+
 @pytest.mark.parametrize("kwargs, message", [
     (dict(angles=np.zeros((4, 2)), matrix=np.zeros((4, 3, 3))), "angles: expected an n x 3"),
     (dict(angles=np.zeros((4, 3)), matrix=np.zeros((4, 3, 2))), "matrix: expected an n x 3 x 3"),
