@@ -83,7 +83,7 @@ if(NOT python_install_dir)
 endif()
 # For tests/python/check_install.sh: where the package lands under the configured prefix.
 set(ROTPROOF_PYTHON_INSTALLED_DIR ${python_install_dir} CACHE INTERNAL "the package's install directory, relative to the prefix")
-install(TARGETS rotproof_python LIBRARY DESTINATION ${python_install_dir}/rotproof)
-install(FILES ${ROTPROOF_PYTHON_SOURCES} DESTINATION ${python_install_dir}/rotproof)
+install(TARGETS rotproof_python LIBRARY DESTINATION ${python_install_dir}/rotproof COMPONENT python)
+install(FILES ${ROTPROOF_PYTHON_SOURCES} DESTINATION ${python_install_dir}/rotproof COMPONENT python)
 message(STATUS "Python module: rotproof for ${Python3_EXECUTABLE} (${Python3_VERSION}), installed into "
                "${CMAKE_INSTALL_PREFIX}/${python_install_dir}")

@@ -46,6 +46,7 @@ def _output(value, fn, rows: int, what: str) -> np.ndarray:
 
 def _non_finite(out: np.ndarray, fn, inputs: np.ndarray, families, header: str) -> None:
     """NaN or infinity in the function's output is a failure of the function, shown row by row."""
+    __tracebackhide__ = True  # pytest shows the caller's line, not these frames
     bad = np.flatnonzero(~np.isfinite(out.reshape(len(out), -1)).all(axis=1))
     if len(bad) == 0:
         return
@@ -64,6 +65,7 @@ def _header(fn, what: str, convention: str, passive: bool, degrees: bool, tolera
 
 
 def _verdict(native, header: str, show: int) -> ValidationResult:
+    __tracebackhide__ = True  # pytest shows the caller's line, not these frames
     result = ValidationResult(native, show)
     if not result.ok:
         raise AssertionError(f"{header}:\n{result.text}")
@@ -80,6 +82,7 @@ def assert_euler_to_matrix(fn: Callable[[np.ndarray], np.ndarray], convention: s
     be the convention's rotation of its angles within tolerance: the grid of multiples of step, `random`
     random triples and (stress) the rows at and near the poles, half turns, ... Returns the result when
     every row passes, else raises AssertionError with validate's text."""
+    __tracebackhide__ = True  # pytest shows the caller's line, not these frames
     driver = _driver(convention, passive, degrees, tolerance, False, step, random, seed, stress, threads)
     angles = driver.angles()
     header = _header(fn, "angles -> matrix", _rotproof.find_convention(convention, bool(passive))["id"], passive,
@@ -100,6 +103,7 @@ def assert_matrix_to_euler(fn: Callable[[np.ndarray], np.ndarray], convention: s
     (degrees, or radians with degrees=False). Angles pass whenever the convention's matrix of them is the
     given one within tolerance (another choice of the free angle at a singularity is a note; canonical=True
     makes angles outside the canonical ranges fail). Raises AssertionError with validate's text."""
+    __tracebackhide__ = True  # pytest shows the caller's line, not these frames
     driver = _driver(convention, passive, degrees, tolerance, canonical, step, random, seed, stress, threads)
     matrices = driver.matrices()
     header = _header(fn, "matrix -> angles", _rotproof.find_convention(convention, bool(passive))["id"], passive,
@@ -127,6 +131,7 @@ def _kind(x) -> str:
 def _same_kind(kind: str, x, y, tolerance: float, **checks) -> None:
     """Two matrices or two quaternions: each valid by itself, and entrywise within 2 tolerance (both within
     tolerance of one rotation), q and -q alike."""
+    __tracebackhide__ = True  # pytest shows the caller's line, not these frames
     for label, value in (("a", x), ("b", y)):
         r = _validate(**{kind: value}, tolerance=tolerance, **checks)
         if not r.ok:
@@ -158,6 +163,7 @@ def assert_same_rotation(a=None, b=None, *, angles=None, matrix=None, quaternion
     y, z); scalar_first=False for (x, y, z, w)), n x 3 angles in the convention (degrees unless
     degrees=False); an axis-angle must be named (axis_angle=). Raises AssertionError with validate's text.
     """
+    __tracebackhide__ = True  # pytest shows the caller's line, not these frames
     named = {k: v for k, v in (("angles", angles), ("matrix", matrix), ("quaternion", quaternion),
                                ("axis_angle", axis_angle)) if v is not None}
     checks = dict(convention=convention, passive=passive, degrees=degrees, scalar_first=scalar_first,
