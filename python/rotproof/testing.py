@@ -44,16 +44,19 @@ def _output(value, fn, rows: int, what: str) -> np.ndarray:
     return out
 
 
-def _non_finite(out: np.ndarray, fn, inputs: np.ndarray, families, header: str) -> None:
+def _non_finite(out: np.ndarray, fn, inputs: np.ndarray, driver, header: str) -> None:
     """NaN or infinity in the function's output is a failure of the function, shown row by row."""
     __tracebackhide__ = True  # pytest shows the caller's line, not these frames
     bad = np.flatnonzero(~np.isfinite(out.reshape(len(out), -1)).all(axis=1))
     if len(bad) == 0:
         return
+    vectors = driver.vectors()  # only now: building the vectors' lists costs a little
     lines = [f"{header}: {len(bad)} of {len(out)} rows are not finite (NaN or infinity)"]
     for i in bad[:_SHOWN_BAD_ROWS]:
-        given = np.array2string(inputs[i].ravel(), precision=17, separator=", ")
-        lines.append(f"  row {i} ({families[i]}): given {given}, returned {np.array2string(out[i].ravel(), separator=', ')}")
+        named = ", ".join(f"{a:.17g}" for a in vectors["angles"][i])  # as validate's text names a row
+        lines.append(f"  row {i} ({vectors['family'][i]}: {named} degrees): given "
+                     f"{np.array2string(inputs[i].ravel(), precision=17, separator=', ')}, returned "
+                     f"{np.array2string(out[i].ravel(), separator=', ')}")
     if len(bad) > _SHOWN_BAD_ROWS:
         lines.append(f"  ... and {len(bad) - _SHOWN_BAD_ROWS} more (rows {', '.join(map(str, bad[_SHOWN_BAD_ROWS:_SHOWN_BAD_ROWS + 5]))}, ...)")
     raise AssertionError("\n".join(lines))
@@ -88,8 +91,7 @@ def assert_euler_to_matrix(fn: Callable[[np.ndarray], np.ndarray], convention: s
     header = _header(fn, "angles -> matrix", _rotproof.find_convention(convention, bool(passive))["id"], passive,
                      degrees, float(tolerance))
     out = _output(fn(angles.copy()), fn, driver.rows, "a 3 x 3 matrix or a quaternion")
-    families = driver.vectors()["family"]
-    _non_finite(out, fn, angles, families, header)
+    _non_finite(out, fn, angles, driver, header)
     if out.ndim == 2 and out.shape[1] == 4:
         return _verdict(driver.check_quaternions(out, bool(scalar_first)), header, _count(show, "show"))
     return _verdict(driver.check_matrices(out, bool(column_major)), header, _count(show, "show"))
@@ -111,7 +113,7 @@ def assert_matrix_to_euler(fn: Callable[[np.ndarray], np.ndarray], convention: s
     out = _output(fn(matrices.copy()), fn, driver.rows, "three angles")
     if out.shape[1:] != (3,):
         raise ValueError(f"{_name(fn)} returned shape {out.shape}; expected n x 3 angles")
-    _non_finite(out, fn, matrices, driver.vectors()["family"], header)
+    _non_finite(out, fn, matrices, driver, header)
     return _verdict(driver.check_angles(out), header, _count(show, "show"))
 
 

@@ -102,7 +102,7 @@ def test_non_finite_output_is_an_assertion_naming_rows():
         m = Rotation.from_euler("YZX", a, degrees=True).as_matrix()
         m[5] = np.nan
         return m
-    with pytest.raises(AssertionError, match=r"1 of \d+ rows are not finite.*\n  row 5 \(grid\)"):
+    with pytest.raises(AssertionError, match=r"1 of \d+ rows are not finite.*\n  row 5 \(grid: 0, 90, 90 degrees\)"):
         assert_euler_to_matrix(broken, "YZX", step=90, random=0, stress=False)
 
 
