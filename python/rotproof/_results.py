@@ -1,14 +1,17 @@
-"""What rotproof.validate, detect, vectors and table return: plain classes over the C++ values."""
+"""What rotproof.validate, detect, vectors and table return: plain classes over the C++ values.
+
+Rows, failures and causes are NamedTuples: a run can report a hundred thousand rows, and a tuple
+is built about ten times faster than a frozen dataclass.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, List, NamedTuple, Optional, Tuple
 
 import numpy as np
 
 
-@dataclass(frozen=True)
-class Cause:
+class Cause(NamedTuple):
     """A likely cause of one failing row: its stable id (e.g. "transposed-matrix"), this row's text, its measure."""
 
     id: str
@@ -16,8 +19,7 @@ class Cause:
     measure: Optional[float]
 
 
-@dataclass(frozen=True)
-class Failure:
+class Failure(NamedTuple):
     """One failed check of one row. index is the row's 0-based index into the arrays; entry names the worst entry."""
 
     index: int
@@ -33,8 +35,7 @@ class Failure:
     causes: Tuple[str, ...]  # the causes' ids
 
 
-@dataclass(frozen=True)
-class Row:
+class Row(NamedTuple):
     """A reported row (failing, or with notes): its failures, notes and causes."""
 
     index: int

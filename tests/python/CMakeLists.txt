@@ -1,6 +1,6 @@
 # python:FILE, one CTest test per pytest file: Debian's python3 -m pytest against the package in the
 # build tree (build/python), with the CLI's path for the tests that compare with `rotproof validate`.
-set(ROTPROOF_PYTEST_FILES test_api.py test_validate.py test_scipy.py test_cli_agreement.py test_garbage.py)
+set(ROTPROOF_PYTEST_FILES test_api.py test_validate.py test_scipy.py test_mistakes.py test_cli_agreement.py test_garbage.py)
 foreach(file IN LISTS ROTPROOF_PYTEST_FILES)
   get_filename_component(name ${file} NAME_WE)
   # -p no:cacheprovider and no bytecode: a test run writes nothing into the source tree.

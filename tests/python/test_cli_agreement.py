@@ -5,7 +5,6 @@ import csv
 import json
 import subprocess
 
-import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
@@ -27,6 +26,7 @@ def cli_validate(cli, tmp_path, convention, angles, matrix, family, extra=()):
     return json.loads(run.stdout)
 
 
+@pytest.mark.filterwarnings("ignore:Gimbal lock detected")  # scipy says so at the poles; the rows show it
 @pytest.mark.parametrize("seq", ["YZX", "zyx", "ZXZ"])
 def test_as_euler_same_verdicts_as_the_cli(cli, tmp_path, seq):
     decode = lambda m: Rotation.from_matrix(m).as_euler(seq, degrees=True)  # noqa: E731

@@ -88,10 +88,16 @@ def test_no_copy_of_c_contiguous_float64(vec):
     assert r.ok
 
 
+def random_rows(n, seq="YZX"):
+    """Random angles (off the lattice, cheap to check) and scipy's matrices of them."""
+    from scipy.spatial.transform import Rotation
+    rng = np.random.default_rng(5)
+    angles = np.column_stack([rng.uniform(-180, 180, n), rng.uniform(-90, 90, n), rng.uniform(-180, 180, n)])
+    return angles, Rotation.from_euler(seq, angles, degrees=True).as_matrix()
+
+
 def test_gil_released_while_checking():
-    v = rotproof.vectors("YZX", random=20000)
-    angles = np.tile(v.angles, (20, 1))
-    matrix = np.tile(v.matrix, (20, 1, 1))
+    angles, matrix = random_rows(400_000)
     ticks = []
     stop = threading.Event()
 
@@ -115,15 +121,14 @@ def test_gil_released_while_checking():
 
 
 def test_calls_from_several_python_threads_at_once():
-    v = rotproof.vectors("ZYX", step=30, random=5000, stress=True)
-    m = v.matrix.copy()
-    m[::7] = m[::7].transpose(0, 2, 1)
-    expected = rotproof.validate(angles=v.angles, matrix=m, convention="ZYX")
+    angles, m = random_rows(20_000, "ZYX")
+    m[::50] = m[::50].transpose(0, 2, 1)
+    expected = rotproof.validate(angles=angles, matrix=m, convention="ZYX")
     same = []
 
     def work():
         for _ in range(5):
-            r = rotproof.validate(angles=v.angles, matrix=m, convention="ZYX")
+            r = rotproof.validate(angles=angles, matrix=m, convention="ZYX")
             same.append(r.summary == expected.summary and r.failures == expected.failures)
 
     threads = [threading.Thread(target=work) for _ in range(4)]
