@@ -55,6 +55,9 @@ pybind11_add_module(rotproof_python MODULE NO_EXTRAS
   src/bind_vectors.cpp
   src/validation_result.cpp)
 target_link_libraries(rotproof_python PRIVATE rotproof::validate rotproof::core rotproof_warnings)
+# One translation unit: every file parses pybind11's headers (numpy.h, stl.h), most of each
+# file's compile time. File-local helpers therefore need distinct names across these files.
+set_target_properties(rotproof_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # The package in the build tree: build/python/rotproof/ holds _rotproof*.so and the .py files, so
 # PYTHONPATH=build/python imports it without installing (the pytest tests do).
 set(ROTPROOF_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotproof CACHE INTERNAL "the importable package in the build tree")
