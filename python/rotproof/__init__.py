@@ -44,6 +44,17 @@ def _count(value, name: str) -> int:
     return n
 
 
+#: More threads than this are a mistake, not a machine: each costs a stack and a slot.
+_MAX_THREADS = 1024
+
+
+def _threads(value) -> int:
+    n = _count(value, "threads")
+    if n > _MAX_THREADS:
+        raise ValueError(f"threads: expected 0 (one per core) to {_MAX_THREADS}, got {n}")
+    return n
+
+
 def _spelling(convention) -> str:
     if not isinstance(convention, str):
         raise ValueError(f"convention: expected a name such as 'YZX' or 'intrinsic-ZYX', got {convention!r}")
@@ -89,7 +100,7 @@ def validate(angles=None, matrix=None, quaternion=None, axis_angle=None, *, conv
     """
     native = _rotproof.validate(
         angles, matrix, quaternion, axis_angle, family, _spelling(convention), bool(passive), bool(degrees),
-        _tolerance(tolerance), bool(canonical), bool(scalar_first), bool(column_major), _count(threads, "threads"),
+        _tolerance(tolerance), bool(canonical), bool(scalar_first), bool(column_major), _threads(threads),
         -1 if keep is None else _count(keep, "keep"))
     return ValidationResult(native, _count(show, "show"))
 
@@ -99,7 +110,7 @@ def detect(angles, matrix=None, quaternion=None, *, tolerance: float = 1e-9, sca
     """`rotproof detect` on arrays: the conventions (of 24, active or passive, degrees or radians) that fit every
     row of angles and a matrix (n x 3 x 3) or quaternion (n x 4, w first; scalar_first=False for x, y, z, w)."""
     found = _rotproof.detect(angles, matrix, quaternion, _tolerance(tolerance), bool(scalar_first),
-                             _count(threads, "threads"))
+                             _threads(threads))
     return [Fit(f["id"], f["name"], f["passive"], f["degrees"], f["sequence"], f["frame"], f["matrix"], tuple(f["aliases"]))
             for f in found["fits"]]
 

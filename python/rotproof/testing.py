@@ -15,7 +15,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from . import DEFAULT_CONVENTION, ValidationResult, _count, _rotproof, _spelling, _tolerance
+from . import DEFAULT_CONVENTION, ValidationResult, _count, _rotproof, _spelling, _threads, _tolerance
 from . import validate as _validate
 
 __all__ = ["assert_euler_to_matrix", "assert_matrix_to_euler", "assert_same_rotation"]
@@ -26,7 +26,7 @@ _SHOWN_BAD_ROWS = 5
 def _driver(convention, passive, degrees, tolerance, canonical, step, random, seed, stress, threads):
     return _rotproof.Conformance(_spelling(convention), bool(passive), bool(degrees), _tolerance(tolerance),
                                  bool(canonical), _count(step, "step"), _count(random, "random"), _count(seed, "seed"),
-                                 bool(stress), _count(threads, "threads"))
+                                 bool(stress), _threads(threads))
 
 
 def _name(fn) -> str:

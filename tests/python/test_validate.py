@@ -154,6 +154,7 @@ def test_calls_from_several_python_threads_at_once():
     (dict(matrix=np.eye(3), family="grid"), "family"),
     (dict(matrix=np.eye(3)[None].repeat(2, 0), family=["a"]), "family has 1 entries"),
     (dict(matrix=np.eye(3), threads=-1), "threads"),
+    (dict(matrix=np.eye(3), threads=2**31), "threads: expected 0"),
     (dict(matrix=np.eye(3), convention=3), "convention"),
 ])
 def test_bad_arguments_raise_value_error(kwargs, message):
