@@ -32,6 +32,10 @@ struct input_arrays {
   std::map<std::string, std::uintptr_t> pointers;
 };
 
+/// How the texts of causes name the options: as the Python keyword arguments.
+inline constexpr validate::option_words python_option_words{
+    "tolerance=", "if the angles are radians, pass degrees=False", "if the angles are degrees, pass degrees=True"};
+
 struct array_arguments {
   pybind11::object angles, matrix, quaternion, axis_angle, family;
   bool scalar_first = true;

@@ -26,16 +26,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-// The angles were rotproof's own vectors (the grid runs over [0, 360)): notes on their ranges or
-// free angles say nothing about the function under test and would bury its failures in the text.
-void drop_notes(validate::array_validation& result) {
-  auto& rows = result.reported;
-  rows.erase(std::remove_if(rows.begin(), rows.end(), [](const validate::row_outcome& o) { return !o.failed(); }),
-             rows.end());
-  for (validate::row_outcome& o : rows) o.notes.clear();
-  result.summary.notes = 0;
-}
-
 class conformance_driver {
  public:
   conformance_driver(const std::string& spelling, bool passive, bool degrees, double tolerance, bool canonical, int step,
@@ -46,6 +36,7 @@ class conformance_driver {
     options_.degrees = degrees;
     options_.tolerance = tolerance;
     options_.canonical = canonical;
+    options_.words = python_option_words;
     vectors_ = validate::vector_set(vectors_request_of(options_.conv, step, random, seed, stress));
     // The angles the function gets are the angles checked: converted once, kept.
     for (const validate::test_vector& v : vectors_) {
@@ -96,10 +87,9 @@ class conformance_driver {
       in.view.layout = validate::matrix_layout::row_major;
     }
     in.view.families = families_.data();
-    // Angles from the vectors are not the function's: no canonical-range verdicts on them.
-    const bool given_angles = angles.is_none();
+    // Angles from the vectors are not the function's: no notes or canonical verdicts on them.
     validate::check_options options = options_;
-    if (given_angles) options.canonical = false;
+    if (angles.is_none()) options.angle_notes = false;
     auto out = std::make_unique<validation_result>();
     out->report.vectors = vectors_;
     out->report.options = options;
@@ -108,7 +98,6 @@ class conformance_driver {
       py::gil_scoped_release unlocked;
       out->report.result = validate::validate_arrays(in.view, options, threads_);
     }
-    if (given_angles) drop_notes(out->report.result);
     return out;
   }
 

@@ -39,6 +39,7 @@ std::unique_ptr<validation_result> validate_call(const py::object& angles, const
   options.conv = find_convention(convention, passive);
   options.degrees = degrees;
   options.tolerance = checked_tolerance(tolerance);
+  options.words = python_option_words;
   options.canonical = canonical;
   const input_arrays in = read_arrays({angles, matrix, quaternion, axis_angle, family, scalar_first, column_major});
   auto out = std::make_unique<validation_result>();

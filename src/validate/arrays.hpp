@@ -48,6 +48,12 @@ struct array_error : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// The words of the C++ API for what a cause's text suggests (check_options::words; the
+/// default is the command line's). The conformance drivers use these.
+inline constexpr option_words api_option_words{
+    "a tolerance of ", "if the angles are radians, set check_options::degrees = false",
+    "if the angles are degrees, set check_options::degrees = true"};
+
 /// What validate_arrays found. Row numbers are 0-based indices into the arrays: each outcome's
 /// `line` and the summary's max_error_line are indices (max_error_line is 0 when there are no rows).
 struct array_validation {
@@ -59,7 +65,8 @@ struct array_validation {
 };
 
 /// The checks of `rotproof validate` on arrays: the same verdicts, certified close calls, causes
-/// and tolerance meaning. threads 0: thread_budget(). keep_rows caps `reported` (the summary and
+/// and tolerance meaning (options.words: how the texts name the options; api_option_words for
+/// C++ callers). threads 0: thread_budget(). keep_rows caps `reported` (the summary and
 /// causes count every row). Throws array_error for bad arrays.
 array_validation validate_arrays(const rotation_arrays& input, const check_options& options, unsigned threads = 0,
                                  long keep_rows = std::numeric_limits<long>::max());

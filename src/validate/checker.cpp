@@ -288,7 +288,7 @@ row_outcome row_checker::check(const row& r) const {
     out.failures.push_back(std::move(f));
   }
 
-  if (s.has_angles) impl_->canonical_notes(r, out);
+  if (s.has_angles && o.angle_notes) impl_->canonical_notes(r, out);
   if (s.matrix_size == 4)
     out.translation = r.v[matrix_slot(0, 3)] != 0 || r.v[matrix_slot(1, 3)] != 0 || r.v[matrix_slot(2, 3)] != 0;
   if (out.failed()) out.causes = diagnose(r, s, o, out.failures, impl_->allowed);

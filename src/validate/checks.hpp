@@ -33,11 +33,24 @@ const char* check_name(check_kind kind);
 /// The entry a check's item number names: "m01", "qx", "(M^T M)[0][1]", "det", "|q|".
 std::string item_name(check_kind kind, int item, const std::array<std::string, 3>& angle_names);
 
+/// How the caller spells what a cause's text may suggest: the CLI's flags by default; the C++
+/// API and the Python module name their own (arrays.hpp, python/).
+struct option_words {
+  const char* tolerance = "--tolerance ";  ///< followed by the value
+  const char* if_radians = "if the file's angles are radians, pass --angles rad";
+  const char* if_degrees = "if the file's angles are degrees, leave out --angles rad";
+};
+
 struct check_options {
   convention conv;
   bool degrees = true;      ///< angle columns (and the axis-angle angle) in degrees
   double tolerance = 1e-9;  ///< absolute, per entry
   bool canonical = false;   ///< notes on ranges and free angles become failures
+  /// The angles' ranges and free angle looked at (notes, or failures with canonical). Off when
+  /// the angles are the tester's own (the drivers of angles -> matrix or quaternion): notes on
+  /// them say nothing about the function under test.
+  bool angle_notes = true;
+  option_words words;
 };
 
 /// The one meaning of the tolerance T: every entry of each representation within T of a true

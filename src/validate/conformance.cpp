@@ -59,13 +59,16 @@ std::vector<double> results_of(const std::function<std::array<double, width>(con
   return out;
 }
 
-conformance_report finish(driven_rows&& rows, rotation_arrays& arrays, const conformance_options& options) {
+// own_angles: the angles are the vectors' own (angles -> matrix or quaternion), not the function's.
+conformance_report finish(driven_rows&& rows, rotation_arrays& arrays, const conformance_options& options, bool own_angles) {
   arrays.rows = static_cast<long>(rows.vectors.size());
   arrays.families = rows.families.data();
   conformance_report report;
-  report.result = validate_arrays(arrays, options.check, options.threads);
-  report.vectors = std::move(rows.vectors);
   report.options = options.check;
+  report.options.words = api_option_words;
+  if (own_angles) report.options.angle_notes = false;
+  report.result = validate_arrays(arrays, report.options, options.threads);
+  report.vectors = std::move(rows.vectors);
   return report;
 }
 
@@ -86,7 +89,7 @@ conformance_report check_angles_to_matrix(const angles_to_matrix_fn& fn, const c
   arrays.angles = rows.angles.data();
   arrays.matrices = matrices.data();
   arrays.layout = layout;
-  return finish(std::move(rows), arrays, options);
+  return finish(std::move(rows), arrays, options, true);
 }
 
 conformance_report check_angles_to_quaternion(const angles_to_quaternion_fn& fn, const conformance_options& options,
@@ -97,7 +100,7 @@ conformance_report check_angles_to_quaternion(const angles_to_quaternion_fn& fn,
   arrays.angles = rows.angles.data();
   arrays.quaternions = quaternions.data();
   arrays.quaternion_order = order;
-  return finish(std::move(rows), arrays, options);
+  return finish(std::move(rows), arrays, options, true);
 }
 
 conformance_report check_matrix_to_angles(const matrix_to_angles_fn& fn, const conformance_options& options,
@@ -116,7 +119,7 @@ conformance_report check_matrix_to_angles(const matrix_to_angles_fn& fn, const c
   arrays.angles = rows.angles.data();
   arrays.matrices = matrices.data();
   arrays.layout = layout;
-  return finish(std::move(rows), arrays, options);
+  return finish(std::move(rows), arrays, options, false);
 }
 
 }  // namespace rotproof::validate

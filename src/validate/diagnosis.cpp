@@ -190,12 +190,10 @@ void consistency_causes(const diagnosis_context& c) {
   if (c.disagreeing_fit(c.fc, !degrees)) {
     if (degrees)
       c.add(cause_kind::degrees_as_radians, "degrees read as radians: the " + what +
-                                                " is that of the angles taken in radians (if the file's angles are radians, "
-                                                "pass --angles rad)");
+                                                " is that of the angles taken in radians (" + c.options.words.if_radians + ")");
     else
       c.add(cause_kind::radians_as_degrees, "radians read as degrees: the " + what +
-                                                " is that of the angles taken in degrees (if the file's angles are degrees, "
-                                                "leave out --angles rad)");
+                                                " is that of the angles taken in degrees (" + c.options.words.if_degrees + ")");
   }
   fast_convention reversed = c.fc;
   reversed.intrinsic = !reversed.intrinsic;

@@ -75,8 +75,9 @@ inline std::array<double, 3> radians_of(const row& r, bool degrees) {
   return {r.v[0] * f, r.v[1] * f, r.v[2] * f};
 }
 
-/// "passes with --tolerance X": X is `needed` rounded up to two significant digits.
-std::string passing_tolerance(double needed);
+/// "passes with --tolerance X" (the tolerance as words spells it): X is `needed` rounded up to
+/// two significant digits.
+std::string passing_tolerance(double needed, const option_words& words);
 
 /// Rounded or float32 output (diagnosis_rounding.cpp).
 void rounding_causes(const diagnosis_context& c);

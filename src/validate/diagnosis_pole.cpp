@@ -76,7 +76,7 @@ void pole_causes(const diagnosis_context& c) {
                       "matrix's {:.3g} (an asin or acos of an entry next to +-1 keeps about half the digits); the angles "
                       "rebuild the matrix only to {:.2g}; {}",
                       names[1], c.r.v[1], u, row_distance, pole_text, matrix_distance, rebuild_error,
-                      passing_tolerance(needed)),
+                      passing_tolerance(needed, c.options.words)),
           row_distance);
     return;
   }

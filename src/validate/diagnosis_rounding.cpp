@@ -49,12 +49,12 @@ decimal_shape shape_of(double x) {
 
 }  // namespace
 
-std::string passing_tolerance(double needed) {
-  if (!(needed > 0)) return "passes with --tolerance 0";
+std::string passing_tolerance(double needed, const option_words& words) {
+  if (!(needed > 0)) return std::string("passes with ") + words.tolerance + "0";
   const double unit = std::pow(10.0, std::floor(std::log10(needed)) - 1);
   double up = std::ceil(needed / unit * (1 - 1e-12)) * unit;
   if (up < needed) up += unit;  // the product rounded below
-  return fmt::format("passes with --tolerance {:.2g}", up);
+  return fmt::format("passes with {}{:.2g}", words.tolerance, up);
 }
 
 void rounding_causes(const diagnosis_context& c) {
@@ -127,7 +127,7 @@ void rounding_causes(const diagnosis_context& c) {
     const double half_unit = 0.5 * std::pow(10.0, std::floor(std::log10(std::fabs(x))) - significant + 1);
     significant_fits = std::fabs(x - truth[i]) <= half_unit * 1.0001 + 1e-15;
   }
-  const std::string pass = passing_tolerance(needed);
+  const std::string pass = passing_tolerance(needed, c.options.words);
   // Rounding to N digits leaves errors of the size of the N-th digit somewhere in a row; far
   // smaller errors (a row of 0s and 1s next to wrong angles) are not rounding's.
   double scale = 0;

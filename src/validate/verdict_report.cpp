@@ -52,6 +52,7 @@ verdict_writer::verdict_writer(std::ostream& out, bool json, const check_options
 
 void verdict_writer::name_rows(std::string word, std::function<std::string(long)> detail) {
   row_word_ = std::move(word);
+  cli_hints_ = false;
   row_detail_ = std::move(detail);
 }
 
@@ -172,8 +173,9 @@ void verdict_writer::end(const validation_summary& s, const cause_summary* all_c
     return;
   }
   if (failing_rows_ > show_rows_)
-    out_ << "... " << failing_rows_ - show_rows_ << " more failing rows not shown (--show all lists them; --format json "
-         << "has every failure)\n";
+    out_ << "... " << failing_rows_ - show_rows_ << " more failing rows not shown ("
+         << (cli_hints_ ? "--show all lists them; --format json has every failure" : "the result holds every failure")
+         << ")\n";
   if (notes_seen_ > notes_shown) out_ << "... " << notes_seen_ - notes_shown << " more notes\n";
   if (!tallies.empty()) {
     out_ << "causes:\n";
@@ -198,7 +200,7 @@ void verdict_writer::end(const validation_summary& s, const cause_summary* all_c
        << fmt::format("{:.3g}", s.max_error) << " at " << row_word_ << " " << s.max_error_line << "\n";
   if (s.notes > 0)
     out_ << "notes: " << s.notes << " (angles outside the canonical ranges or another free angle at a singularity; "
-         << "not failures, --canonical makes them failures)\n";
+         << "not failures, " << (cli_hints_ ? "--canonical" : "canonical checking") << " makes them failures)\n";
   if (s.matrix_size == 4)
     out_ << "4x4 matrices: rotation block and bottom row checked; translation column (m03 m13 m23) non-zero in "
          << s.translation_rows << " rows (reported, not judged)\n";

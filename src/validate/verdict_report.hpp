@@ -25,7 +25,8 @@ class verdict_writer {
   verdict_writer(std::ostream& out, bool json, const check_options& options, std::string input_name,
                  long show_rows = std::numeric_limits<long>::max());
   /// Rows named by something other than their line: word "row" for arrays (0-based indices),
-  /// detail(n) (when set) added in parentheses, as "row 17 (pole: 90, 90, 0)".
+  /// detail(n) (when set) added in parentheses, as "row 17 (pole: 90, 90, 0)". The hints at
+  /// command-line flags (--show, --format, --canonical) are then worded for an API.
   void name_rows(std::string word, std::function<std::string(long)> detail = {});
   void begin(const schema& s);
   void row(const row_outcome& outcome);
@@ -57,6 +58,7 @@ class verdict_writer {
   cause_summary causes_;
   std::string row_word_ = "line";
   std::function<std::string(long)> row_detail_;
+  bool cli_hints_ = true;
 };
 
 /// The note validate gives when it took the angle columns by position.

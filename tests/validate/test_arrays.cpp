@@ -268,6 +268,10 @@ TEST_CASE("conformance: a right angles-to-matrix function passes, wrong ones fai
   radians.check.degrees = false;
   const conformance_report unit = check_angles_to_matrix(hab_matrix, radians);
   CHECK_FALSE(unit.ok());
+  CHECK(unit.result.causes.of(cause_kind::radians_as_degrees).rows > 0);
+  // The text names the API's option, not the command line's flags.
+  CHECK_THAT(unit.text(), Catch::Contains("if the angles are degrees, set check_options::degrees = true"));
+  CHECK_THAT(unit.text(), !Catch::Contains("--"));
   // The same function handed as column-major is its transpose.
   CHECK_FALSE(check_angles_to_matrix(hab_matrix, o, matrix_layout::column_major).ok());
   CHECK(check_angles_to_matrix([](const std::array<double, 3>& a) { return transposed(hab_matrix(a)); }, o,
