@@ -22,6 +22,7 @@ inline validate::check_options options_without_angles(double tolerance) {
   validate::check_options o;
   o.conv = heading_attitude_bank();
   o.tolerance = tolerance;
+  o.words = matcher_option_words;
   return o;
 }
 
@@ -156,6 +157,8 @@ verdict check_euler_angles(const R& value, const std::string& convention_name, c
   o.conv = find_convention(convention_name);
   o.degrees = unit == angle_unit::degrees;
   o.tolerance = tolerance;
+  o.words = matcher_option_words;
+  o.angle_notes = false;  // the angles are the expected ones: their ranges say nothing of the value tested
   validate::rotation_arrays a = detail::one_row();
   const std::array<double, 3> t = read_angles(angles);
   a.angles = t.data();

@@ -22,6 +22,12 @@ struct verdict {
 /// test takes or returns, are measured in.
 enum class angle_unit { degrees, radians };
 
+/// How validate's causes name the options a matcher takes (what to change when the angles' unit
+/// is the mistake, the tolerance a row would pass at).
+inline constexpr validate::option_words matcher_option_words{
+    "a tolerance of ", "if the angles are radians, pass angle_unit::radians",
+    "if the angles are degrees, pass angle_unit::degrees (the default)"};
+
 namespace detail {
 
 /// A tolerance as a description prints it: 1e-09.
