@@ -98,10 +98,15 @@ TEST(MatchesEulerAngles, ConventionsAsTheCliSpellsThem) {
   EXPECT_THAT(glm::eulerAngleXYZ(pi / 2, 0.0, 0.0), MatchesEulerAngles("XYZ", {90, 0, 0}));
 }
 
-TEST(MatchesEulerAngles, DegreesAsRadiansFails) {
+TEST(MatchesEulerAngles, WrongUnitOrOrderFailsAsSuch) {
   EXPECT_THAT(explanation(MatchesEulerAngles("YZX", {30, 20, 10}, angle_unit::radians),
                           eigen_rotations::intrinsic_matrix(1, 2, 0, pi / 6, pi / 9, pi / 18)),
-              HasSubstr("degrees"));
+              HasSubstr("radians read as degrees: the matrix is that of the angles taken in degrees (if the angles are "
+                        "degrees, pass angle_unit::degrees (the default))"));
+  EXPECT_THAT(explanation(MatchesEulerAngles("YZX", {pi / 6, pi / 9, pi / 18}),
+                          eigen_rotations::intrinsic_matrix(1, 2, 0, pi / 6, pi / 9, pi / 18)),
+              HasSubstr("degrees read as radians: the matrix is that of the angles taken in radians (if the angles are "
+                        "radians, pass angle_unit::radians)"));
   EXPECT_THAT(explanation(MatchesEulerAngles("extrinsic-YZX", {30, 20, 10}),
                           eigen_rotations::intrinsic_matrix(1, 2, 0, pi / 6, pi / 9, pi / 18)),
               HasSubstr("reversed order"));
