@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <map>
+#include <unordered_map>
 
 namespace rotproof::validate {
 
@@ -99,6 +100,17 @@ struct lattice_cache::impl {
   convention conv;
   mutable std::map<std::array<int, 3>, lattice_entry> doubles;  // node-based: references stay valid
   mutable std::map<std::array<int, 3>, exact_entry> exacts;     // only under cln_mutex()
+  // The nearest double of each exact value met, by its canonical string: the lattice's entries
+  // take few distinct values (sums of products of cos and sin of multiples of 15 degrees), and
+  // rounding one in CLN costs far more than the rest of an entry.
+  mutable std::unordered_map<std::string, double> nearest;
+  double nearest_double(const exact& x, const std::string& text) const {
+    const auto found = nearest.find(text);
+    if (found != nearest.end()) return found->second;
+    const double value = cln::double_approx(to_real(x));
+    nearest.emplace(text, value);
+    return value;
+  }
 };
 
 struct precise_access {
@@ -128,13 +140,13 @@ const lattice_entry& lattice_cache::get(const std::array<int, 3>& degrees) const
   lattice_entry entry;
   for (std::size_t r = 0; r < 3; ++r)
     for (std::size_t c = 0; c < 3; ++c) {
-      entry.m[3 * r + c] = cln::double_approx(to_real(m[r][c]));
       entry.m_exact[3 * r + c] = m[r][c].to_string();
+      entry.m[3 * r + c] = impl_->nearest_double(m[r][c], entry.m_exact[3 * r + c]);
     }
   const std::array<const exact*, 4> qs{&q.w, &q.x, &q.y, &q.z};
   for (std::size_t i = 0; i < 4; ++i) {
-    entry.q[i] = cln::double_approx(to_real(*qs[i]));
     entry.q_exact[i] = qs[i]->to_string();
+    entry.q[i] = impl_->nearest_double(*qs[i], entry.q_exact[i]);
     entry.q_negated[i] = (-*qs[i]).to_string();
   }
   impl_->exacts.emplace(key, exact_entry{m, q});
