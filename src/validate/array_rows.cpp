@@ -85,7 +85,9 @@ void gather_row(const rotation_arrays& input, const schema& s, long i, row& r) {
 
 void for_each_array_chunk(long rows, unsigned threads, const std::function<merge_step(long begin, long end)>& per_chunk) {
   const std::size_t workers = threads == 0 ? thread_budget() : threads;
-  const std::size_t in_flight = 2 * workers;
+  // Many chunks in flight: a helper thread descheduled on a busy machine holds up only its own
+  // chunk, while the others go on (the outcomes kept per chunk are few, memory stays small).
+  const std::size_t in_flight = 8 * workers;
   // Each slot holds the range it was given and, once worked on, its merge step.
   struct chunk {
     long begin = 0, end = 0;
