@@ -65,7 +65,6 @@ conformance_report finish(driven_rows&& rows, rotation_arrays& arrays, const con
   arrays.families = rows.families.data();
   conformance_report report;
   report.options = options.check;
-  report.options.words = api_option_words;
   if (own_angles) report.options.angle_notes = false;
   report.result = validate_arrays(arrays, report.options, options.threads);
   report.vectors = std::move(rows.vectors);

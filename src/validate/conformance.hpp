@@ -16,7 +16,8 @@
 namespace rotproof::validate {
 
 struct conformance_options {
-  check_options check;   ///< the convention the function claims, degrees or radians (what it takes and returns), tolerance
+  conformance_options() { check.words = api_option_words; }
+  check_options check;   ///< the convention the function claims, degrees or radians (what it takes and returns), tolerance; words: the C++ API's by default
   int step = 15;         ///< the grid of multiples of step degrees (a supported step: 15 30 45 60 90 120 180 360)
   long random = 1000;    ///< random triples in the canonical ranges
   std::uint64_t seed = 1;

@@ -179,17 +179,18 @@ void verdict_writer::end(const validation_summary& s, const cause_summary* all_c
   if (notes_seen_ > notes_shown) out_ << "... " << notes_seen_ - notes_shown << " more notes\n";
   if (!tallies.empty()) {
     out_ << "causes:\n";
-    const std::string lines = row_word_ + "s";
+    // "(line 4)" for one row, "(lines 4, 9)" for more.
+    const auto lines = [this](long rows) { return rows == 1 ? row_word_ : row_word_ + "s"; };
     for (int k = 0; k < cause_kind_count; ++k) {
       const auto kind = static_cast<cause_kind>(k);
       const cause_tally& t = tallies.of(kind);
       if (t.rows == 0) continue;
-      out_ << "  " << t.rows << (t.rows == 1 ? " row: " : " rows: ") << cause_summary::describe(kind, t) << " (" << lines << " "
+      out_ << "  " << t.rows << (t.rows == 1 ? " row: " : " rows: ") << cause_summary::describe(kind, t) << " (" << lines(t.rows) << " "
            << line_list(t.first_lines, t.rows) << ")\n";
     }
     const cause_tally& u = tallies.unexplained();
     if (u.rows > 0)
-      out_ << "  " << u.rows << (u.rows == 1 ? " row" : " rows") << " with no known cause (" << lines << " "
+      out_ << "  " << u.rows << (u.rows == 1 ? " row" : " rows") << " with no known cause (" << lines(u.rows) << " "
            << line_list(u.first_lines, u.rows) << ")\n";
   }
   std::string failing_families;

@@ -35,6 +35,15 @@ TEST(WrongAdapters, TransposedEigenMatrixFailsAsTransposed) {
   EXPECT_THAT(transposed, ConformsAsAnglesToMatrix(few("intrinsic-ZYX").passive()));
 }
 
+// A function of radians checked as if it took degrees: the cause names the setting to change.
+TEST(WrongAdapters, RadiansFunctionClaimedDegreesNamesTheSetting) {
+  const auto zyx = [](double a, double b, double c) { return eigen_rotations::intrinsic_matrix(2, 1, 0, a, b, c); };
+  const std::string why =
+      explanation(ConformsAsAnglesToMatrix(conformance("intrinsic-ZYX").step(90).random(20).stress(false)), zyx);
+  EXPECT_THAT(why, HasSubstr("degrees read as radians"));
+  EXPECT_THAT(why, HasSubstr("add .radians() to conformance(...)"));
+}
+
 // glm's eulerAngleZYX is intrinsic Z-Y-X; claiming extrinsic-ZYX is the reversed order.
 TEST(WrongAdapters, GlmIntrinsicClaimedExtrinsicFailsAsReversedOrder) {
   const auto glm_zyx = [](double a, double b, double c) { return glm::eulerAngleZYX(a, b, c); };

@@ -21,10 +21,18 @@ namespace rotproof::testing {
 /// What a function under test is checked against: the convention it claims (any spelling
 /// `rotproof conventions` lists), its angle unit, the tolerance, and the vectors. Chained:
 /// conformance("intrinsic-zyx").radians().tolerance(1e-12).random(200).
+/// How the causes of a conformance check name its settings.
+inline constexpr validate::option_words conformance_option_words{
+    "a tolerance of ", "if the function's angles are radians, add .radians() to conformance(...)",
+    "if the function's angles are degrees, leave out .radians()"};
+
 class conformance {
  public:
   /// Throws std::invalid_argument for a spelling that names no convention, at once.
-  conformance(const std::string& convention_name) { options_.check.conv = find_convention(convention_name); }
+  conformance(const std::string& convention_name) {
+    options_.check.conv = find_convention(convention_name);
+    options_.check.words = conformance_option_words;
+  }
   conformance(const char* convention_name) : conformance(std::string(convention_name)) {}
 
   conformance& radians() {
