@@ -4,10 +4,7 @@
 /// CHECK_THAT(fn, ConformsAsAnglesToMatrix("ZYX")). A mismatch shows validate's text.
 #pragma once
 
-#include "rotproof/testing/conformance_checks.hpp"
-#include "rotproof/testing/descriptions.hpp"
-#include "rotproof/testing/rotation_checks.hpp"
-#include "rotproof/testing/verdict.hpp"
+#include "rotproof/testing/matcher_specs.hpp"
 
 #include <array>
 #include <string>
@@ -41,35 +38,26 @@ class verdict_matcher {
 };
 
 template <class Check>
-verdict_matcher<Check> make_matcher(Check check, std::string description) {
-  return verdict_matcher<Check>(std::move(check), std::move(description));
+verdict_matcher<Check> make_matcher(testing::detail::matcher_spec<Check> spec) {
+  return verdict_matcher<Check>(std::move(spec.check), std::move(spec.description));
 }
 
 }  // namespace detail
 
 /// A matrix orthogonal with determinant 1, or a unit quaternion, within T (validate's meaning).
-inline auto IsRotation(double tolerance = 1e-9) {
-  return detail::make_matcher([tolerance](const auto& value) { return check_is_rotation(value, tolerance); },
-                              testing::detail::describe_is_rotation(tolerance));
-}
+inline auto IsRotation(double tolerance = 1e-9) { return detail::make_matcher(testing::detail::is_rotation_spec(tolerance)); }
 
 /// The same rotation as `expected` (a matrix or a quaternion; q and -q alike), each within T of it.
 template <class E>
 auto IsSameRotationAs(const E& expected, double tolerance = 1e-9) {
-  return detail::make_matcher(
-      [expected, tolerance](const auto& value) { return check_same_rotation(value, expected, tolerance); },
-      testing::detail::describe_same_rotation(expected, tolerance));
+  return detail::make_matcher(testing::detail::same_rotation_spec(expected, tolerance));
 }
 
 /// The rotation of these angles in the named convention ("YZX", "intrinsic-zyx", ...), within T.
 template <class Angles>
 auto MatchesEulerAngles(const std::string& convention_name, const Angles& angles, angle_unit unit = angle_unit::degrees,
                         double tolerance = 1e-9) {
-  return detail::make_matcher(
-      [convention_name, angles, unit, tolerance](const auto& value) {
-        return check_euler_angles(value, convention_name, angles, unit, tolerance);
-      },
-      testing::detail::describe_euler_angles(convention_name, angles, unit, tolerance));
+  return detail::make_matcher(testing::detail::euler_angles_spec(convention_name, angles, unit, tolerance));
 }
 
 /// The same with the angles written in place: MatchesEulerAngles("YZX", {90, 0, 45}).
@@ -79,21 +67,14 @@ inline auto MatchesEulerAngles(const std::string& convention_name, const std::ar
 }
 
 /// An angles -> matrix function: its matrices on every test vector are the convention's.
-inline auto ConformsAsAnglesToMatrix(const conformance& c) {
-  return detail::make_matcher([c](const auto& fn) { return check_conforms_as_angles_to_matrix(fn, c); },
-                              testing::detail::describe_conformance("angles -> matrix", c));
-}
+inline auto ConformsAsAnglesToMatrix(const conformance& c) { return detail::make_matcher(testing::detail::angles_to_matrix_spec(c)); }
 
 /// An angles -> quaternion function: its quaternions on every test vector are the convention's.
 inline auto ConformsAsAnglesToQuaternion(const conformance& c) {
-  return detail::make_matcher([c](const auto& fn) { return check_conforms_as_angles_to_quaternion(fn, c); },
-                              testing::detail::describe_conformance("angles -> quaternion", c));
+  return detail::make_matcher(testing::detail::angles_to_quaternion_spec(c));
 }
 
 /// A matrix -> angles function: the angles it decodes give back every test vector's matrix.
-inline auto ConformsAsMatrixToAngles(const conformance& c) {
-  return detail::make_matcher([c](const auto& fn) { return check_conforms_as_matrix_to_angles(fn, c); },
-                              testing::detail::describe_conformance("matrix -> angles", c));
-}
+inline auto ConformsAsMatrixToAngles(const conformance& c) { return detail::make_matcher(testing::detail::matrix_to_angles_spec(c)); }
 
 }  // namespace rotproof::testing::catch2
