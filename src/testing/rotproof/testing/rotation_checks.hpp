@@ -76,6 +76,20 @@ inline validate::rotation_arrays one_row() {
   return a;
 }
 
+/// The value tested, a matrix or a quaternion, into the row's arrays; m and q keep its numbers
+/// (the arrays point into them).
+template <class R>
+void put_value(const R& value, validate::rotation_arrays& a, matrix_entries& m, std::array<double, 4>& q) {
+  if constexpr (is_matrix_v<R>) {
+    m = read_matrix(value);
+    a.matrices = m.rows.data();
+    a.matrix_size = m.size;
+  } else {
+    q = read_quaternion(value);
+    a.quaternions = q.data();
+  }
+}
+
 }  // namespace detail
 
 /// Is the matrix (orthogonal, determinant 1) or quaternion (unit) within T of a true rotation,
@@ -85,14 +99,7 @@ verdict check_is_rotation(const R& value, double tolerance = 1e-9) {
   validate::rotation_arrays a = detail::one_row();
   matrix_entries m;
   std::array<double, 4> q{};
-  if constexpr (is_matrix_v<R>) {
-    m = read_matrix(value);
-    a.matrices = m.rows.data();
-    a.matrix_size = m.size;
-  } else {
-    q = read_quaternion(value);
-    a.quaternions = q.data();
-  }
+  detail::put_value(value, a, m, q);
   return detail::run_validate(a, detail::options_without_angles(tolerance), "");
 }
 
@@ -164,14 +171,7 @@ verdict check_euler_angles(const R& value, const std::string& convention_name, c
   a.angles = t.data();
   matrix_entries m;
   std::array<double, 4> q{};
-  if constexpr (is_matrix_v<R>) {
-    m = read_matrix(value);
-    a.matrices = m.rows.data();
-    a.matrix_size = m.size;
-  } else {
-    q = read_quaternion(value);
-    a.quaternions = q.data();
-  }
+  detail::put_value(value, a, m, q);
   return detail::run_validate(a, o, "");
 }
 
