@@ -1,6 +1,7 @@
 /// @file
 /// rotproof's entry point: parses the command line and dispatches to one subcommand.
 #include "conventions_command.hpp"
+#include "convert_command.hpp"
 #include "detect_command.hpp"
 #include "exit_codes.hpp"
 #include "failure.hpp"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   vectors_options vectors;
   validate_options validate;
   detect_options detect;
+  convert_options convert;
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands{
       {setup_prove(app, prove), [&] { return run_prove(prove); }},
       {setup_table(app, table), [&] { return run_table(table); }},
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
       {setup_vectors(app, vectors), [&] { return run_vectors(vectors); }},
       {setup_validate(app, validate), [&] { return run_validate(validate); }},
       {setup_detect(app, detect), [&] { return run_detect(detect); }},
+      {setup_convert(app, convert), [&] { return run_convert(convert); }},
   };
 
   try {

@@ -11,6 +11,7 @@ add_library(rotproof_core
   exact_sign.cpp
   exact_trig.cpp
   exact_matrix.cpp
+  exact_parser.cpp
   grid.cpp
   group.cpp
   jacobian.cpp

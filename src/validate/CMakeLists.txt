@@ -20,6 +20,9 @@ add_library(rotproof_validate
   causes.cpp
   checker.cpp
   conformance.cpp
+  convert.cpp
+  convert_decimal.cpp
+  convert_source.cpp
   detect.cpp
   diagnosis.cpp
   diagnosis_pole.cpp

@@ -1,0 +1,24 @@
+/// @file
+/// Correctly rounded 17-significant-digit decimals of reals known to CLN precision: the
+/// rounding is decided only when the error bound of the approximation cannot change it.
+#pragma once
+
+#include "rotproof/exact.hpp"
+
+#include <cln/real.h>
+
+#include <optional>
+#include <string>
+
+namespace rotproof::validate {
+
+/// The 17-significant-digit decimal (printed as %.17g prints, trailing zeros dropped) of the
+/// real x, given with an absolute error at most `bound` (0: x is exact, a rational). nullopt
+/// when x - bound and x + bound round differently (or |x| <= bound): recompute x more precisely.
+std::optional<std::string> round_to_17_digits(const cln::cl_R& x, const cln::cl_R& bound);
+
+/// x as a CLN float of the given decimal digits (sqrt(n) and sqrt(2 + sqrt(2)) evaluated at that
+/// precision; a rational x stays exact).
+cln::cl_R to_real(const exact& x, long digits);
+
+}  // namespace rotproof::validate
