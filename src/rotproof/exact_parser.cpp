@@ -142,11 +142,22 @@ class parser {
     const std::size_t inner = (skip_spaces(), pos_);
     const parsed_number v = sum();
     if (!accept(')')) fail("expected ')'");
-    // sqrt of a rational is in the field (sqrt(8) = 2 sqrt(2)); of anything else it may not be.
-    if (v.pi_power != 0 || !v.coefficient.is_rational())
-      fail_at("sqrt takes a rational argument (a nested root is not in rotproof's field)", inner);
-    if (v.coefficient.sign() < 0) fail_at("sqrt of a negative number", start);
-    return {exact::sqrt_of(v.coefficient.rational_value()), 0};
+    if (v.pi_power != 0) fail_at("sqrt of a multiple of pi has no exact value here", inner);
+    if (!v.coefficient.is_zero() && v.coefficient.sign() < 0) fail_at("sqrt of a negative number", start);
+    // sqrt of a rational is in the field (sqrt(8) = 2 sqrt(2)); so are r (2 + sqrt(2)) and
+    // r (2 - sqrt(2)) for rational r >= 0, whose roots are sqrt(r) t and sqrt(2 r) / t with
+    // t = sqrt(2 + sqrt(2)) (as (2 - sqrt 2)(2 + sqrt 2) = 2): the roots the half-angle
+    // quaternions of the 15-degree lattice print.
+    if (v.coefficient.is_rational()) return {exact::sqrt_of(v.coefficient.rational_value()), 0};
+    const exact two_plus = exact(2) + exact::sqrt_of(2);
+    const exact over_plus = v.coefficient / two_plus;
+    if (over_plus.is_rational() && over_plus.sign() > 0)
+      return {exact::sqrt_of(over_plus.rational_value()) * exact::nested_root(), 0};
+    const exact over_minus = v.coefficient * two_plus * rational(1, 2);  // v / (2 - sqrt(2))
+    if (over_minus.is_rational() && over_minus.sign() > 0)
+      return {exact::sqrt_of(over_minus.rational_value() * 2) / exact::nested_root(), 0};
+    fail_at("sqrt takes a rational r, r*(2 + sqrt(2)) or r*(2 - sqrt(2)) (other nested roots are not in rotproof's field)",
+            inner);
   }
 
   // digits ['.' digits] [('e'|'E') ['+'|'-'] digits], read as the exact rational it writes.

@@ -270,7 +270,9 @@ std::string describe(const exact_matrix& l) {
   return angle + " degrees about " + about;
 }
 
-conversion assemble(const rotation_source& source, bool radians) {
+conversion assemble(const rotation_source& source, bool radians, bool decimals_wanted) {
+  // Without an exact matrix the decimals are the only values: always computed then.
+  const bool with_decimals = decimals_wanted || !source.matrix;
   conversion out;
   out.radians = radians;
   out.notes = source.notes;
@@ -314,7 +316,13 @@ conversion assemble(const rotation_source& source, bool radians) {
       const std::array<const exact*, 4> parts{&q->w, &q->x, &q->y, &q->z};
       for (std::size_t i = 0; i < 4; ++i) set_exact(quaternion_at + i, *parts[i]);
     }
-    const axis_angle aa = to_axis_angle(m);
+    axis_angle aa = to_axis_angle(m);
+    if (aa.root != exact(1) && aa.root.is_rational()) {
+      // a * sqrt(r) with r rational is a value of the field: fold the root in.
+      const exact root = exact::sqrt_of(aa.root.rational_value());
+      for (exact& c : aa.axis) c *= root;
+      aa.root = 1;
+    }
     if (aa.root == exact(1)) {
       for (std::size_t i = 0; i < 3; ++i) set_exact(axis_at + i, aa.axis[i]);
     } else {
@@ -336,7 +344,7 @@ conversion assemble(const rotation_source& source, bool radians) {
   // Decimals: every slot from its exact value when known, else from the numeric rotation; the
   // ones whose rounding is not yet certain are recomputed at twice the digits.
   std::vector<std::optional<std::string>> decimals(slots.size());
-  for (long digits = 40;; digits *= 2) {
+  for (long digits = 40; with_decimals; digits *= 2) {
     const bool last = digits >= 640;
     const std::vector<cln::cl_R> numeric = numeric_values(source, singular, radians, digits);
     const cln::cl_R bound = cln::expt(cln::cl_RA(10), 15 - digits);
@@ -358,7 +366,9 @@ conversion assemble(const rotation_source& source, bool radians) {
     }
     if (done || last) break;
   }
-  const auto value_at = [&](std::size_t k) { return converted_value{slots[k].exact_text, decimals[k].value_or("0")}; };
+  const auto value_at = [&](std::size_t k) {
+    return converted_value{slots[k].exact_text, with_decimals ? decimals[k].value_or("0") : std::string()};
+  };
   for (std::size_t i = 0; i < 9; ++i) out.matrix[i] = value_at(matrix_at + i);
   for (std::size_t i = 0; i < 4; ++i) out.quaternion[i] = value_at(quaternion_at + i);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -373,8 +383,8 @@ conversion assemble(const rotation_source& source, bool radians) {
     for (std::size_t i = 0; i < 3; ++i) e.angles[i] = value_at(euler_at + 3 * n + i);
     e.singular = singular[n];
     if (e.singular) {
-      const int middle = list[n].is_proper_euler() ? (e.angles[1].decimal == "0" ? 0 : 180)
-                                                   : (e.angles[1].decimal.front() == '-' ? -90 : 90);
+      const std::string& b = e.angles[1].best();
+      const int middle = list[n].is_proper_euler() ? (b == "0" ? 0 : 180) : (b.front() == '-' ? -90 : 90);
       const std::array<std::string, 3>& names = list[n].angle_names;
       e.family = "any (" + names[0] + ", " + exact_angle_text(middle, radians) + ", " + names[2] + ") with " + names[0] +
                  (family_is_sum(list[n], middle) ? " + " : " - ") + names[2] + " = " + e.angles[0].best();
@@ -389,12 +399,12 @@ conversion assemble(const rotation_source& source, bool radians) {
 conversion convert_rotation(const convert_request& request) {
   const rotation_source source = make_rotation_source(request);  // may run validate (which locks CLN itself)
   const std::lock_guard<std::mutex> lock(cln_mutex());
-  conversion out = assemble(source, request.radians);
+  conversion out = assemble(source, request.radians, request.decimals);
   if (request.from == convert_from::euler) {
     for (const converted_euler& e : out.conventions)
       if (e.conv->id == request.conv.id && e.passive == request.conv.passive) out.input_singular = e.singular;
   }
-  if (!source.matrix) {
+  if (!source.matrix && request.decimals) {
     if (const auto near = nearby_lattice_rotation(source)) {
       rotation_source lattice;
       lattice.matrix = near->first;
@@ -404,11 +414,11 @@ conversion convert_rotation(const convert_request& request) {
         for (std::size_t i = 0; i < 9; ++i) r[i] = to_real(l[i / 3][i % 3], digits);
         return r;
       };
-      out.lattice = std::make_shared<const conversion>(assemble(lattice, request.radians));
+      out.lattice = std::make_shared<const conversion>(assemble(lattice, request.radians, request.decimals));
       out.lattice_description = describe(l);
-      out.notes.push_back(fmt::format("the input is within {:.2g} (largest matrix entry difference) of the exact rotation {} "
-                                      "of the 15-degree lattice: it is that rotation, rounded; its exact values are given too",
-                                      near->second, out.lattice_description));
+      out.notes.push_back(fmt::format("this is {}, rounded: the input is within {:.2g} (largest matrix entry difference) of "
+                                      "that exact rotation of the 15-degree lattice, whose exact values follow",
+                                      out.lattice_description, near->second));
     }
   }
   return out;

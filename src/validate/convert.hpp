@@ -26,10 +26,13 @@ struct convert_request {
   convention conv = heading_attitude_bank();  ///< the Euler input's convention, passive included
   bool radians = false;                       ///< every angle in and out (Euler, axis-angle, rotvec)
   double tolerance = 1e-9;                    ///< validate's meaning: each entry within T of a rotation
+  /// false: exact values only, every decimal left empty (the round-trip tests convert tens of
+  /// thousands of lattice rotations; the CLN decimals are nearly all of a conversion's time).
+  bool decimals = true;
 };
 
-/// A matrix or quaternion that is not a rotation within the tolerance: what() is the reason,
-/// with the residual and the causes validate names.
+/// Input that is no rotation (a matrix or quaternion not one within the tolerance, a zero
+/// axis): what() is the reason, with the residual and the causes validate names.
 struct convert_refusal : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
@@ -67,8 +70,8 @@ struct conversion {
 };
 
 /// Converts one rotation. Throws convert_refusal for a matrix or quaternion that is not a
-/// rotation within request.tolerance, and std::invalid_argument for other unusable input (a
-/// zero axis, a wrong count of values).
+/// rotation within request.tolerance and for a zero axis, std::invalid_argument for a wrong
+/// count of values (a caller's bug).
 conversion convert_rotation(const convert_request& request);
 
 /// The angle in degrees as --angles prints it: "30" or, in radians, "pi/6".

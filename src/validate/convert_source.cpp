@@ -254,7 +254,7 @@ rotation_source from_axis_angle(const convert_request& request) {
   rotation_source out;
   const std::array<parsed_number, 3> a{request.values[0], request.values[1], request.values[2]};
   if (a[0].coefficient.is_zero() && a[1].coefficient.is_zero() && a[2].coefficient.is_zero())
-    throw std::invalid_argument("the axis is (0, 0, 0): an axis-angle pair needs a non-zero axis");
+    throw convert_refusal("the axis is (0, 0, 0): an axis-angle pair needs a non-zero axis");
   const exact length2 = a[0].coefficient * a[0].coefficient + a[1].coefficient * a[1].coefficient +
                         a[2].coefficient * a[2].coefficient;
   if (length2 != exact(1)) out.notes.push_back("the axis is not a unit vector: it was normalised (the direction is what counts)");

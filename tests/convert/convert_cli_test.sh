@@ -1,0 +1,148 @@
+#!/usr/bin/env bash
+# CLI tests of convert: output, exit codes, refusals, parse errors with columns, JSON.
+# convert_cli_test.sh ROTPROOF CASE; each CASE is one CTest test and fails with a message saying why.
+set -uo pipefail
+bin=$1
+case_name=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+py=/usr/bin/python3
+
+fail() { echo "FAIL [$case_name]: $*"; exit 1; }
+# run EXPECTED_STATUS ARGS...: runs rotproof, keeps stdout/stderr in $tmp/out and $tmp/err.
+run() {
+  local expected=$1; shift
+  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
+  local status=$?
+  [ "$status" -eq "$expected" ] || fail "rotproof $* exited $status, expected $expected; stdout: $(head -c 2000 "$tmp/out"); stderr: $(cat "$tmp/err")"
+}
+out_has() { grep -qF -- "$1" "$tmp/out" || fail "stdout lacks '$1': $(head -c 3000 "$tmp/out")"; }
+out_lacks() { ! grep -qF -- "$1" "$tmp/out" || fail "stdout has '$1'"; }
+err_has() { grep -qF -- "$1" "$tmp/err" || fail "stderr lacks '$1': $(cat "$tmp/err")"; }
+# json_is EXPRESSION EXPECTED: a Python expression on the JSON document d in $tmp/out.
+json_is() {
+  local got
+  got=$($py -c 'import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$tmp/out" "$1") || fail "bad JSON or expression $1"
+  [ "$got" = "$2" ] || fail "$1 is '$got', expected '$2'"
+}
+
+case "$case_name" in
+  help)
+    run 0 --help
+    out_has "convert"
+    run 0 convert --help
+    out_has "--euler"; out_has "--matrix"; out_has "--quaternion"; out_has "--axis-angle"; out_has "--rotvec"
+    out_has "--column-major"; out_has "--scalar-last"; out_has "--tolerance"; out_has "--to"; out_has "{text,json}"
+    out_has "Exit status: 0 success, 2 bad command line or input"
+    ;;
+  exact-euler)
+    run 0 convert --euler 0,45,0 --convention XYZ
+    out_has "(sqrt(2)/2 (0.70710678118654752), 0, sqrt(2)/2 (0.70710678118654752))"
+    out_has "quaternion (w, x, y, z): (sqrt(2 + sqrt(2))/2 (0.92387953251128676), 0, "
+    out_has "axis-angle: axis (0, 1, 0), angle 45 degrees"
+    out_has "rotation vector (degrees): (0, 45, 0)"
+    out_has "  intrinsic-XYZ (XYZ, rxyz, 1-2-3): (0, 45, 0)"
+    out_has "  intrinsic-XYZ, passive (XYZ, rxyz, 1-2-3): (0, -45, 0)"
+    out_has "  intrinsic-YZX (heading-attitude-bank, baker, YZX, ryzx, 2-3-1): (45, 0, 0)"
+    [ "$(grep -c '^  [a-z]*-[A-Z]*.*): (' "$tmp/out")" = 48 ] || fail "not 48 conventions: $(cat "$tmp/out")"
+    out_lacks "note:"
+    ;;
+  singular)
+    run 0 convert --euler 30,90,0
+    out_has "  intrinsic-YZX (heading-attitude-bank, baker, YZX, ryzx, 2-3-1): (30, 90, 0)  SINGULAR: any (heading, 90, bank) with heading + bank = 30"
+    out_lacks "  intrinsic-XYZ (XYZ, rxyz, 1-2-3): (0, 30, 90)  SINGULAR"
+    # Off the lattice, the same rotation: singular too, the family's value a decimal that is exactly 30.
+    run 0 convert --euler 12.5,90,17.5 --to euler:YZX
+    out_has "(30, 90, 0)  SINGULAR: any (heading, 90, bank) with heading + bank = 30"
+    ;;
+  json)
+    run 0 convert --euler 30,90,0 --format json
+    json_is 'd["matrix"][0][1]' "-sqrt(3)/2"
+    json_is 'd["matrix_decimal"][0][1]' "-0.86602540378443865"
+    json_is 'd["quaternion"]["w"]' "(1 + sqrt(3))/4"
+    json_is 'd["quaternion_scalar_last"][3]' "(1 + sqrt(3))/4"
+    json_is 'd["singular"]' "True"
+    json_is 'len(d["conventions"])' "48"
+    json_is '[c for c in d["conventions"] if c["id"] == "intrinsic-YZX" and not c["passive"]][0]["family"]' "any (heading, 90, bank) with heading + bank = 30"
+    json_is '[c for c in d["conventions"] if c["id"] == "intrinsic-YZX" and not c["passive"]][0]["aliases"]' "['heading-attitude-bank', 'baker', 'YZX', 'ryzx', '2-3-1']"
+    json_is '[c for c in d["conventions"] if c["id"] == "intrinsic-XYZ" and not c["passive"]][0]["family"]' "None"
+    json_is 'sorted(d["conventions"][0].keys())' "['aliases', 'angles', 'angles_decimal', 'family', 'id', 'passive', 'singular']"
+    ;;
+  to)
+    run 0 convert --euler 30,90,0 --to quaternion,euler:ZYX
+    out_has "quaternion (w, x, y, z)"; out_has "intrinsic-ZYX (yaw-pitch-roll"; out_has "intrinsic-ZYX, passive"
+    out_lacks "matrix"; out_lacks "axis-angle"; out_lacks "intrinsic-XYZ"
+    run 2 convert --euler 1,2,3 --to matrix,banana
+    err_has "unknown part 'banana'"
+    run 2 convert --euler 1,2,3 --to euler:QQQ
+    err_has "unknown convention 'QQQ'"
+    ;;
+  radians)
+    run 0 convert --euler pi/6,-pi/2,0 --angles rad --convention ZYX --to euler:ZYX,axis-angle
+    out_has "intrinsic-ZYX (yaw-pitch-roll, aerospace, ZYX, rzyx, 3-2-1): (pi/6 (0.52359877559829887), -pi/2 (-1.5707963267948966), 0)  SINGULAR: any (yaw, -pi/2, roll) with yaw"
+    run 2 convert --euler pi/6,0,0
+    err_has "pi is allowed in radians only"
+    ;;
+  refuse-det)
+    run 2 convert --matrix 1,0,0,0,1,0,0,0,-1
+    err_has "the matrix is not a rotation within the tolerance 1e-09"
+    err_has "det"; err_has "likely cause: a reflection"
+    [ ! -s "$tmp/out" ] || fail "a refusal printed output: $(cat "$tmp/out")"
+    ;;
+  refuse-scale)
+    run 2 convert --matrix 2,0,0,0,2,0,0,0,2
+    err_has "not a rotation"; err_has "scale"
+    # Within a raised tolerance a rounded print is accepted, with a note.
+    run 0 convert --matrix 1.0000001,0,0,0,1,0,0,0,1 --tolerance 1e-6 --to matrix
+    out_has "note: the matrix is not exactly a rotation"
+    ;;
+  refuse-quaternion)
+    run 2 convert --quaternion 1,1,0,0
+    err_has "the quaternion is not a rotation"; err_has "not normalised"
+    run 2 convert --quaternion 0,0,0,0
+    err_has "the quaternion is not a rotation"
+    ;;
+  parse-error)
+    run 2 convert --euler 30,4x,0
+    err_has "--euler '30,4x,0': value 2, column 5: unexpected 'x'"
+    grep -qF -- "              ^" "$tmp/err" || fail "no caret under column 5: $(cat "$tmp/err")"
+    run 2 convert --matrix 1,0,0,0,1,0,0,0
+    err_has "expected 9 comma-separated values, got 8"
+    run 2 convert --quaternion "sqrt(-1),0,0,0"
+    err_has "sqrt of a negative number"
+    run 2 convert --axis-angle 0,0,0,30
+    err_has "needs a non-zero axis"
+    ;;
+  one-input)
+    run 2 convert
+    run 2 convert --euler 1,2,3 --quaternion 1,0,0,0
+    run 2 convert --euler 1,2,3 --convention nope
+    ;;
+  rounded-threejs)
+    # three.js Quaternion (x, y, z, w) of 45 degrees about y, as JavaScript prints its doubles.
+    run 0 convert --quaternion 0,0.3826834323650898,0,0.9238795325112867 --scalar-last
+    out_has "note: this is 45 degrees about y, rounded"
+    out_has "exact values of 45 degrees about y, the lattice rotation the input rounds:"
+    out_has "  axis-angle: axis (0, 1, 0), angle 45 degrees"
+    # The input itself is converted as written: its decimals, not the lattice's.
+    out_has "axis-angle: axis (0, 1, 0), angle 45.000000000000005 degrees"
+    # Beyond 1e-12 from the lattice: no such claim.
+    run 0 convert --quaternion 0,0.38268,0,0.92388 --scalar-last --tolerance 1e-4
+    out_lacks "rounded"
+    ;;
+  flight-log)
+    run 0 convert --euler 30,10,5 --convention 3-2-1 --to euler:ZYX,euler:YXZ,quaternion
+    out_has "intrinsic-ZYX (yaw-pitch-roll, aerospace, ZYX, rzyx, 3-2-1): (30, 10, 5)"
+    out_has "quaternion (w, x, y, z): (0.96231828515262302, 0.01943666733615946, 0.095352424550506408, 0.25391661851111356)"
+    ;;
+  output-file)
+    run 0 convert --euler 0,0,0 --format json -o "$tmp/c.json"
+    [ ! -s "$tmp/out" ] || fail "-o also wrote stdout"
+    cp "$tmp/c.json" "$tmp/out"
+    json_is 'd["angle"]' "0"
+    json_is 'd["axis"]' "['1', '0', '0']"
+    run 3 convert --euler 0,0,0 -o /nonexistent-dir/x.json
+    ;;
+  *) fail "unknown case $case_name" ;;
+esac
+echo "ok [$case_name]"
