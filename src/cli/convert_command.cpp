@@ -57,10 +57,12 @@ CLI::App* setup_convert(CLI::App& app, convert_options& options) {
       "convert", "Convert one rotation, given exactly, to every representation: matrix, quaternion (both orders), "
                  "axis-angle, rotation vector, and the Euler angles of all 24 conventions, active and passive");
   CLI::Option_group* input = sub->add_option_group("input", "The rotation (exactly one)");
-  input->add_option("--euler", options.euler, "Euler angles A,B,C in the order of --convention")->type_name("A,B,C");
-  input->add_option("--matrix", options.matrix, "Rotation matrix m00,m01,...,m22 (row-major; see --column-major)")
+  CLI::Option* euler =
+      input->add_option("--euler", options.euler, "Euler angles A,B,C in the order of --convention")->type_name("A,B,C");
+  CLI::Option* matrix = input->add_option("--matrix", options.matrix, "Rotation matrix m00,m01,...,m22 (row-major; see --column-major)")
       ->type_name("M00,...,M22");
-  input->add_option("--quaternion", options.quaternion, "Unit quaternion w,x,y,z (see --scalar-last)")->type_name("W,X,Y,Z");
+  CLI::Option* quaternion =
+      input->add_option("--quaternion", options.quaternion, "Unit quaternion w,x,y,z (see --scalar-last)")->type_name("W,X,Y,Z");
   input->add_option("--axis-angle", options.axis_angle, "Axis x,y,z (any length) and the angle")->type_name("X,Y,Z,ANGLE");
   input->add_option("--rotvec", options.rotvec, "Rotation vector x,y,z: the axis times the angle (scipy as_rotvec)")
       ->type_name("X,Y,Z");
@@ -68,8 +70,13 @@ CLI::App* setup_convert(CLI::App& app, convert_options& options) {
   add_convention_options(sub, options.convention);
   sub->add_option("--angles", options.angles, "Angle unit of input and output: deg (default) or rad")
       ->check(CLI::IsMember({"deg", "rad"}));
-  sub->add_flag("--column-major", options.column_major, "--matrix is m00,m10,m20,m01,... (Eigen, glm, three.js storage)");
-  sub->add_flag("--scalar-last", options.scalar_last, "--quaternion is x,y,z,w (scipy, Eigen coeffs(), three.js)");
+  // Options of one input kind are refused with another, not silently ignored.
+  sub->get_option("--convention")->needs(euler);
+  sub->get_option("--passive")->needs(euler);
+  sub->add_flag("--column-major", options.column_major, "--matrix is m00,m10,m20,m01,... (Eigen, glm, three.js storage)")
+      ->needs(matrix);
+  sub->add_flag("--scalar-last", options.scalar_last, "--quaternion is x,y,z,w (scipy, Eigen coeffs(), three.js)")
+      ->needs(quaternion);
   sub->add_option("--tolerance", options.tolerance,
                   "A matrix or quaternion is refused unless every entry is within T of a rotation (default 1e-9, "
                   "validate's meaning); within it, its nearest rotation is converted, with a note")

@@ -117,6 +117,11 @@ case "$case_name" in
     run 2 convert
     run 2 convert --euler 1,2,3 --quaternion 1,0,0,0
     run 2 convert --euler 1,2,3 --convention nope
+    # Options of another input kind are refused, not ignored.
+    run 2 convert --quaternion 1,0,0,0 --passive
+    run 2 convert --matrix 1,0,0,0,1,0,0,0,1 --scalar-last
+    run 2 convert --quaternion 1,0,0,0 --column-major
+    run 0 convert --quaternion 1,0,0,0 --scalar-last --to axis-angle
     ;;
   rounded-threejs)
     # three.js Quaternion (x, y, z, w) of 45 degrees about y, as JavaScript prints its doubles.
