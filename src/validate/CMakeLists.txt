@@ -21,6 +21,7 @@ add_library(rotproof_validate
   checker.cpp
   conformance.cpp
   convert.cpp
+  convert_closed_form.cpp
   convert_decimal.cpp
   convert_source.cpp
   detect.cpp

@@ -5,6 +5,7 @@
 
 #include "rotproof/angles.hpp"
 #include "rotproof/euler.hpp"
+#include "validate/convert_closed_form.hpp"
 #include "validate/convert_decimal.hpp"
 #include "validate/convert_source.hpp"
 #include "validate/precise.hpp"
@@ -305,8 +306,21 @@ conversion assemble(const rotation_source& source, bool radians, bool decimals_w
       } catch (const std::invalid_argument&) {
         // an angle off the lattice: decimal only
       }
-      if (angles[n])
+      if (angles[n]) {
         for (std::size_t i = 0; i < 3; ++i) set_degrees(euler_at + 3 * n + i, exact(static_cast<long>((*angles[n])[i])));
+        continue;
+      }
+      // Off the lattice: the closed form of each angle when it is short (a long one says less
+      // than its decimal).
+      const std::array<closed_angle, 3> forms = closed_form_angles(m, list[n], singular[n]);
+      for (std::size_t i = 0; i < 3; ++i) {
+        const std::size_t at = euler_at + 3 * n + i;
+        if (forms[i].degrees) {
+          set_degrees(at, exact(static_cast<long>(*forms[i].degrees)));
+        } else if (forms[i].radians_form.size() <= 60) {
+          slots[at].exact_text = radians ? forms[i].radians_form : "180*" + forms[i].radians_form + "/pi";
+        }
+      }
     }
     std::optional<quaternion> q = source.q;
     for (std::size_t n = 0; n < list.size() && !q; ++n)

@@ -148,6 +148,28 @@ case "$case_name" in
     json_is 'd["axis"]' "['1', '0', '0']"
     run 3 convert --euler 0,0,0 -o /nonexistent-dir/x.json
     ;;
+  closed-form)
+    # Off the lattice, an exact matrix's angles are atan2/asin/acos of exact entries: each must
+    # evaluate to its correctly rounded decimal (and a wrong form would not).
+    for input in "--matrix 1,0,0,0,3/5,-4/5,0,4/5,3/5" "--euler 30,-45,150 --convention ZYX" "--euler 15,75,-105 --convention zxz --passive"; do
+      # shellcheck disable=SC2086
+      run 0 convert $input --format json
+      $py - "$tmp/out" <<'PY' || fail "a closed form disagrees with its decimal for $input"
+import json, math, sys
+from math import sqrt, atan2, asin, acos, pi
+d = json.load(open(sys.argv[1]))
+forms = 0
+for c in d["conventions"]:
+    for exact, decimal in zip(c["angles"], c["angles_decimal"]):
+        value = eval(exact)
+        if abs(value - float(decimal)) > 1e-12 * max(1.0, abs(value)):
+            sys.exit(f"{c['id']} passive={c['passive']}: {exact} = {value!r}, decimal {decimal}")
+        forms += "atan2" in exact or "asin" in exact or "acos" in exact
+if forms == 0:
+    sys.exit("no closed form at all")
+PY
+    done
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok [$case_name]"

@@ -157,8 +157,10 @@ TEST_CASE("round trip: radians read as multiples of pi give the same angles", "[
     for (std::size_t i = 0; i < 3; ++i) {
       const std::string& d = deg.conventions[n].angles[i].exact;
       const std::string& r = rad.conventions[n].angles[i].exact;
-      // Off the lattice in another convention: no exact value in either unit.
-      CHECK(r == (d.empty() ? std::string() : exact_angle_text(std::stol(d), true)));
+      // Off the lattice in another convention: the same closed form, in radians and in degrees.
+      const bool lattice = !d.empty() && d.find_first_not_of("-0123456789") == std::string::npos;
+      CHECK(r == (lattice ? exact_angle_text(std::stol(d), true) : r));
+      if (!lattice) CHECK(d == "180*" + r + "/pi");
     }
   CHECK(entry_exact_count(deg) > 0);
   CHECK(exact_angle_text(-90, true) == "-pi/2");
