@@ -301,18 +301,12 @@ conversion assemble(const rotation_source& source, bool radians, bool decimals_w
     for (std::size_t n = 0; n < list.size(); ++n) {
       const exact pole = pole_entry(m, list[n], &exact_at);
       singular[n] = pole == exact(1) || pole == exact(-1);
-      try {
-        angles[n] = to_canonical_angles(m, list[n]);
-      } catch (const std::invalid_argument&) {
-        // an angle off the lattice: decimal only
-      }
-      if (angles[n]) {
-        for (std::size_t i = 0; i < 3; ++i) set_degrees(euler_at + 3 * n + i, exact(static_cast<long>((*angles[n])[i])));
-        continue;
-      }
-      // Off the lattice: the closed form of each angle when it is short (a long one says less
-      // than its decimal).
+      // The decoder's formulas on the exact entries: lattice angles as numbers, the others in
+      // closed form when it is short (a long one says less than its decimal). The round-trip
+      // tests check the result against the canonical ranges independently of any decoder.
       const std::array<closed_angle, 3> forms = closed_form_angles(m, list[n], singular[n]);
+      if (forms[0].degrees && forms[1].degrees && forms[2].degrees)
+        angles[n] = std::array<int, 3>{*forms[0].degrees, *forms[1].degrees, *forms[2].degrees};
       for (std::size_t i = 0; i < 3; ++i) {
         const std::size_t at = euler_at + 3 * n + i;
         if (forms[i].degrees) {

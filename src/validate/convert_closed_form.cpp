@@ -4,23 +4,35 @@
 
 #include "rotproof/angles.hpp"
 
+#include <cmath>
+
 namespace rotproof::validate {
 namespace {
 
 int parity(int i, int j) { return (j - i + 3) % 3 == 1 ? 1 : -1; }
 
+// Whether an angle (degrees, from doubles of exact values: error far below 1e-9) can be a
+// multiple of 15 at all. Only the answer "no" is taken from it: a failing lattice search costs
+// 24 exact products, and most angles of a lattice rotation in another convention are off it.
+bool near_lattice(double degrees) { return std::fabs(degrees / 15.0 - std::round(degrees / 15.0)) < 1e-7; }
+
+constexpr double degrees_per_radian = 57.295779513082320876798;
+
 closed_angle atan2_of(const exact& y, const exact& x) {
-  if (const std::optional<int> d = atan2_degrees(y, x)) return {d, ""};
+  if (near_lattice(std::atan2(y.to_double(), x.to_double()) * degrees_per_radian))
+    if (const std::optional<int> d = atan2_degrees(y, x)) return {d, ""};
   return {std::nullopt, "atan2(" + y.to_string() + ", " + x.to_string() + ")"};
 }
 
 closed_angle asin_of(const exact& s) {
-  if (const std::optional<int> d = asin_degrees(s)) return {d, ""};
+  if (near_lattice(std::asin(std::fmax(-1.0, std::fmin(1.0, s.to_double()))) * degrees_per_radian))
+    if (const std::optional<int> d = asin_degrees(s)) return {d, ""};
   return {std::nullopt, "asin(" + s.to_string() + ")"};
 }
 
 closed_angle acos_of(const exact& c) {
-  if (const std::optional<int> d = acos_degrees(c)) return {d, ""};
+  if (near_lattice(std::acos(std::fmax(-1.0, std::fmin(1.0, c.to_double()))) * degrees_per_radian))
+    if (const std::optional<int> d = acos_degrees(c)) return {d, ""};
   return {std::nullopt, "acos(" + c.to_string() + ")"};
 }
 
