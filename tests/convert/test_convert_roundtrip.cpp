@@ -144,9 +144,18 @@ long entry_exact_count(const conversion& c) {
 }
 
 // Step 15 for all 48 would be 663,552 conversions from angles and about 12,000 rotations back
-// per convention (minutes): Baker's convention, active and passive, stands for it (about 23 s).
+// per convention (minutes): three conventions, active and passive, stand for it (about 9 s
+// each): Baker's, aerospace 3-2-1 and a proper Euler sequence.
 TEST_CASE("round trip: heading-attitude-bank, active and passive, step 15", "[convert][roundtrip]") {
   round_trip_grid(15, "intrinsic-YZX");
+}
+
+TEST_CASE("round trip: aerospace 3-2-1, active and passive, step 15", "[convert][roundtrip]") {
+  round_trip_grid(15, "intrinsic-ZYX");
+}
+
+TEST_CASE("round trip: extrinsic-ZXZ, active and passive, step 15", "[convert][roundtrip]") {
+  round_trip_grid(15, "extrinsic-ZXZ");
 }
 
 TEST_CASE("round trip: radians read as multiples of pi give the same angles", "[convert][roundtrip]") {
