@@ -98,7 +98,7 @@ void refuse_unless_rotation(const double* matrix, const double* quat_wxyz, doubl
                             short_number(f.error), short_number(f.allowed));
     for (const cause& c : row.causes) reason += "\n  likely cause: " + c.text;
   }
-  reason += "\n  (it is refused, not projected: fix the input, or raise --tolerance to accept it as a rounded rotation)";
+  reason += "\n  (refused, not projected onto a rotation: a rounded print within --tolerance is accepted)";
   throw convert_refusal(reason);
 }
 
