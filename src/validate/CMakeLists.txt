@@ -20,6 +20,10 @@ add_library(rotproof_validate
   causes.cpp
   checker.cpp
   conformance.cpp
+  convert.cpp
+  convert_closed_form.cpp
+  convert_decimal.cpp
+  convert_source.cpp
   detect.cpp
   diagnosis.cpp
   diagnosis_pole.cpp
