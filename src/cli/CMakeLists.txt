@@ -8,7 +8,7 @@ target_link_libraries(rotproof_cli_workers PRIVATE rotproof::core rotproof_warni
 add_executable(rotproof main.cpp convention_option.cpp conventions_command.cpp every_convention.cpp handout_command.cpp
                         output.cpp prove_command.cpp table_command.cpp)
 # validate, detect, vectors: checking other implementations (rotproof::validate).
-target_sources(rotproof PRIVATE convert_command.cpp convert_output.cpp detect_command.cpp validate_command.cpp vectors_command.cpp)
+target_sources(rotproof PRIVATE convert_batch.cpp convert_command.cpp convert_output.cpp detect_command.cpp validate_command.cpp vectors_command.cpp)
 target_link_libraries(rotproof PRIVATE rotproof::validate rotproof_allocator rotproof_cli_workers)
 target_link_libraries(rotproof PRIVATE rotproof::core rotproof::proofs rotproof::report CLI11::CLI11
                                        nlohmann_json::nlohmann_json ${ROTPROOF_FMT} rotproof_warnings)

@@ -34,10 +34,9 @@ void add_convention_options(CLI::App* sub, convention_choice& choice, bool accep
 
 namespace rotproof::cli {
 
-void add_threads_option(CLI::App* sub, unsigned& threads) {
+void add_threads_option(CLI::App* sub, unsigned& threads, const std::string& what) {
   sub->add_option("--threads", threads,
-                  "Threads to compute with, and worker processes for --convention all (default: ROTPROOF_THREADS, "
-                  "else one per core); the output is the same for every N")
+                  what + " (default: ROTPROOF_THREADS, else one per core); the output is the same for every N")
       ->type_name("N")
       ->check(CLI::Range(1u, 4096u));
 }

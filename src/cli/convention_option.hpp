@@ -33,7 +33,8 @@ void add_step_option(CLI::App* sub, int& step);
 
 /// Adds --threads N: the threads (and, for --convention all, the worker processes) a subcommand
 /// computes with; default ROTPROOF_THREADS when set to a positive number, else one per core.
-void add_threads_option(CLI::App* sub, unsigned& threads);
+void add_threads_option(CLI::App* sub, unsigned& threads,
+                        const std::string& what = "Threads to compute with, and worker processes for --convention all");
 /// The count --threads asks for: threads itself when given (> 0), else the default above.
 /// Also caps the core's thread_budget() to it, so that everything this process runs agrees.
 unsigned use_threads(unsigned threads);

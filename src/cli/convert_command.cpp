@@ -2,6 +2,8 @@
 /// The convert subcommand: options, reading the exact values, refusals, output.
 #include "convert_command.hpp"
 
+#include "convert_batch.hpp"
+
 #include "convert_output.hpp"
 #include "exit_codes.hpp"
 #include "output.hpp"
@@ -55,8 +57,9 @@ std::vector<parsed_number> parse_values(const std::string& option, const std::st
 CLI::App* setup_convert(CLI::App& app, convert_options& options) {
   CLI::App* sub = app.add_subcommand(
       "convert", "Convert one rotation, given exactly, to every representation: matrix, quaternion (both orders), "
-                 "axis-angle, rotation vector, and the Euler angles of all 24 conventions, active and passive");
-  CLI::Option_group* input = sub->add_option_group("input", "The rotation (exactly one)");
+                 "axis-angle, rotation vector, and the Euler angles of all 24 conventions, active and passive; or, "
+                 "with --from, every row of a file");
+  CLI::Option_group* input = sub->add_option_group("input", "The rotation (exactly one, unless --from reads a file)");
   CLI::Option* euler =
       input->add_option("--euler", options.euler, "Euler angles A,B,C in the order of --convention")->type_name("A,B,C");
   CLI::Option* matrix = input->add_option("--matrix", options.matrix, "Rotation matrix m00,m01,...,m22 (row-major; see --column-major)")
@@ -66,13 +69,13 @@ CLI::App* setup_convert(CLI::App& app, convert_options& options) {
   input->add_option("--axis-angle", options.axis_angle, "Axis x,y,z (any length) and the angle")->type_name("X,Y,Z,ANGLE");
   input->add_option("--rotvec", options.rotvec, "Rotation vector x,y,z: the axis times the angle (scipy as_rotvec)")
       ->type_name("X,Y,Z");
-  input->require_option(1);
+  input->require_option(0, 1);
   add_convention_options(sub, options.convention);
   sub->add_option("--angles", options.angles, "Angle unit of input and output: deg (default) or rad")
       ->check(CLI::IsMember({"deg", "rad"}));
   // Options of one input kind are refused with another, not silently ignored.
   sub->get_option("--convention")->needs(euler);
-  sub->get_option("--passive")->needs(euler);
+  // --passive goes with --euler or --from (checked in run_convert: needs() cannot say "or").
   sub->add_flag("--column-major", options.column_major, "--matrix is m00,m10,m20,m01,... (Eigen, glm, three.js storage)")
       ->needs(matrix);
   sub->add_flag("--scalar-last", options.scalar_last, "--quaternion is x,y,z,w (scipy, Eigen coeffs(), three.js)")
@@ -84,22 +87,50 @@ CLI::App* setup_convert(CLI::App& app, convert_options& options) {
       ->check(CLI::Range(0.0, 0.1));
   sub->add_option("--to", options.to,
                   "Only these parts, comma-separated: matrix, quaternion, axis-angle, rotvec, euler (all conventions), "
-                  "euler:CONVENTION (one, active and passive)")
+                  "euler:CONVENTION (one, active and passive); batch mode: the columns to write (below)")
       ->type_name("LIST");
-  sub->add_option("--format", options.format, "Output: text or json (default text)")->check(CLI::IsMember({"text", "json"}));
+  sub->add_option("--format", options.format,
+                  "Output: text or json (default text); batch mode: csv or jsonl (default: the input's format)")
+      ->check(CLI::IsMember({"text", "json", "csv", "jsonl"}));
   add_output_option(sub, options.output);
+  CLI::Option* from = sub->add_option("--from", options.from,
+                                      "Batch mode: the input file's rows are Euler angles of this convention "
+                                      "(euler:CONVENTION; --passive and --angles apply), in columns named by the "
+                                      "convention's angles (or the only three columns); --to is then required")
+                          ->type_name("euler:CONVENTION");
+  sub->add_option("input", options.input, "Batch mode: the CSV or JSON Lines file to convert, - for standard input")
+      ->type_name("FILE")
+      ->needs(from);
+  add_threads_option(sub, options.threads, "Batch mode: threads to convert with");
   sub->footer(
+      "Batch mode (--from euler:CONVENTION --to LIST FILE): every row converted, written as CSV (or JSON Lines) "
+      "with the --to columns: matrix (m00..m22), quaternion (qw,qx,qy,qz), quaternion-xyzw (qx,qy,qz,qw), "
+      "axis-angle (axis_x,axis_y,axis_z,angle), rotvec (rotvec_x,rotvec_y,rotvec_z), euler:CONVENTION or "
+      "euler:CONVENTION:passive (its angle names; when two conventions share them, every Euler column is prefixed by its target, as in ZYX.yaw). Each input number is the exact value of the double it reads as "
+      "(as validate reads files); every output is its correctly rounded 17-digit decimal, and at a singularity the "
+      "canonical angles (third angle 0).\n"
       "Values are exact expressions: integers, decimals (22.5 is 45/2; 0.7071067811865476 is taken as written), "
       "fractions, sqrt(...), + - * / ^ and parentheses; in radians also multiples of pi (pi/6). Write a leading minus "
       "as --euler=-30,0,0.\nEvery value is given exactly where it is exact and always as a correctly rounded "
       "17-digit decimal; at a singularity of a convention its canonical angles (third angle 0), SINGULAR and the "
       "family of all its angles.\n"
-      "Exit status: 0 success, 2 bad command line or input (a non-rotation is refused with the reason), 3 the "
+      "Exit status: 0 success, 2 bad command line or input (a non-rotation is refused with the reason; batch mode: a "
+      "row that cannot be read, with its line and column), 3 the "
       "output file could not be written.\n");
   return sub;
 }
 
 int run_convert(const convert_options& options) {
+  if (!options.from.empty()) {
+    if (options.input.empty()) throw usage_error("--from: name the file to convert (or - for standard input)");
+    return run_convert_batch(options);
+  }
+  if (options.euler.empty() && options.matrix.empty() && options.quaternion.empty() && options.axis_angle.empty() &&
+      options.rotvec.empty())
+    throw usage_error("give one rotation (--euler, --matrix, --quaternion, --axis-angle or --rotvec), or --from with a file");
+  if (options.convention.passive && options.euler.empty()) throw usage_error("--passive needs --euler or --from");
+  if (options.format == "csv" || options.format == "jsonl")
+    throw usage_error("--format " + options.format + " is for batch mode (--from); one rotation prints text or json");
   const convert_selection selection = parse_selection(options.to);
   validate::convert_request request;
   request.radians = options.angles == "rad";

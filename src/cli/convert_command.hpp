@@ -1,6 +1,7 @@
 /// @file
 /// `rotproof convert (--euler A,B,C | --matrix ... | --quaternion ... | --axis-angle ... | --rotvec ...)
-/// [--to LIST] [--format text|json] [-o FILE]`: one rotation in every representation.
+/// [--to LIST] [--format text|json] [-o FILE]`: one rotation in every representation; and
+/// `rotproof convert --from euler:NAME --to LIST FILE|-`: every row of a file (convert_batch.hpp).
 #pragma once
 
 #include "convention_option.hpp"
@@ -19,8 +20,11 @@ struct convert_options {
   bool scalar_last = false;
   double tolerance = 1e-9;
   std::string to;
-  std::string format = "text";
+  std::string format;  ///< text (default) or json; batch mode: csv or jsonl (default: the input's)
   std::string output;
+  std::string from;    ///< batch mode: euler:CONVENTION
+  std::string input;   ///< batch mode: the file, "-" for standard input
+  unsigned threads = 0;
 };
 
 CLI::App* setup_convert(CLI::App& app, convert_options& options);

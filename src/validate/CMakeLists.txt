@@ -15,6 +15,7 @@ add_library(rotproof_validate
   ${ROTPROOF_VALIDATE_READER_SOURCES}
   array_rows.cpp
   arrays.cpp
+  batch_convert.cpp
   block_reader.cpp
   cause_summary.cpp
   causes.cpp
@@ -28,6 +29,8 @@ add_library(rotproof_validate
   diagnosis.cpp
   diagnosis_pole.cpp
   diagnosis_rounding.cpp
+  double_double_decimal.cpp
+  double_double_trig.cpp
   euler_decode.cpp
   fast_rotation.cpp
   precise.cpp

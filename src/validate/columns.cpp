@@ -128,7 +128,7 @@ schema make_schema(const std::vector<std::string>& names, const angle_naming& na
   }
   out.has_quaternion = require({slot_qw, slot_qw + 1, slot_qw + 2, slot_qw + 3}, "quaternion");
   out.has_axis_angle = require({slot_axis_x, slot_axis_x + 1, slot_axis_x + 2, slot_axis_angle}, "axis-angle");
-  if (out.matrix_size == 0 && !out.has_quaternion && !out.has_axis_angle) {
+  if (out.matrix_size == 0 && !out.has_quaternion && !out.has_axis_angle && !(naming.angles_alone && out.has_angles)) {
     throw input_error(line, 0, out.has_angles
                                    ? "nothing to check: angles alone; add a matrix (m00 ... m22), a quaternion (qw qx qy qz) "
                                      "or an axis-angle (axis_x axis_y axis_z angle)"

@@ -60,6 +60,9 @@ struct angle_naming {
   /// validate: when no column carries one of `names`, the three columns of no other role, in
   /// file order, are the angles (as detect takes them); off when the user named the columns.
   bool by_position_fallback = false;
+  /// convert --from: angles alone are the whole input (validate and detect need a second
+  /// representation to compare them with).
+  bool angles_alone = false;
 };
 
 /// Maps header names to slots. Throws input_error(line, column) for an unknown or repeated

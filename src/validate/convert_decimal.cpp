@@ -30,29 +30,42 @@ std::string integer_digits(const cln::cl_I& n) {
   return out.str();
 }
 
-// 17 digits d1...d17 of a value d1.d2...d17 x 10^e, laid out as %.17g does.
-std::string layout(bool negative, std::string digits, long e) {
-  std::string out = negative ? "-" : "";
-  if (e >= -5 && e < 17) {
-    std::string whole, fraction;
-    if (e >= 0) {
-      whole = digits.substr(0, static_cast<std::size_t>(e + 1));
-      fraction = digits.substr(static_cast<std::size_t>(e + 1));
-    } else {
-      whole = "0";
-      fraction = std::string(static_cast<std::size_t>(-e - 1), '0') + digits;
-    }
-    while (!fraction.empty() && fraction.back() == '0') fraction.pop_back();
-    return out + whole + (fraction.empty() ? "" : "." + fraction);
-  }
-  std::string fraction = digits.substr(1);
-  while (!fraction.empty() && fraction.back() == '0') fraction.pop_back();
-  const std::string exponent = std::to_string(e < 0 ? -e : e);
-  return out + digits.substr(0, 1) + (fraction.empty() ? "" : "." + fraction) + (e < 0 ? "e-" : "e+") +
-         (exponent.size() < 2 ? "0" : "") + exponent;
-}
-
 }  // namespace
+
+std::string decimal_layout(bool negative, const std::string& digits, long e) {
+  // Built in place (the batch converter lays out millions of these): the significant digits
+  // without trailing zeros, then the point or the exponent around them.
+  std::size_t significant = digits.size();
+  while (significant > 1 && digits[significant - 1] == '0') --significant;
+  std::string out;
+  out.reserve(28);
+  if (negative) out += '-';
+  if (e >= -5 && e < 17) {
+    const std::size_t whole = static_cast<std::size_t>(e + 1);
+    if (e < 0) {
+      out += "0.";
+      out.append(static_cast<std::size_t>(-e - 1), '0');
+      out.append(digits, 0, significant);
+    } else {
+      out.append(digits, 0, whole);
+      if (significant > whole) {
+        out += '.';
+        out.append(digits, whole, significant - whole);
+      }
+    }
+    return out;
+  }
+  out += digits[0];
+  if (significant > 1) {
+    out += '.';
+    out.append(digits, 1, significant - 1);
+  }
+  const long magnitude = e < 0 ? -e : e;
+  out += e < 0 ? "e-" : "e+";
+  if (magnitude < 10) out += '0';
+  out += std::to_string(magnitude);
+  return out;
+}
 
 std::optional<std::string> round_to_17_digits(const cln::cl_R& x, const cln::cl_R& bound) {
   if (cln::zerop(x) && is_rational(x)) return std::string("0");
@@ -74,7 +87,7 @@ std::optional<std::string> round_to_17_digits(const cln::cl_R& x, const cln::cl_
     } else if (low < cln::expt_pos(cln::cl_I(10), 16)) {
       --e;
     } else {
-      return layout(negative, integer_digits(low), e);
+      return decimal_layout(negative, integer_digits(low), e);
     }
   }
   return std::nullopt;

@@ -17,6 +17,11 @@ namespace rotproof::validate {
 /// when x - bound and x + bound round differently (or |x| <= bound): recompute x more precisely.
 std::optional<std::string> round_to_17_digits(const cln::cl_R& x, const cln::cl_R& bound);
 
+/// The 17 significant digits d1...d17 of d1.d2...d17 x 10^e laid out as %.17g lays them out
+/// (trailing zeros dropped; fixed notation for -5 <= e < 17). Shared by every correctly rounded
+/// decimal rotproof prints, so that the CLN and the double-double paths agree byte for byte.
+std::string decimal_layout(bool negative, const std::string& digits, long e);
+
 /// x as a CLN float of the given decimal digits (sqrt(n) and sqrt(2 + sqrt(2)) evaluated at that
 /// precision; a rational x stays exact).
 cln::cl_R to_real(const exact& x, long digits);

@@ -7,18 +7,19 @@
 namespace rotproof::validate {
 namespace {
 
-// An active intrinsic sequence (i, j, k) read off a convention: extrinsic (i, j, k) with
-// angles (a, b, c) is intrinsic (k, j, i) with angles (c, b, a); passive is the transpose.
-struct sequence {
-  int i, j, k;      ///< k == i for proper Euler
-  int l;            ///< proper Euler: the axis that is neither i nor j
-  double parity;    ///< +1 when (i, j, k) (or (i, j, l)) is a cyclic order of (x, y, z)
-  bool proper;
-  bool reversed;    ///< extrinsic: the decoded angles come out last first
-};
+// The active matrix of the intrinsic sequence: the passive convention's matrix transposed.
+double entry(const fast_convention& conv, const mat3& m, int r, int c) {
+  return conv.passive ? m[static_cast<std::size_t>(3 * c + r)] : m[static_cast<std::size_t>(3 * r + c)];
+}
 
-sequence sequence_of(const fast_convention& conv) {
-  sequence s{};
+std::array<double, 3> in_convention_order(const euler_sequence& s, double a, double b, double c) {
+  return s.reversed ? std::array<double, 3>{c, b, a} : std::array<double, 3>{a, b, c};
+}
+
+}  // namespace
+
+euler_sequence euler_sequence_of(const fast_convention& conv) {
+  euler_sequence s{};
   s.reversed = !conv.intrinsic;
   s.i = s.reversed ? conv.axes[2] : conv.axes[0];
   s.j = conv.axes[1];
@@ -30,19 +31,8 @@ sequence sequence_of(const fast_convention& conv) {
   return s;
 }
 
-// The active matrix of the intrinsic sequence: the passive convention's matrix transposed.
-double entry(const fast_convention& conv, const mat3& m, int r, int c) {
-  return conv.passive ? m[static_cast<std::size_t>(3 * c + r)] : m[static_cast<std::size_t>(3 * r + c)];
-}
-
-std::array<double, 3> in_convention_order(const sequence& s, double a, double b, double c) {
-  return s.reversed ? std::array<double, 3>{c, b, a} : std::array<double, 3>{a, b, c};
-}
-
-}  // namespace
-
 pole_entry pole_entry_of(const fast_convention& conv) {
-  const sequence s = sequence_of(conv);
+  const euler_sequence s = euler_sequence_of(conv);
   // Tait-Bryan: M[i][k] = parity sin(b); proper Euler: M[i][i] = cos(b).
   const int r = s.i, c = s.proper ? s.i : s.k;
   const std::size_t index = conv.passive ? static_cast<std::size_t>(3 * c + r) : static_cast<std::size_t>(3 * r + c);
@@ -50,7 +40,7 @@ pole_entry pole_entry_of(const fast_convention& conv) {
 }
 
 std::array<double, 3> angles_from_matrix(const fast_convention& conv, const mat3& m) {
-  const sequence s = sequence_of(conv);
+  const euler_sequence s = euler_sequence_of(conv);
   const auto e = [&](int r, int c) { return entry(conv, m, r, c); };
   const double p = s.parity;
   double a = 0, b = 0, c = 0;
@@ -76,7 +66,7 @@ std::array<double, 3> angles_from_matrix_third_zero(const fast_convention& conv,
   const auto e = [&](int r, int c) { return entry(conv, m, r, c); };
   const pole_entry pe = pole_entry_of(conv);
   const double v = std::fmax(-1.0, std::fmin(1.0, pe.sign * m[pe.index]));
-  const double b = sequence_of(conv).proper ? std::acos(v) : std::asin(v);
+  const double b = euler_sequence_of(conv).proper ? std::acos(v) : std::asin(v);
   // With the convention's third angle 0, M = R1(a) R2(b) (intrinsic) or R2(b) R1(a)
   // (extrinsic), R1 about axis i and R2 about j; e_i x e_j = p e_across.
   const int i = conv.axes[0], j = conv.axes[1], across = 3 - i - j;

@@ -10,6 +10,18 @@
 
 namespace rotproof::validate {
 
+/// A convention as an active intrinsic sequence (i, j, k): extrinsic (i, j, k) with angles
+/// (a, b, c) is intrinsic (k, j, i) with angles (c, b, a); passive is the transpose. The
+/// decoders of every number type read the angles off this.
+struct euler_sequence {
+  int i, j, k;    ///< k == i for proper Euler
+  int l;          ///< proper Euler: the axis that is neither i nor j
+  double parity;  ///< +1 when (i, j, k) (or (i, j, l)) is a cyclic order of (x, y, z)
+  bool proper;
+  bool reversed;  ///< extrinsic: the decoded angles come out last first
+};
+euler_sequence euler_sequence_of(const fast_convention& conv);
+
 /// The entry of a convention's matrix that depends on the middle angle alone: sign * entry =
 /// sin(middle) for Tait-Bryan, cos(middle) for proper Euler. At a singularity |entry| = 1.
 struct pole_entry {

@@ -1,11 +1,11 @@
 # rotproof convert: unit tests (parser, decimals, round trips, refusals), CLI cases, and scipy.
 rotproof_catch_test(convert_tests
-  SOURCES test_convert_parser.cpp test_convert_roundtrip.cpp test_convert_refusal.cpp
+  SOURCES test_convert_batch.cpp test_convert_parser.cpp test_convert_roundtrip.cpp test_convert_refusal.cpp
   LIBS rotproof::validate rotproof::core)
 
 # CLI cases: one CTest test per case of convert_cli_test.sh.
 foreach(case help exact-euler singular json to radians refuse-det refuse-scale refuse-quaternion parse-error
-             one-input rounded-threejs flight-log output-file closed-form)
+             one-input rounded-threejs flight-log output-file closed-form batch-csv batch-jsonl batch-errors)
   add_test(NAME convert-cli:${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/convert_cli_test.sh $<TARGET_FILE:rotproof> ${case})
 endforeach()
 

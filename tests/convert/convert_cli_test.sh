@@ -32,7 +32,8 @@ case "$case_name" in
     out_has "convert"
     run 0 convert --help
     out_has "--euler"; out_has "--matrix"; out_has "--quaternion"; out_has "--axis-angle"; out_has "--rotvec"
-    out_has "--column-major"; out_has "--scalar-last"; out_has "--tolerance"; out_has "--to"; out_has "{text,json}"
+    out_has "--column-major"; out_has "--scalar-last"; out_has "--tolerance"; out_has "--to"; out_has "{text,json,csv,jsonl}"
+    out_has "--from euler:CONVENTION"; out_has "Batch mode (--from euler:CONVENTION --to LIST FILE)"; out_has "input FILE"
     out_has "Exit status: 0 success, 2 bad command line or input"
     ;;
   exact-euler)
@@ -169,6 +170,69 @@ if forms == 0:
     sys.exit("no closed form at all")
 PY
     done
+    ;;
+  batch-csv)
+    # Lattice rows (the exact path) and off-lattice rows (double-double), each equal to what the
+    # one-rotation mode prints for the same angles.
+    printf 'heading,attitude,bank\n30,45,60\n0,90,0\n12.5,-33.25,170.125\n-180,0,180\n' >"$tmp/in.csv"
+    run 0 convert --from euler:heading-attitude-bank --to quaternion,euler:ZYX,euler:XYZ:passive "$tmp/in.csv"
+    [ "$(head -1 "$tmp/out")" = "qw,qx,qy,qz,yaw,pitch,roll,alpha,beta,gamma" ] || fail "header: $(head -1 "$tmp/out")"
+    [ "$(wc -l <"$tmp/out")" -eq 5 ] || fail "expected 4 rows: $(cat "$tmp/out")"
+    cp "$tmp/out" "$tmp/batch.csv"
+    line=2
+    for angles in 30,45,60 0,90,0 12.5,-33.25,170.125 -180,0,180; do
+      run 0 convert "--euler=$angles" --format json --to quaternion,euler:ZYX,euler:XYZ
+      want=$($py -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+q = [d["quaternion_decimal"][k] for k in "wxyz"]
+e = {(c["id"], c["passive"]): c["angles_decimal"] for c in d["conventions"]}
+print(",".join(q + e[("intrinsic-ZYX", False)] + e[("intrinsic-XYZ", True)]))' "$tmp/out")
+      got=$(sed -n "${line}p" "$tmp/batch.csv")
+      [ "$got" = "$want" ] || fail "row $angles: batch '$got', one-rotation mode '$want'"
+      line=$((line + 1))
+    done
+    ;;
+  batch-jsonl)
+    # JSON Lines in (the readers validate uses), JSON Lines out by default; radians; stdin.
+    printf '{"yaw": 0.5, "pitch": -0.25, "roll": 3}\n{"yaw": 0, "pitch": 0, "roll": 0}\n' >"$tmp/in.jsonl"
+    "$bin" convert --from euler:3-2-1 --angles rad --to rotvec,axis-angle - <"$tmp/in.jsonl" >"$tmp/out" 2>"$tmp/err" ||
+      fail "stdin run failed: $(cat "$tmp/err")"
+    $py - "$tmp/out" <<'PY' || fail "JSON Lines output wrong: $(cat "$tmp/out")"
+import json, sys
+rows = [json.loads(line) for line in open(sys.argv[1])]
+assert len(rows) == 2, rows
+assert list(rows[0]) == ["rotvec_x", "rotvec_y", "rotvec_z", "axis_x", "axis_y", "axis_z", "angle"], list(rows[0])
+assert rows[1] == {"rotvec_x": 0, "rotvec_y": 0, "rotvec_z": 0, "axis_x": 1, "axis_y": 0, "axis_z": 0, "angle": 0}, rows[1]
+PY
+    run 0 convert --from euler:ZYX --to quaternion --format csv "$tmp/in.jsonl"
+    out_has "qw,qx,qy,qz"
+    ;;
+  batch-errors)
+    printf 'heading,attitude,bank\n30,45,60\n30,4x,60\n' >"$tmp/bad.csv"
+    run 2 convert --from euler:YZX --to quaternion "$tmp/bad.csv" -o "$tmp/out.csv"
+    err_has "bad.csv: line 3, column 2"
+    [ ! -e "$tmp/out.csv" ] || fail "a rejected input left an output file"
+    run 2 convert --from euler:YZX --to quaternion "$tmp/bad.csv"
+    [ ! -s "$tmp/out" ] || fail "a file rejected in its first block wrote to stdout: $(cat "$tmp/out")"
+    printf 'w,x,y,z\n1,0,0,0\n' >"$tmp/quat.csv"
+    run 2 convert --from euler:YZX --to quaternion "$tmp/quat.csv"
+    err_has "line 1"
+    run 2 convert --from euler:nope --to quaternion "$tmp/bad.csv"
+    err_has "unknown convention"
+    run 2 convert --from quaternion --to quaternion "$tmp/bad.csv"
+    err_has "expected euler:CONVENTION"
+    run 2 convert --from euler:YZX --to euler "$tmp/bad.csv"
+    err_has "unknown part 'euler' for batch mode"
+    run 2 convert --from euler:YZX --to quaternion,quaternion-xyzw "$tmp/bad.csv"
+    err_has "column 'qx'"
+    run 2 convert --from euler:YZX "$tmp/bad.csv"
+    err_has "needs the columns to write"
+    run 2 convert --from euler:YZX --to quaternion
+    run 2 convert --euler 1,2,3 --format csv
+    run 2 convert --from euler:YZX --to quaternion --format text "$tmp/bad.csv"
+    run 2 convert --from euler:YZX --to quaternion "$tmp/missing.csv"
+    err_has "missing.csv"
     ;;
   *) fail "unknown case $case_name" ;;
 esac

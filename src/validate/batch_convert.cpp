@@ -1,0 +1,266 @@
+/// @file
+/// One batch row: the fast double-double conversion with an error bound on every value, and
+/// the exact conversion for the rows the bounds cannot decide.
+#include "validate/batch_convert.hpp"
+
+#include "validate/convert.hpp"
+#include "validate/double_double_decimal.hpp"
+#include "validate/double_double_trig.hpp"
+#include "validate/euler_decode.hpp"
+#include "validate/fast_rotation.hpp"
+#include "validate/rotation_math.hpp"
+
+#include <cln/rational.h>
+#include <cln/real.h>
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+namespace rotproof::validate {
+namespace {
+
+using dd = double_double;
+using dd_quaternion = std::array<dd, 4>;
+using dd_matrix = std::array<dd, 9>;
+
+// The error allowed for one double-double step (sin, cos, a product of a few terms). The real
+// errors are near 1e-31; the margin costs nothing, since a 17-digit decimal's rounding unit
+// is 1e-17 of the value and a bound this small almost never reaches its half.
+constexpr double step_error = 1e-29;
+
+// A value and the bound on its distance from the exact one.
+struct bounded {
+  dd value;
+  double error;
+};
+
+// The angle in radians, reduced to a few turns at most (exactly for degrees: fmod is exact).
+std::optional<bounded> radians_of(double angle, bool radians) {
+  const dd_constants& k = dd_constant();
+  if (!radians) return bounded{dd(std::fmod(angle, 360.0)) * k.radians_per_degree, step_error};
+  if (!(std::fabs(angle) <= 1e6)) return std::nullopt;
+  const double turns = std::nearbyint(angle / (2 * k.pi.hi));
+  return bounded{dd(angle) - scaled(k.pi, 2) * dd(turns), step_error * (1 + std::fabs(turns))};
+}
+
+dd_quaternion quaternion_of(const fast_convention& fc, const std::array<dd, 3>& radians) {
+  std::array<dd_quaternion, 3> e{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const dd_sin_cos half = sin_cos(scaled(radians[i], 0.5));
+    e[i][0] = half.cos;
+    e[i][static_cast<std::size_t>(fc.axes[i]) + 1] = half.sin;
+  }
+  dd_quaternion q = compose(fc.intrinsic ? frame::intrinsic : frame::extrinsic, e[0], e[1], e[2],
+                            [](const dd_quaternion& a, const dd_quaternion& b) { return quaternion_product(a, b); });
+  if (fc.passive) q = {q[0], -q[1], -q[2], -q[3]};
+  return q;
+}
+
+// The canonical angles of a convention (first and third in (-pi, pi], middle in [-pi/2, pi/2]
+// or [0, pi]), by the same atan2 formulas as angles_from_matrix, each with its bound; nullopt
+// next to a singularity or to the range's end at pi, where only the exact path can decide.
+std::optional<std::array<bounded, 3>> angles_of(const fast_convention& fc, const dd_matrix& m, double matrix_error) {
+  const euler_sequence s = euler_sequence_of(fc);
+  const auto e = [&](int r, int c) -> const dd& {
+    return fc.passive ? m[static_cast<std::size_t>(3 * c + r)] : m[static_cast<std::size_t>(3 * r + c)];
+  };
+  const dd p(s.parity);
+  // The first and third angles are atan2 of two entries whose length is `across` (cos or sin of
+  // the middle): their errors grow as 1 / across.
+  dd a, b, c, across;
+  if (!s.proper) {
+    across = sqrt(e(s.i, s.i) * e(s.i, s.i) + e(s.i, s.j) * e(s.i, s.j));
+    if (!(across.hi > 1e6 * matrix_error)) return std::nullopt;
+    b = atan2(p * e(s.i, s.k), across);
+    a = atan2(-p * e(s.j, s.k), e(s.k, s.k));
+    c = atan2(-p * e(s.i, s.j), e(s.i, s.i));
+  } else {
+    across = sqrt(e(s.i, s.j) * e(s.i, s.j) + e(s.i, s.l) * e(s.i, s.l));
+    if (!(across.hi > 1e6 * matrix_error)) return std::nullopt;
+    b = atan2(across, e(s.i, s.i));
+    a = atan2(e(s.j, s.i), -p * e(s.l, s.i));
+    c = atan2(e(s.i, s.j), p * e(s.i, s.l));
+  }
+  const double outer_error = 4 * matrix_error / across.hi + step_error;
+  const double pi = dd_constant().pi.hi;
+  for (const dd* outer : {&a, &c})
+    if (pi - std::fabs(outer->hi) <= 2 * outer_error) return std::nullopt;  // +-pi: only +pi is canonical
+  const bounded first{a, outer_error}, middle{b, 4 * matrix_error + step_error}, third{c, outer_error};
+  return s.reversed ? std::array<bounded, 3>{third, middle, first} : std::array<bounded, 3>{first, middle, third};
+}
+
+// Collects certified decimals; any undecided value spoils the row.
+struct decimal_row {
+  std::vector<std::string>& out;
+  bool ok = true;
+  void add(const dd& v, double error) {
+    if (!ok) return;
+    std::optional<std::string> text = certified_17_digits(v, error);
+    if (text) out.push_back(std::move(*text));
+    else ok = false;
+  }
+  void add_angle(const bounded& radians, bool in_radians) {
+    if (in_radians) add(radians.value, radians.error);
+    else add(radians.value * dd_constant().degrees_per_radian, 57.3 * radians.error + step_error);
+  }
+};
+
+// The exact value of a double, for the exact path.
+parsed_number exact_of(double x) { return parsed_number{exact(cln::rational(cln::cl_R(cln::cl_DF(x)))), 0}; }
+
+const converted_euler& find_convention(const conversion& c, const convention& conv) {
+  for (const converted_euler& e : c.conventions)
+    if (e.conv->id == conv.id && e.passive == conv.passive) return e;
+  throw std::logic_error("convert: no convention " + conv.full_id());
+}
+
+}  // namespace
+
+namespace {
+
+// The first name that appears twice, or nullptr.
+const std::string* repeated(const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[i] == names[j]) return &names[i];
+  return nullptr;
+}
+
+std::vector<std::string> columns_of(const batch_request& request, bool prefix_euler) {
+  std::vector<std::string> columns;
+  for (const batch_target& t : request.targets) {
+    using kind = batch_target::kind;
+    switch (t.part) {
+      case kind::matrix:
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) columns.push_back("m" + std::to_string(r) + std::to_string(c));
+        break;
+      case kind::quaternion: columns.insert(columns.end(), {"qw", "qx", "qy", "qz"}); break;
+      case kind::quaternion_xyzw: columns.insert(columns.end(), {"qx", "qy", "qz", "qw"}); break;
+      case kind::axis_angle: columns.insert(columns.end(), {"axis_x", "axis_y", "axis_z", "angle"}); break;
+      case kind::rotvec: columns.insert(columns.end(), {"rotvec_x", "rotvec_y", "rotvec_z"}); break;
+      case kind::euler:
+        for (const std::string& name : t.conv.angle_names) columns.push_back(prefix_euler ? t.spelling + "." + name : name);
+        break;
+    }
+  }
+  return columns;
+}
+
+}  // namespace
+
+std::vector<std::string> batch_columns(const batch_request& request) {
+  std::vector<std::string> columns = columns_of(request, false);
+  if (repeated(columns) != nullptr) columns = columns_of(request, true);
+  if (const std::string* name = repeated(columns))
+    throw std::invalid_argument("two outputs would both write a column '" + *name + "' (a part asked for twice?)");
+  return columns;
+}
+
+batch_converter::batch_converter(batch_request request) : request_(std::move(request)) {
+  (void)dd_constant();  // the tables, built once before the worker threads start
+}
+
+void batch_converter::convert(const row& r, std::vector<std::string>& out) const {
+  const std::array<double, 3> angles{r.v[0], r.v[1], r.v[2]};
+  const std::size_t start = out.size();
+  if (convert_fast(angles, out)) return;
+  out.resize(start);
+  ++exact_rows_;
+  convert_exact(angles, out);
+}
+
+bool batch_converter::convert_fast(const std::array<double, 3>& angles, std::vector<std::string>& out) const {
+  const bool in_radians = request_.radians;
+  std::array<dd, 3> radians;
+  double input_error = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::optional<bounded> b = radians_of(angles[i], in_radians);
+    if (!b) return false;
+    radians[i] = b->value;
+    input_error = std::max(input_error, b->error);
+  }
+  dd_quaternion q = quaternion_of(make_fast_convention(request_.conv), radians);
+  // Each component is a sum of four products of three sines and cosines of the half angles.
+  const double q_error = 16 * (input_error / 2 + step_error);
+  if (!(std::fabs(q[0].hi) > 1e6 * q_error)) return false;  // w = 0: the sign rule needs the exact path
+  if (q[0].hi < 0) q = {-q[0], -q[1], -q[2], -q[3]};
+  const dd_matrix m = generic_matrix_from_quaternion(q);
+  const double m_error = 12 * q_error;
+
+  decimal_row row{out};
+  for (const batch_target& t : request_.targets) {
+    using kind = batch_target::kind;
+    switch (t.part) {
+      case kind::matrix:
+        for (const dd& v : m) row.add(v, m_error);
+        break;
+      case kind::quaternion:
+        for (const dd& v : q) row.add(v, q_error);
+        break;
+      case kind::quaternion_xyzw:
+        for (std::size_t i : {1, 2, 3, 0}) row.add(q[i], q_error);
+        break;
+      case kind::axis_angle:
+      case kind::rotvec: {
+        const dd length = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        if (!(length.hi > 1e6 * q_error)) return false;  // angle 0: the axis is a convention
+        const bounded angle{scaled(atan2(length, q[0]), 2), 8 * q_error + step_error};
+        const double axis_error = 3 * q_error / length.hi + step_error;
+        const dd unit = in_radians ? dd(1) : dd_constant().degrees_per_radian;
+        const double unit_size = in_radians ? 1 : 57.3;
+        for (std::size_t i = 1; i <= 3; ++i) {
+          const dd axis = q[i] / length;
+          if (t.part == kind::axis_angle) row.add(axis, axis_error);
+          else row.add(axis * angle.value * unit, unit_size * (axis_error * 3.2 + angle.error) + step_error);
+        }
+        if (t.part == kind::axis_angle) row.add_angle(angle, in_radians);
+        break;
+      }
+      case kind::euler: {
+        const std::optional<std::array<bounded, 3>> a = angles_of(make_fast_convention(t.conv), m, m_error);
+        if (!a) return false;
+        for (const bounded& b : *a) row.add_angle(b, in_radians);
+        break;
+      }
+    }
+    if (!row.ok) return false;
+  }
+  return row.ok;
+}
+
+void batch_converter::convert_exact(const std::array<double, 3>& angles, std::vector<std::string>& out) const {
+  convert_request request;
+  request.from = convert_from::euler;
+  request.conv = request_.conv;
+  request.radians = request_.radians;
+  request.values = {exact_of(angles[0]), exact_of(angles[1]), exact_of(angles[2])};
+  const conversion c = convert_rotation(request);
+  for (const batch_target& t : request_.targets) {
+    using kind = batch_target::kind;
+    switch (t.part) {
+      case kind::matrix:
+        for (const converted_value& v : c.matrix) out.push_back(v.decimal);
+        break;
+      case kind::quaternion:
+        for (const converted_value& v : c.quaternion) out.push_back(v.decimal);
+        break;
+      case kind::quaternion_xyzw:
+        for (std::size_t i : {1, 2, 3, 0}) out.push_back(c.quaternion[i].decimal);
+        break;
+      case kind::axis_angle:
+        for (const converted_value& v : c.axis) out.push_back(v.decimal);
+        out.push_back(c.angle.decimal);
+        break;
+      case kind::rotvec:
+        for (const converted_value& v : c.rotvec) out.push_back(v.decimal);
+        break;
+      case kind::euler:
+        for (const converted_value& v : find_convention(c, t.conv).angles) out.push_back(v.decimal);
+        break;
+    }
+  }
+}
+
+}  // namespace rotproof::validate
