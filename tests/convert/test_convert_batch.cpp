@@ -113,14 +113,10 @@ TEST_CASE("batch: certified decimals are CLN's correctly rounded ones, and undec
     REQUIRE(fast);
     CHECK(*fast == round_to_17_digits(exact_v, 0).value());
   }
-  // 0.123456789012345675 lies on the half between two 17-digit decimals: no bound decides it.
-  const double_double half = double_double(0.12345678901234567) +
-                             double_double((0.123456789012345675 - 0.12345678901234567));
-  const cln::cl_R boundary = cln::rational(cln::cl_R(cln::cl_DF(half.hi))) + cln::rational(cln::cl_R(cln::cl_DF(half.lo)));
-  (void)boundary;
+  // 0.5 + 5e-18 is (to 1e-34) the half between 0.5 and 0.50000000000000001: undecided.
   CHECK_FALSE(certified_17_digits(double_double(1.5), 1.0));            // the bound reaches zero
-  CHECK_FALSE(certified_17_digits(double_double(0.5, 5e-18), 1e-29));  // exactly a half of the last digit
-  CHECK(certified_17_digits(double_double(0.5, 5e-18), 0).has_value() == false);
+  CHECK_FALSE(certified_17_digits(double_double(0.5, 5e-18), 1e-29));
+  CHECK_FALSE(certified_17_digits(double_double(1e-30), 1e-29));        // below its own bound
   CHECK(*certified_17_digits(double_double(0.5, 4e-18), 1e-29) == "0.5");
   CHECK(*certified_17_digits(double_double(0.5, 6e-18), 1e-29) == "0.50000000000000001");
 }
