@@ -46,6 +46,7 @@ int run_conventions(const conventions_options& options) {
                       {"angles", c.angle_names},
                       {"matrix", c.product_string()},
                       {"aliases", c.aliases},
+                      {"libraries", c.library_labels},
                       {"singular", singular_set(c)},
                       {"ranges", ranges(c)}});
     }
@@ -57,11 +58,16 @@ int run_conventions(const conventions_options& options) {
               << "  R = " << c.product_string() << "\n"
               << "  aliases: ";
     for (std::size_t i = 0; i < c.aliases.size(); ++i) std::cout << (i ? ", " : "") << c.aliases[i];
+    if (!c.library_labels.empty()) std::cout << "\n  libraries: ";
+    for (std::size_t i = 0; i < c.library_labels.size(); ++i) std::cout << (i ? ", " : "") << c.library_labels[i];
     std::cout << "\n  singular: " << singular_set(c) << "\n  ranges: " << ranges(c) << "\n";
   }
   std::cout << "Spellings: intrinsic-XYZ / extrinsic-xyz in any case; scipy's three letters (uppercase intrinsic, "
                "lowercase extrinsic); transforms3d's rxyz (rotating) / sxyz (static); aerospace 3-2-1 digits "
-               "(1 = x, 2 = y, 3 = z, intrinsic). --passive transposes every matrix.\n";
+               "(1 = x, 2 = y, 3 = z, intrinsic). --passive transposes every matrix.\n"
+               "Libraries: the same convention in three.js (new Euler(x, y, z, order): the angles by axis, not in "
+               "order), Eigen (Matrix3d::eulerAngles(a0, a1, a2), its first angle in [0, pi]) and glm (eulerAngleXYZ "
+               "and extractEulerAngleXYZ); their decoders may choose other ranges than rotproof's canonical ones.\n";
   return exit_ok;
 }
 

@@ -74,6 +74,7 @@ std::string label(const converted_euler& e) {
   std::string out = e.conv->id + (e.passive ? ", passive" : "");
   out += " (";
   for (std::size_t i = 0; i < e.conv->aliases.size(); ++i) out += (i ? ", " : "") + e.conv->aliases[i];
+  for (std::size_t i = 0; i < e.conv->library_labels.size(); ++i) out += (i ? ", " : "; ") + e.conv->library_labels[i];
   return out + ")";
 }
 
@@ -152,6 +153,7 @@ json body_json(const conversion& c, const convert_selection& s) {
     if (!s.wants(e)) continue;
     list.push_back(json{{"id", e.conv->id},
                         {"aliases", e.conv->aliases},
+                        {"libraries", e.conv->library_labels},
                         {"passive", e.passive},
                         {"angles", array_json(e.angles, value_json)},
                         {"angles_decimal", array_json(e.angles, decimal_json)},

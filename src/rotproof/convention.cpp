@@ -40,6 +40,13 @@ convention make_convention(const std::string& letters, frame kind) {
     std::string digits;
     for (const axis a : c.sequence) digits += std::string(digits.empty() ? "" : "-") + "123"[static_cast<int>(a)];
     c.aliases.push_back(digits);  // aerospace numbering, body axes
+    // Intrinsic sequences are what these libraries build: three.js (Tait-Bryan orders only; it
+    // takes the angles by axis, x, y, z), Eigen's eulerAngles(a0, a1, a2) (M = R_a0 R_a1 R_a2)
+    // and glm's eulerAngleXYZ family (all twelve).
+    if (c.sequence[0] != c.sequence[2]) c.library_labels.push_back("three.js Euler order '" + letters + "'");
+    c.library_labels.push_back(std::string("Eigen eulerAngles(") + "012"[static_cast<int>(c.sequence[0])] + ", " +
+                               "012"[static_cast<int>(c.sequence[1])] + ", " + "012"[static_cast<int>(c.sequence[2])] + ")");
+    c.library_labels.push_back("glm eulerAngle" + letters);
   } else {
     c.aliases = {lower(letters), "s" + lower(letters)};  // scipy lowercase, transforms3d static
   }

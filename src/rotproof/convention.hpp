@@ -24,6 +24,10 @@ struct convention {
   std::array<std::string, 3> angle_names;    ///< in application order
   std::array<std::string, 3> angle_letters;  ///< one short tag per angle, for symbols (ch, sa, ...)
   std::vector<std::string> aliases;          ///< other spellings, each checked against its library
+  /// Where other libraries use this convention without a spelling --convention could take:
+  /// "three.js Euler order 'YZX'", "Eigen eulerAngles(1, 2, 0)", "glm eulerAngleYZX" (each
+  /// checked by tests/conventions and tests/package; their decoders may pick other ranges).
+  std::vector<std::string> library_labels;
 
   /// The axis sequence as letters, e.g. "YZX".
   std::string sequence_string() const;

@@ -42,15 +42,15 @@ case "$case_name" in
     out_has "quaternion (w, x, y, z): (sqrt(2 + sqrt(2))/2 (0.92387953251128676), 0, "
     out_has "axis-angle: axis (0, 1, 0), angle 45 degrees"
     out_has "rotation vector (degrees): (0, 45, 0)"
-    out_has "  intrinsic-XYZ (XYZ, rxyz, 1-2-3): (0, 45, 0)"
-    out_has "  intrinsic-XYZ, passive (XYZ, rxyz, 1-2-3): (0, -45, 0)"
-    out_has "  intrinsic-YZX (heading-attitude-bank, baker, YZX, ryzx, 2-3-1): (45, 0, 0)"
+    out_has "  intrinsic-XYZ (XYZ, rxyz, 1-2-3; three.js Euler order 'XYZ', Eigen eulerAngles(0, 1, 2), glm eulerAngleXYZ): (0, 45, 0)"
+    out_has "  intrinsic-XYZ, passive (XYZ, rxyz, 1-2-3; three.js Euler order 'XYZ', Eigen eulerAngles(0, 1, 2), glm eulerAngleXYZ): (0, -45, 0)"
+    out_has "  intrinsic-YZX (heading-attitude-bank, baker, YZX, ryzx, 2-3-1; three.js Euler order 'YZX', Eigen eulerAngles(1, 2, 0), glm eulerAngleYZX): (45, 0, 0)"
     [ "$(grep -c '^  [a-z]*-[A-Z]*.*): (' "$tmp/out")" = 48 ] || fail "not 48 conventions: $(cat "$tmp/out")"
     out_lacks "note:"
     ;;
   singular)
     run 0 convert --euler 30,90,0
-    out_has "  intrinsic-YZX (heading-attitude-bank, baker, YZX, ryzx, 2-3-1): (30, 90, 0)  SINGULAR: any (heading, 90, bank) with heading + bank = 30"
+    out_has "  intrinsic-YZX (heading-attitude-bank, baker, YZX, ryzx, 2-3-1; three.js Euler order 'YZX', Eigen eulerAngles(1, 2, 0), glm eulerAngleYZX): (30, 90, 0)  SINGULAR: any (heading, 90, bank) with heading + bank = 30"
     out_lacks "  intrinsic-XYZ (XYZ, rxyz, 1-2-3): (0, 30, 90)  SINGULAR"
     # Off the lattice, the same rotation: singular too, the family's value a decimal that is exactly 30.
     run 0 convert --euler 12.5,90,17.5 --to euler:YZX
@@ -67,7 +67,7 @@ case "$case_name" in
     json_is '[c for c in d["conventions"] if c["id"] == "intrinsic-YZX" and not c["passive"]][0]["family"]' "any (heading, 90, bank) with heading + bank = 30"
     json_is '[c for c in d["conventions"] if c["id"] == "intrinsic-YZX" and not c["passive"]][0]["aliases"]' "['heading-attitude-bank', 'baker', 'YZX', 'ryzx', '2-3-1']"
     json_is '[c for c in d["conventions"] if c["id"] == "intrinsic-XYZ" and not c["passive"]][0]["family"]' "None"
-    json_is 'sorted(d["conventions"][0].keys())' "['aliases', 'angles', 'angles_decimal', 'family', 'id', 'passive', 'singular']"
+    json_is 'sorted(d["conventions"][0].keys())' "['aliases', 'angles', 'angles_decimal', 'family', 'id', 'libraries', 'passive', 'singular']"
     ;;
   to)
     run 0 convert --euler 30,90,0 --to quaternion,euler:ZYX
@@ -80,7 +80,7 @@ case "$case_name" in
     ;;
   radians)
     run 0 convert --euler pi/6,-pi/2,0 --angles rad --convention ZYX --to euler:ZYX,axis-angle
-    out_has "intrinsic-ZYX (yaw-pitch-roll, aerospace, ZYX, rzyx, 3-2-1): (pi/6 (0.52359877559829887), -pi/2 (-1.5707963267948966), 0)  SINGULAR: any (yaw, -pi/2, roll) with yaw"
+    out_has "intrinsic-ZYX (yaw-pitch-roll, aerospace, ZYX, rzyx, 3-2-1; three.js Euler order 'ZYX', Eigen eulerAngles(2, 1, 0), glm eulerAngleZYX): (pi/6 (0.52359877559829887), -pi/2 (-1.5707963267948966), 0)  SINGULAR: any (yaw, -pi/2, roll) with yaw"
     run 2 convert --euler pi/6,0,0
     err_has "pi is allowed in radians only"
     ;;
@@ -138,7 +138,7 @@ case "$case_name" in
     ;;
   flight-log)
     run 0 convert --euler 30,10,5 --convention 3-2-1 --to euler:ZYX,euler:YXZ,quaternion
-    out_has "intrinsic-ZYX (yaw-pitch-roll, aerospace, ZYX, rzyx, 3-2-1): (30, 10, 5)"
+    out_has "intrinsic-ZYX (yaw-pitch-roll, aerospace, ZYX, rzyx, 3-2-1; three.js Euler order 'ZYX', Eigen eulerAngles(2, 1, 0), glm eulerAngleZYX): (30, 10, 5)"
     out_has "quaternion (w, x, y, z): (0.96231828515262302, 0.01943666733615946, 0.095352424550506408, 0.25391661851111356)"
     ;;
   output-file)

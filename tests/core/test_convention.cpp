@@ -47,3 +47,15 @@ TEST_CASE("conventions: product strings follow the frame", "[convention]") {
   CHECK(find_convention("xyz").product_string() == "Rz(yaw) Ry(pitch) Rx(roll)");
   CHECK(find_convention("ZXZ", true).product_string() == "(Rz(alpha) Rx(beta) Rz(gamma))^T");
 }
+
+TEST_CASE("conventions: other libraries' names for the intrinsic sequences", "[convention]") {
+  using labels = std::vector<std::string>;
+  // Eigen's eulerAngles(1, 2, 0) and glm's eulerAngleYZX build Ry Rz Rx (tests/package checks the
+  // libraries themselves); three.js has the six Tait-Bryan orders only.
+  CHECK(find_convention("YZX").library_labels ==
+        labels{"three.js Euler order 'YZX'", "Eigen eulerAngles(1, 2, 0)", "glm eulerAngleYZX"});
+  CHECK(find_convention("ZXZ").library_labels == labels{"Eigen eulerAngles(2, 0, 2)", "glm eulerAngleZXZ"});
+  // Extrinsic sequences are none of these libraries' (a label there would be a wrong claim).
+  for (const convention& c : all_conventions())
+    CHECK(c.library_labels.empty() == (c.kind == frame::extrinsic));
+}
