@@ -11,7 +11,13 @@ function(rotproof_catch_test name)
   # once, not once per file (./run test builds the suite three times). File-local helpers
   # therefore need distinct names across the files of one program.
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  # [exhaustive] test cases enumerate large grids through code the smaller cases of the same
+  # program already run: the sanitizer build, several times slower, leaves them to the others.
+  if(ROTPROOF_SANITIZE)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" TEST_SPEC "~[exhaustive]")
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  endif()
 endfunction()
 
 add_subdirectory(core)

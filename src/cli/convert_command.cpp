@@ -165,6 +165,12 @@ int run_convert(const convert_options& options) {
       request.values = parse_values("--rotvec", options.rotvec, 3, std::vector<bool>(3, request.radians));
       input = "rotation vector " + options.rotvec + (request.radians ? " (radians)" : " (degrees)");
     }
+    // --to without euler: only the named conventions' angles are computed (both frames, as printed).
+    if (!selection.all_conventions) {
+      request.only_conventions.emplace();
+      for (const std::string& id : selection.convention_ids)
+        for (const bool passive : {false, true}) request.only_conventions->push_back(find_convention(id, passive));
+    }
     const validate::conversion result = validate::convert_rotation(request);
     emit(options.output, options.format == "json" ? convert_json(result, selection, input)
                                                   : convert_text(result, selection, input));

@@ -236,6 +236,9 @@ void batch_converter::convert_exact(const std::array<double, 3>& angles, std::ve
   request.conv = request_.conv;
   request.radians = request_.radians;
   request.values = {exact_of(angles[0]), exact_of(angles[1]), exact_of(angles[2])};
+  request.only_conventions.emplace();
+  for (const batch_target& t : request_.targets)
+    if (t.part == batch_target::kind::euler) request.only_conventions->push_back(t.conv);
   const conversion c = convert_rotation(request);
   for (const batch_target& t : request_.targets) {
     using kind = batch_target::kind;

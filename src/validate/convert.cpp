@@ -181,13 +181,13 @@ std::optional<quaternion> exact_quaternion_of(const exact_matrix& m) {
 // Slots: 0-8 matrix, 9-12 quaternion, 13-15 axis, 16 angle, 17-19 rotvec, then 3 per convention.
 constexpr std::size_t matrix_at = 0, quaternion_at = 9, axis_at = 13, angle_at = 16, rotvec_at = 17, euler_at = 20;
 
-std::vector<cln::cl_R> numeric_values(const rotation_source& source, const std::vector<bool>& singular, bool radians,
-                                      long digits) {
+std::vector<cln::cl_R> numeric_values(const rotation_source& source, const std::vector<convention>& list,
+                                      const std::vector<bool>& singular, bool radians, long digits) {
   high_precision::format = cln::float_format(digits);
   const real_matrix m = source.numeric(digits);
   high_precision::format = cln::float_format(digits);
   using hp = high_precision;
-  std::vector<cln::cl_R> v(euler_at + 3 * output_conventions().size(), cln::cl_R(0));
+  std::vector<cln::cl_R> v(euler_at + 3 * list.size(), cln::cl_R(0));
   for (std::size_t i = 0; i < 9; ++i) v[matrix_at + i] = m[i];
   // Quaternion: Shepperd, largest square first, then the canonical sign.
   const cln::cl_R tr = m[0] + m[4] + m[8];
@@ -230,8 +230,8 @@ std::vector<cln::cl_R> numeric_values(const rotation_source& source, const std::
   }
   const cln::cl_R to_degrees = 180 / hp::pi();
   const cln::cl_R from_degrees = radians ? hp::pi() / 180 : cln::cl_R(1);
-  for (std::size_t n = 0; n < output_conventions().size(); ++n) {
-    const std::array<cln::cl_R, 3> a = decode(m, output_conventions()[n], singular[n], to_degrees);
+  for (std::size_t n = 0; n < list.size(); ++n) {
+    const std::array<cln::cl_R, 3> a = decode(m, list[n], singular[n], to_degrees);
     for (std::size_t i = 0; i < 3; ++i) v[euler_at + 3 * n + i] = a[i] * from_degrees;
   }
   return v;
@@ -271,13 +271,13 @@ std::string describe(const exact_matrix& l) {
   return angle + " degrees about " + about;
 }
 
-conversion assemble(const rotation_source& source, bool radians, bool decimals_wanted) {
+conversion assemble(const rotation_source& source, const std::vector<convention>& list, bool radians,
+                    bool decimals_wanted) {
   // Without an exact matrix the decimals are the only values: always computed then.
   const bool with_decimals = decimals_wanted || !source.matrix;
   conversion out;
   out.radians = radians;
   out.notes = source.notes;
-  const std::vector<convention>& list = output_conventions();
   std::vector<slot> slots(euler_at + 3 * list.size());
   std::vector<bool> singular(list.size(), false);
   const auto set_exact = [&](std::size_t at, const exact& value) {
@@ -354,7 +354,7 @@ conversion assemble(const rotation_source& source, bool radians, bool decimals_w
   std::vector<std::optional<std::string>> decimals(slots.size());
   for (long digits = 40; with_decimals; digits *= 2) {
     const bool last = digits >= 640;
-    const std::vector<cln::cl_R> numeric = numeric_values(source, singular, radians, digits);
+    const std::vector<cln::cl_R> numeric = numeric_values(source, list, singular, radians, digits);
     const cln::cl_R bound = cln::expt(cln::cl_RA(10), 15 - digits);
     bool done = true;
     for (std::size_t k = 0; k < slots.size(); ++k) {
@@ -402,12 +402,29 @@ conversion assemble(const rotation_source& source, bool radians, bool decimals_w
   return out;
 }
 
+// The conventions to give angles for, in output order: all 48, or those asked for plus the
+// input's own (whose singularity the conversion reports).
+std::vector<convention> wanted_conventions(const convert_request& request) {
+  if (!request.only_conventions) return output_conventions();
+  std::vector<convention> list;
+  const auto asked = [&](const convention& c) {
+    if (request.from == convert_from::euler && c.id == request.conv.id && c.passive == request.conv.passive) return true;
+    for (const convention& o : *request.only_conventions)
+      if (o.id == c.id && o.passive == c.passive) return true;
+    return false;
+  };
+  for (const convention& c : output_conventions())
+    if (asked(c)) list.push_back(c);
+  return list;
+}
+
 }  // namespace
 
 conversion convert_rotation(const convert_request& request) {
   const rotation_source source = make_rotation_source(request);  // may run validate (which locks CLN itself)
+  const std::vector<convention> list = wanted_conventions(request);
   const std::lock_guard<std::mutex> lock(cln_mutex());
-  conversion out = assemble(source, request.radians, request.decimals);
+  conversion out = assemble(source, list, request.radians, request.decimals);
   if (request.from == convert_from::euler) {
     for (const converted_euler& e : out.conventions)
       if (e.conv->id == request.conv.id && e.passive == request.conv.passive) out.input_singular = e.singular;
@@ -422,7 +439,7 @@ conversion convert_rotation(const convert_request& request) {
         for (std::size_t i = 0; i < 9; ++i) r[i] = to_real(l[i / 3][i % 3], digits);
         return r;
       };
-      out.lattice = std::make_shared<const conversion>(assemble(lattice, request.radians, request.decimals));
+      out.lattice = std::make_shared<const conversion>(assemble(lattice, list, request.radians, request.decimals));
       out.lattice_description = describe(l);
       out.notes.push_back(fmt::format("this is {}, rounded: the input is within {:.2g} (largest matrix entry difference) of "
                                       "that exact rotation of the 15-degree lattice, whose exact values follow",

@@ -29,6 +29,11 @@ struct convert_request {
   /// false: exact values only, every decimal left empty (the round-trip tests convert tens of
   /// thousands of lattice rotations; the CLN decimals are nearly all of a conversion's time).
   bool decimals = true;
+  /// When set: the Euler angles of these conventions alone (each with its passive flag; an
+  /// Euler input's own convention is always included), in the usual order; unset: all 48.
+  /// Each convention costs a decode in exact arithmetic; --to euler:NAME and the batch mode's
+  /// exact path need one or two.
+  std::optional<std::vector<convention>> only_conventions;
 };
 
 /// Input that is no rotation (a matrix or quaternion not one within the tolerance, a zero
@@ -60,7 +65,7 @@ struct conversion {
   converted_value angle;                      ///< in [0, 180] degrees (or [0, pi])
   std::array<converted_value, 3> rotvec;      ///< angle times axis, in the angle unit
   bool radians = false;
-  std::vector<converted_euler> conventions;   ///< 48: each convention active, then passive
+  std::vector<converted_euler> conventions;   ///< 48 (or those asked for): each convention active, then passive
   std::optional<bool> input_singular;         ///< Euler input: singular in its own convention
   std::vector<std::string> notes;             ///< what was done to the input, and what it is near
   /// The exact rotation of the 15-degree lattice within 1e-12 of an input that is not exact,

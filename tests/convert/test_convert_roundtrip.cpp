@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -56,13 +57,14 @@ std::vector<parsed_number> parse_all(const std::vector<std::string>& texts, bool
 }
 
 conversion convert_exact(convert_from from, std::vector<parsed_number> values, const convention& conv = heading_attitude_bank(),
-                         bool radians = false) {
+                         bool radians = false, std::optional<std::vector<convention>> only = std::nullopt) {
   convert_request r;
   r.from = from;
   r.values = std::move(values);
   r.conv = conv;
   r.radians = radians;
   r.decimals = false;
+  r.only_conventions = std::move(only);
   return convert_rotation(r);
 }
 
@@ -131,6 +133,56 @@ void round_trip_grid(int step, const std::string& only_id = "") {
                << " without an exact axis-angle, back from matrix and quaternion only)");
 }
 
+// The round trip of one convention on its own: every grid point from Euler angles to the
+// matrix, quaternion, axis-angle and rotation vector, and from each of them back, computing that
+// convention's angles alone (only_conventions): the canonical angles, string-equal, every time.
+void round_trip_own(int step, const convention& c) {
+  const std::map<std::string, std::array<int, 3>> canonical = canonical_by_matrix(c, step);
+  const std::vector<convention> only{c};
+  std::map<std::string, bool> rotations_done;
+  long skipped = 0;
+  const auto own_angles = [&](const conversion& x) {
+    REQUIRE(x.conventions.size() == 1);
+    REQUIRE(x.conventions[0].conv->id == c.id);
+    REQUIRE(x.conventions[0].passive == c.passive);
+    const converted_euler& e = x.conventions[0];
+    return e.angles[0].exact + "," + e.angles[1].exact + "," + e.angles[2].exact;
+  };
+  for (int a = 0; a < 360; a += step)
+    for (int b = 0; b < 360; b += step)
+      for (int g = 0; g < 360; g += step) {
+        const std::array<int, 3> t{a, b, g};
+        INFO(c.full_id() << " angles " << triple_text(t));
+        const conversion x = convert_exact(convert_from::euler, parse_all({std::to_string(a), std::to_string(b), std::to_string(g)}, false), c,
+                                           false, only);
+        const std::string want = triple_text(canonical.at(to_string(lattice_matrix(c, t))));
+        CHECK(own_angles(x) == want);
+        std::string key;
+        for (const converted_value& v : x.matrix) key += v.exact + ";";
+        if (!rotations_done.emplace(key, true).second) continue;
+        std::vector<std::string> m, q;
+        for (const converted_value& v : x.matrix) m.push_back(v.exact);
+        for (const converted_value& v : x.quaternion) q.push_back(v.exact);
+        CHECK(own_angles(convert_exact(convert_from::matrix, parse_all(m, false), c, false, only)) == want);
+        CHECK(own_angles(convert_exact(convert_from::quaternion, parse_all(q, false), c, false, only)) == want);
+        bool exact_pair = x.angle.exact.find("acos") == std::string::npos;
+        for (std::size_t i = 0; i < 3; ++i)
+          exact_pair = exact_pair && x.axis[i].exact.find(")*sqrt(") == std::string::npos && !x.rotvec[i].exact.empty();
+        if (!exact_pair) {
+          ++skipped;
+          continue;
+        }
+        CHECK(own_angles(convert_exact(convert_from::axis_angle,
+                                       parse_all({x.axis[0].exact, x.axis[1].exact, x.axis[2].exact, x.angle.exact}, false), c,
+                                       false, only)) == want);
+        CHECK(own_angles(convert_exact(convert_from::rotvec, parse_all({x.rotvec[0].exact, x.rotvec[1].exact, x.rotvec[2].exact}, false),
+                                       c, false, only)) == want);
+      }
+  REQUIRE(rotations_done.size() == canonical.size());  // every canonical triple was reached
+  WARN("step " << step << " " << c.full_id() << ": " << rotations_done.size() << " rotations there and back ("
+               << skipped << " without an exact axis-angle)");
+}
+
 }  // namespace
 
 TEST_CASE("round trip: every convention, active and passive, step 90", "[convert][roundtrip]") { round_trip_grid(90); }
@@ -143,19 +195,10 @@ long entry_exact_count(const conversion& c) {
   return n;
 }
 
-// Step 15 for all 48 would be 663,552 conversions from angles and about 12,000 rotations back
-// per convention (minutes): three conventions, active and passive, stand for it (about 9 s
-// each): Baker's, aerospace 3-2-1 and a proper Euler sequence.
-TEST_CASE("round trip: heading-attitude-bank, active and passive, step 15", "[convert][roundtrip]") {
+// Step 15 with every convention's angles from every conversion (all 48 checked against each
+// other) for Baker's convention; every convention on its own below.
+TEST_CASE("round trip: heading-attitude-bank, active and passive, step 15", "[convert][roundtrip][exhaustive]") {
   round_trip_grid(15, "intrinsic-YZX");
-}
-
-TEST_CASE("round trip: aerospace 3-2-1, active and passive, step 15", "[convert][roundtrip]") {
-  round_trip_grid(15, "intrinsic-ZYX");
-}
-
-TEST_CASE("round trip: extrinsic-ZXZ, active and passive, step 15", "[convert][roundtrip]") {
-  round_trip_grid(15, "extrinsic-ZXZ");
 }
 
 TEST_CASE("round trip: radians read as multiples of pi give the same angles", "[convert][roundtrip]") {
@@ -202,4 +245,32 @@ TEST_CASE("singular family: the free angle's relation", "[convert][singular]") {
   // Not singular: no family.
   CHECK_FALSE(entry(z, "intrinsic-XYZ").singular);
   CHECK(entry(z, "intrinsic-XYZ").family.empty());
+}
+
+// Step 15, every convention active and passive, each computing its own angles alone: 6,384
+// rotations each, there and back. Four groups, so that ctest spreads them over the cores.
+void round_trip_own_group(bool proper, frame kind) {
+  long done = 0;
+  for (const convention& c : both_frames())
+    if (c.is_proper_euler() == proper && c.kind == kind) {
+      round_trip_own(15, c);
+      ++done;
+    }
+  CHECK(done == 12);  // six sequences, active and passive
+}
+
+TEST_CASE("round trip: step 15, every intrinsic Tait-Bryan convention, active and passive", "[convert][roundtrip][exhaustive]") {
+  round_trip_own_group(false, frame::intrinsic);
+}
+
+TEST_CASE("round trip: step 15, every extrinsic Tait-Bryan convention, active and passive", "[convert][roundtrip][exhaustive]") {
+  round_trip_own_group(false, frame::extrinsic);
+}
+
+TEST_CASE("round trip: step 15, every intrinsic proper Euler convention, active and passive", "[convert][roundtrip][exhaustive]") {
+  round_trip_own_group(true, frame::intrinsic);
+}
+
+TEST_CASE("round trip: step 15, every extrinsic proper Euler convention, active and passive", "[convert][roundtrip][exhaustive]") {
+  round_trip_own_group(true, frame::extrinsic);
 }
