@@ -11,18 +11,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 input=$tmp/angles.csv
 
-now() { if [ -n "${EPOCHREALTIME:-}" ]; then echo "$EPOCHREALTIME"; else date +%s.%N; fi; }
-median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
-# time_runs N CMD...: prints N wall times (s), one per line; exits 1 if a run fails.
-time_runs() {
-  local n=$1 i t0 t1; shift
-  for ((i = 0; i < n; i++)); do
-    t0=$(now)
-    "$@" >/dev/null 2>&1 || { echo "bench: '$*' failed" >&2; return 1; }
-    t1=$(now)
-    echo "$t1 - $t0" | bc -l
-  done
-}
+source "$here/timing.sh"
 
 echo "bench: writing $rows rows (numpy) ..."
 $py "$here/convert_make_input.py" "$input" "$rows" || exit 1

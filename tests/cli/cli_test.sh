@@ -1,13 +1,7 @@
 #!/usr/bin/env bash
 # CLI tests: exit codes, help and version text, bad arguments, output files.
 # cli_test.sh ROTPROOF CASE; each CASE is one CTest test and fails with a message saying why.
-set -uo pipefail
-bin=$1
-case_name=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-fail() { echo "FAIL [$case_name]: $*"; exit 1; }
+source "$(dirname "$0")/case_lib.sh" "$@"
 # child_of PID: a child process of PID (from /proc, so that no procps is needed), or nothing.
 child_of() {
   local stat pid comm state ppid
@@ -21,15 +15,6 @@ theorem_count() {
   "$bin" prove --format json | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["theorems"]))'
 }
 
-# run EXPECTED_STATUS ARGS...: runs rotproof, keeps stdout/stderr in $tmp/out and $tmp/err.
-run() {
-  local expected=$1; shift
-  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
-  local status=$?
-  [ "$status" -eq "$expected" ] || fail "rotproof $* exited $status, expected $expected; stderr: $(cat "$tmp/err")"
-}
-out_has() { grep -qF -- "$1" "$tmp/out" || fail "stdout lacks '$1'"; }
-err_has() { grep -qF -- "$1" "$tmp/err" || fail "stderr lacks '$1': $(cat "$tmp/err")"; }
 
 case "$case_name" in
   help)

@@ -1,24 +1,8 @@
 #!/usr/bin/env bash
 # CLI tests of convert: output, exit codes, refusals, parse errors with columns, JSON.
 # convert_cli_test.sh ROTPROOF CASE; each CASE is one CTest test and fails with a message saying why.
-set -uo pipefail
-bin=$1
-case_name=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-py=/usr/bin/python3
-
-fail() { echo "FAIL [$case_name]: $*"; exit 1; }
-# run EXPECTED_STATUS ARGS...: runs rotproof, keeps stdout/stderr in $tmp/out and $tmp/err.
-run() {
-  local expected=$1; shift
-  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
-  local status=$?
-  [ "$status" -eq "$expected" ] || fail "rotproof $* exited $status, expected $expected; stdout: $(head -c 2000 "$tmp/out"); stderr: $(cat "$tmp/err")"
-}
-out_has() { grep -qF -- "$1" "$tmp/out" || fail "stdout lacks '$1': $(head -c 3000 "$tmp/out")"; }
+source "$(dirname "$0")/../cli/case_lib.sh" "$@"
 out_lacks() { ! grep -qF -- "$1" "$tmp/out" || fail "stdout has '$1'"; }
-err_has() { grep -qF -- "$1" "$tmp/err" || fail "stderr lacks '$1': $(cat "$tmp/err")"; }
 # json_is EXPRESSION EXPECTED: a Python expression on the JSON document d in $tmp/out.
 json_is() {
   local got

@@ -75,6 +75,15 @@ std::vector<std::string> angle_strings(const conversion& c) {
   return out;
 }
 
+// Axis-angle and rotation vector have exact parseable values when the angle is on the lattice.
+// (Off it the angle is acos of its cosine, or the axis needs a root outside the field.)
+bool has_exact_axis_angle(const conversion& c) {
+  bool exact_pair = c.angle.exact.find("acos") == std::string::npos;
+  for (std::size_t i = 0; i < 3; ++i)
+    exact_pair = exact_pair && c.axis[i].exact.find(")*sqrt(") == std::string::npos && !c.rotvec[i].exact.empty();
+  return exact_pair;
+}
+
 // From each representation of c back to angles: every convention's exact angles as c's.
 void check_back_conversions(const conversion& c, long& axis_angle_skipped) {
   const std::vector<std::string> expected = angle_strings(c);
@@ -83,12 +92,7 @@ void check_back_conversions(const conversion& c, long& axis_angle_skipped) {
   for (const converted_value& v : c.quaternion) q.push_back(v.exact);
   REQUIRE(angle_strings(convert_exact(convert_from::matrix, parse_all(m, false))) == expected);
   REQUIRE(angle_strings(convert_exact(convert_from::quaternion, parse_all(q, false))) == expected);
-  // Axis-angle and rotation vector have exact parseable values when the angle is on the lattice.
-  // (Off it the angle is acos of its cosine, or the axis needs a root outside the field.)
-  bool exact_pair = c.angle.exact.find("acos") == std::string::npos;
-  for (std::size_t i = 0; i < 3; ++i)
-    exact_pair = exact_pair && c.axis[i].exact.find(")*sqrt(") == std::string::npos && !c.rotvec[i].exact.empty();
-  if (!exact_pair) {
+  if (!has_exact_axis_angle(c)) {
     ++axis_angle_skipped;
     return;
   }
@@ -165,10 +169,7 @@ void round_trip_own(int step, const convention& c) {
         for (const converted_value& v : x.quaternion) q.push_back(v.exact);
         CHECK(own_angles(convert_exact(convert_from::matrix, parse_all(m, false), c, false, only)) == want);
         CHECK(own_angles(convert_exact(convert_from::quaternion, parse_all(q, false), c, false, only)) == want);
-        bool exact_pair = x.angle.exact.find("acos") == std::string::npos;
-        for (std::size_t i = 0; i < 3; ++i)
-          exact_pair = exact_pair && x.axis[i].exact.find(")*sqrt(") == std::string::npos && !x.rotvec[i].exact.empty();
-        if (!exact_pair) {
+        if (!has_exact_axis_angle(x)) {
           ++skipped;
           continue;
         }

@@ -1,22 +1,7 @@
 #!/usr/bin/env bash
 # CLI tests of vectors, validate and detect: exit codes, messages with line and column, JSON.
 # validate_cli_test.sh ROTPROOF CASE; each CASE is one CTest test and fails with a message saying why.
-set -uo pipefail
-bin=$1
-case_name=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-py=/usr/bin/python3
-
-fail() { echo "FAIL [$case_name]: $*"; exit 1; }
-# run EXPECTED_STATUS ARGS...: runs rotproof, keeps stdout/stderr in $tmp/out and $tmp/err.
-run() {
-  local expected=$1; shift
-  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
-  local status=$?
-  [ "$status" -eq "$expected" ] || fail "rotproof $* exited $status, expected $expected; stdout: $(head -c 2000 "$tmp/out"); stderr: $(cat "$tmp/err")"
-}
-out_has() { grep -qF -- "$1" "$tmp/out" || fail "stdout lacks '$1': $(head -c 3000 "$tmp/out")"; }
+source "$(dirname "$0")/../cli/case_lib.sh" "$@"
 err_is() { [ "$(cat "$tmp/err")" = "$1" ] || fail "stderr is '$(cat "$tmp/err")', expected '$1'"; }
 last_line_is() { [ "$(tail -n 1 "$tmp/out")" = "$1" ] || fail "last line is '$(tail -n 1 "$tmp/out")', expected '$1'"; }
 # failing_lines FILE ARGS...: the sorted distinct "line" values of validate --format json.
