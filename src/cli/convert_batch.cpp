@@ -6,11 +6,13 @@
 #include "exit_codes.hpp"
 #include "output.hpp"
 #include "validate/batch_convert.hpp"
+#include "validate/convert.hpp"
 #include "validate/input_error.hpp"
 #include "validate/validation.hpp"
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace rotproof::cli {
@@ -24,12 +26,18 @@ convention convention_named(const std::string& option, const std::string& spelli
   }
 }
 
-// --from euler:NAME (the only input batch mode reads: angles in one convention).
-convention input_convention(const convert_options& options) {
+// --from: euler:NAME, quaternion or matrix (with the request's convention for euler).
+void read_from(const convert_options& options, validate::batch_request& request) {
   const std::string& from = options.from;
+  if (from == "quaternion" || from == "matrix") {
+    if (options.convention.passive) throw usage_error("--passive goes with --from euler:CONVENTION (a " + from + " has no frame)");
+    request.from = from == "quaternion" ? validate::convert_from::quaternion : validate::convert_from::matrix;
+    return;
+  }
   if (from.rfind("euler:", 0) != 0)
-    throw usage_error("--from '" + from + "': expected euler:CONVENTION (batch mode reads Euler angles, e.g. euler:ZYX)");
-  return convention_named("--from", from.substr(6), options.convention.passive);
+    throw usage_error("--from '" + from + "': expected euler:CONVENTION, quaternion or matrix");
+  request.from = validate::convert_from::euler;
+  request.conv = convention_named("--from", from.substr(6), options.convention.passive);
 }
 
 // --to items: matrix, quaternion, quaternion-xyzw, axis-angle, rotvec, euler:NAME[:passive].
@@ -86,8 +94,9 @@ void append_line(std::string& out, const std::vector<std::string>& columns, cons
 
 int run_convert_batch(const convert_options& options) {
   validate::batch_request request;
-  request.conv = input_convention(options);
+  read_from(options, request);
   request.radians = options.angles == "rad";
+  request.tolerance = options.tolerance;
   request.targets = batch_targets(options.to);
   std::vector<std::string> columns;
   try {
@@ -109,10 +118,15 @@ int run_convert_batch(const convert_options& options) {
     validate::for_each_row_block(
         stream, format,
         [&](const validate::schema& s) {
-          if (!s.has_angles)
+          if (request.from == validate::convert_from::euler && !s.has_angles)
             throw validate::input_error(1, 0, "no angle columns: expected " + request.conv.angle_names[0] + ", " +
                                                   request.conv.angle_names[1] + ", " + request.conv.angle_names[2] +
                                                   " (the angles of " + request.conv.full_id() + ")");
+          if (request.from == validate::convert_from::quaternion && !s.has_quaternion)
+            throw validate::input_error(1, 0, "no quaternion columns: expected qw, qx, qy, qz");
+          if (request.from == validate::convert_from::matrix && s.matrix_size != 3)
+            throw validate::input_error(1, 0, s.matrix_size == 4 ? "a 4x4 matrix: batch mode reads 3x3 matrices (m00 ... m22)"
+                                                                 : "no matrix columns: expected m00, m01, ... m22");
           json = options.format.empty() ? format == validate::input_format::jsonl : options.format == "jsonl";
           if (!json)
             for (std::size_t i = 0; i < columns.size(); ++i) header += (i > 0 ? "," : "") + columns[i] + (i + 1 == columns.size() ? "\n" : "");
@@ -121,14 +135,23 @@ int run_convert_batch(const convert_options& options) {
           auto text = std::make_shared<std::string>();
           text->reserve(rows.size() * columns.size() * 21);
           std::vector<std::string> fields;
+          // A row that is no rotation ends the run when its block's turn comes (its line is
+          // known then): the rows before it are written, nothing after.
+          std::optional<validate::input_error> refused;
           for (const validate::row& r : rows) {
             fields.clear();
-            converter.convert(r, fields);
+            try {
+              converter.convert(r, fields);
+            } catch (const validate::convert_refusal& e) {
+              refused.emplace(r.line, 0, e.what());
+              break;
+            }
             append_line(*text, columns, fields, json);
           }
           // The header goes out with the first block, so that a file rejected in its first
           // block leaves nothing on standard output.
-          return [text, &out, &header](long) {
+          return [text, refused, &out, &header](long offset) {
+            if (refused) throw validate::input_error(refused->line + offset, 0, refused->reason);
             out.write({header, *text});
             header.clear();
           };

@@ -1,6 +1,6 @@
 /// @file
-/// `rotproof convert --from euler:CONVENTION --to LIST FILE|-`: every row of a CSV or JSON Lines
-/// file converted, written as CSV or JSON Lines with the requested columns.
+/// `rotproof convert --from euler:CONVENTION|quaternion|matrix --to LIST FILE|-`: every row of a
+/// CSV or JSON Lines file converted, written as CSV or JSON Lines with the requested columns.
 #pragma once
 
 #include "convert_command.hpp"

@@ -94,21 +94,23 @@ CLI::App* setup_convert(CLI::App& app, convert_options& options) {
       ->check(CLI::IsMember({"text", "json", "csv", "jsonl"}));
   add_output_option(sub, options.output);
   CLI::Option* from = sub->add_option("--from", options.from,
-                                      "Batch mode: the input file's rows are Euler angles of this convention "
-                                      "(euler:CONVENTION; --passive and --angles apply), in columns named by the "
-                                      "convention's angles (or the only three columns); --to is then required")
-                          ->type_name("euler:CONVENTION");
+                                      "Batch mode: the input file's rows are Euler angles of a convention "
+                                      "(euler:CONVENTION, --passive and --angles apply; columns named by its angles, or "
+                                      "the only three columns), quaternions (quaternion: qw, qx, qy, qz) or 3x3 matrices "
+                                      "(matrix: m00 ... m22); --to is then required")
+                          ->type_name("euler:CONVENTION|quaternion|matrix");
   sub->add_option("input", options.input, "Batch mode: the CSV or JSON Lines file to convert, - for standard input")
       ->type_name("FILE")
       ->needs(from);
   add_threads_option(sub, options.threads, "Batch mode: threads to convert with");
   sub->footer(
-      "Batch mode (--from euler:CONVENTION --to LIST FILE): every row converted, written as CSV (or JSON Lines) "
+      "Batch mode (--from euler:CONVENTION|quaternion|matrix --to LIST FILE): every row converted, written as CSV (or JSON Lines) "
       "with the --to columns: matrix (m00..m22), quaternion (qw,qx,qy,qz), quaternion-xyzw (qx,qy,qz,qw), "
       "axis-angle (axis_x,axis_y,axis_z,angle), rotvec (rotvec_x,rotvec_y,rotvec_z), euler:CONVENTION or "
       "euler:CONVENTION:passive (its angle names; when two conventions share them, every Euler column is prefixed by its target, as in ZYX.yaw). Each input number is the exact value of the double it reads as "
       "(as validate reads files); every output is its correctly rounded 17-digit decimal, and at a singularity the "
-      "canonical angles (third angle 0).\n"
+      "canonical angles (third angle 0). A quaternion or matrix row that is not a rotation within --tolerance "
+      "stops the run with its line and the reason; within it, its nearest rotation is converted.\n"
       "Values are exact expressions: integers, decimals (22.5 is 45/2; 0.7071067811865476 is taken as written), "
       "fractions, sqrt(...), + - * / ^ and parentheses; in radians also multiples of pi (pi/6). Write a leading minus "
       "as --euler=-30,0,0.\nEvery value is given exactly where it is exact and always as a correctly rounded "

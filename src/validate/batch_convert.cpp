@@ -57,6 +57,105 @@ dd_quaternion quaternion_of(const fast_convention& fc, const std::array<dd, 3>& 
   return q;
 }
 
+// A rotation's quaternion (any sign) and the bound on each component's error.
+struct bounded_quaternion {
+  dd_quaternion q;
+  double error;
+};
+
+std::optional<bounded_quaternion> quaternion_of_angles(const convention& conv, const row& r, bool in_radians) {
+  std::array<dd, 3> radians;
+  double input_error = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::optional<bounded> b = radians_of(r.v[i], in_radians);
+    if (!b) return std::nullopt;
+    radians[i] = b->value;
+    input_error = std::max(input_error, b->error);
+  }
+  // Each component is a sum of four products of three sines and cosines of the half angles.
+  return bounded_quaternion{quaternion_of(make_fast_convention(conv), radians), 16 * (input_error / 2 + step_error)};
+}
+
+// q / |q|, for a quaternion clearly within the tolerance of a unit one (the exact path decides
+// the others, and refuses the ones beyond it).
+std::optional<bounded_quaternion> unit_quaternion(const row& r, double tolerance) {
+  const dd_quaternion q{dd(r.v[slot_qw]), dd(r.v[slot_qw + 1]), dd(r.v[slot_qw + 2]), dd(r.v[slot_qw + 3])};
+  const dd norm2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (!(std::fabs(norm2.hi - 1) <= tolerance / 4)) return std::nullopt;
+  const dd length = sqrt(norm2);
+  return bounded_quaternion{{q[0] / length, q[1] / length, q[2] / length, q[3] / length}, step_error};
+}
+
+dd_matrix transpose_of_inverse(const dd_matrix& x) {
+  // The cofactor matrix over the determinant: X^-T.
+  const auto at = [&](int r, int c) -> const dd& { return x[static_cast<std::size_t>(3 * r + c)]; };
+  dd_matrix cof;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const int r1 = (r + 1) % 3, r2 = (r + 2) % 3, c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+      cof[static_cast<std::size_t>(3 * r + c)] = at(r1, c1) * at(r2, c2) - at(r1, c2) * at(r2, c1);
+    }
+  const dd det = x[0] * cof[0] + x[1] * cof[1] + x[2] * cof[2];
+  for (dd& v : cof) v = v / det;
+  return cof;
+}
+
+// The nearest rotation (the orthogonal polar factor, as convert's exact path takes it) of a
+// matrix clearly within the tolerance of one, as a quaternion.
+std::optional<bounded_quaternion> quaternion_of_matrix(const row& r, double tolerance) {
+  dd_matrix x;
+  std::array<double, 9> m{};
+  for (std::size_t i = 0; i < 9; ++i) {
+    m[i] = r.v[static_cast<std::size_t>(matrix_slot(static_cast<int>(i / 3), static_cast<int>(i % 3)))];
+    x[i] = m[i];
+  }
+  double off = std::fabs(determinant(m) - 1);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double g = 0;
+      for (int k = 0; k < 3; ++k) g += m[static_cast<std::size_t>(3 * k + i)] * m[static_cast<std::size_t>(3 * k + j)];
+      off = std::max(off, std::fabs(g - (i == j ? 1 : 0)));
+    }
+  if (!(off <= tolerance / 4)) return std::nullopt;
+  // Newton's X <- (X + X^-T) / 2 squares the distance to the polar factor each step: from 1e-9,
+  // three steps reach double-double's precision; one more after the step falls below 1e-20.
+  bool converged = false;
+  for (int iteration = 0; iteration < 8 && !converged; ++iteration) {
+    const dd_matrix inverse_t = transpose_of_inverse(x);
+    double change = 0;
+    for (std::size_t i = 0; i < 9; ++i) {
+      const dd next = scaled(x[i] + inverse_t[i], 0.5);
+      change = std::max(change, std::fabs(to_double(next - x[i])));
+      x[i] = next;
+    }
+    if (change < 1e-20) {
+      const dd_matrix last = transpose_of_inverse(x);
+      for (std::size_t i = 0; i < 9; ++i) x[i] = scaled(x[i] + last[i], 0.5);
+      converged = true;
+    }
+  }
+  if (!converged) return std::nullopt;
+  // Shepperd: the largest of 4 w^2, 4 x^2, 4 y^2, 4 z^2 first (at least 1), the others from it.
+  const dd trace = x[0] + x[4] + x[8];
+  const std::array<dd, 4> four_squares{dd(1) + trace, dd(1) + x[0] - x[4] - x[8], dd(1) - x[0] + x[4] - x[8],
+                                       dd(1) - x[0] - x[4] + x[8]};
+  std::size_t big = 0;
+  for (std::size_t k = 1; k < 4; ++k)
+    if (four_squares[k].hi > four_squares[big].hi) big = k;
+  const dd root = scaled(sqrt(four_squares[big]), 0.5);  // the largest component
+  const dd quarter = dd(0.25) / root;
+  const dd d21 = (x[7] - x[5]) * quarter, d02 = (x[2] - x[6]) * quarter, d10 = (x[3] - x[1]) * quarter;
+  const dd s01 = (x[1] + x[3]) * quarter, s02 = (x[2] + x[6]) * quarter, s12 = (x[5] + x[7]) * quarter;
+  dd_quaternion q;
+  switch (big) {
+    case 0: q = {root, d21, d02, d10}; break;
+    case 1: q = {d21, root, s01, s02}; break;
+    case 2: q = {d02, s01, root, s12}; break;
+    default: q = {d10, s02, s12, root}; break;
+  }
+  return bounded_quaternion{q, 100 * step_error};
+}
+
 // The canonical angles of a convention (first and third in (-pi, pi], middle in [-pi/2, pi/2]
 // or [0, pi]), by the same atan2 formulas as angles_from_matrix, each with its bound; nullopt
 // next to a singularity or to the range's end at pi, where only the exact path can decide.
@@ -163,27 +262,24 @@ batch_converter::batch_converter(batch_request request) : request_(std::move(req
 }
 
 void batch_converter::convert(const row& r, std::vector<std::string>& out) const {
-  const std::array<double, 3> angles{r.v[0], r.v[1], r.v[2]};
   const std::size_t start = out.size();
-  if (convert_fast(angles, out)) return;
+  if (convert_fast(r, out)) return;
   out.resize(start);
   ++exact_rows_;
-  convert_exact(angles, out);
+  convert_exact(r, out);
 }
 
-bool batch_converter::convert_fast(const std::array<double, 3>& angles, std::vector<std::string>& out) const {
+bool batch_converter::convert_fast(const row& r, std::vector<std::string>& out) const {
   const bool in_radians = request_.radians;
-  std::array<dd, 3> radians;
-  double input_error = 0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const std::optional<bounded> b = radians_of(angles[i], in_radians);
-    if (!b) return false;
-    radians[i] = b->value;
-    input_error = std::max(input_error, b->error);
+  std::optional<bounded_quaternion> input;
+  switch (request_.from) {
+    case convert_from::quaternion: input = unit_quaternion(r, request_.tolerance); break;
+    case convert_from::matrix: input = quaternion_of_matrix(r, request_.tolerance); break;
+    default: input = quaternion_of_angles(request_.conv, r, in_radians); break;
   }
-  dd_quaternion q = quaternion_of(make_fast_convention(request_.conv), radians);
-  // Each component is a sum of four products of three sines and cosines of the half angles.
-  const double q_error = 16 * (input_error / 2 + step_error);
+  if (!input) return false;
+  dd_quaternion q = input->q;
+  const double q_error = input->error;
   if (!(std::fabs(q[0].hi) > 1e6 * q_error)) return false;  // w = 0: the sign rule needs the exact path
   if (q[0].hi < 0) q = {-q[0], -q[1], -q[2], -q[3]};
   const dd_matrix m = generic_matrix_from_quaternion(q);
@@ -230,12 +326,23 @@ bool batch_converter::convert_fast(const std::array<double, 3>& angles, std::vec
   return row.ok;
 }
 
-void batch_converter::convert_exact(const std::array<double, 3>& angles, std::vector<std::string>& out) const {
+void batch_converter::convert_exact(const row& r, std::vector<std::string>& out) const {
   convert_request request;
-  request.from = convert_from::euler;
+  request.from = request_.from;
   request.conv = request_.conv;
   request.radians = request_.radians;
-  request.values = {exact_of(angles[0]), exact_of(angles[1]), exact_of(angles[2])};
+  request.tolerance = request_.tolerance;
+  switch (request_.from) {
+    case convert_from::quaternion:
+      for (int i = 0; i < 4; ++i) request.values.push_back(exact_of(r.v[static_cast<std::size_t>(slot_qw + i)]));
+      break;
+    case convert_from::matrix:
+      for (int i = 0; i < 9; ++i) request.values.push_back(exact_of(r.v[static_cast<std::size_t>(matrix_slot(i / 3, i % 3))]));
+      break;
+    default:
+      for (std::size_t i = 0; i < 3; ++i) request.values.push_back(exact_of(r.v[i]));
+      break;
+  }
   request.only_conventions.emplace();
   for (const batch_target& t : request_.targets)
     if (t.part == batch_target::kind::euler) request.only_conventions->push_back(t.conv);

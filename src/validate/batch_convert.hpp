@@ -1,12 +1,13 @@
 /// @file
-/// rotproof convert's batch mode for one row: Euler angles in one convention to the requested
-/// representations, as correctly rounded 17-digit decimals. Double-double arithmetic with error
+/// rotproof convert's batch mode for one row: Euler angles in one convention, a quaternion or a
+/// matrix to the requested representations, as correctly rounded 17-digit decimals. Double-double arithmetic with error
 /// bounds decides nearly every value; a row it cannot certify (a singularity, an exact zero,
 /// a value on a rounding boundary) is converted exactly by convert_rotation instead.
 #pragma once
 
 #include "rotproof/convention.hpp"
 #include "validate/columns.hpp"
+#include "validate/convert.hpp"
 
 #include <atomic>
 #include <string>
@@ -23,8 +24,10 @@ struct batch_target {
 };
 
 struct batch_request {
+  convert_from from = convert_from::euler;    ///< euler, quaternion or matrix (3x3)
   convention conv = heading_attitude_bank();  ///< of the input angles, passive included
   bool radians = false;                       ///< every angle, in and out
+  double tolerance = 1e-9;                    ///< a quaternion or matrix further from a rotation is refused
   std::vector<batch_target> targets;
 };
 
@@ -38,15 +41,17 @@ std::vector<std::string> batch_columns(const batch_request& request);
 class batch_converter {
  public:
   explicit batch_converter(batch_request request);
-  /// Appends the row's values in batch_columns' order. r's angles are in slots 0..2 (the
-  /// input convention's order), read as the exact values of their doubles. Thread-safe.
+  /// Appends the row's values in batch_columns' order. The input is in r's slots (angles in
+  /// 0..2 in the input convention's order, or the quaternion, or the 3x3 matrix), read as the
+  /// exact values of their doubles. Throws convert_refusal for a quaternion or matrix that is
+  /// not a rotation within the tolerance (the reason as convert gives it). Thread-safe.
   void convert(const row& r, std::vector<std::string>& out) const;
   /// Rows that took the exact path so far.
   long exact_rows() const { return exact_rows_.load(); }
 
  private:
-  bool convert_fast(const std::array<double, 3>& angles, std::vector<std::string>& out) const;
-  void convert_exact(const std::array<double, 3>& angles, std::vector<std::string>& out) const;
+  bool convert_fast(const row& r, std::vector<std::string>& out) const;
+  void convert_exact(const row& r, std::vector<std::string>& out) const;
   batch_request request_;
   mutable std::atomic<long> exact_rows_{0};
 };

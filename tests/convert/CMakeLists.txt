@@ -5,7 +5,7 @@ rotproof_catch_test(convert_tests
 
 # CLI cases: one CTest test per case of convert_cli_test.sh.
 foreach(case help exact-euler singular json to radians refuse-det refuse-scale refuse-quaternion parse-error
-             one-input rounded-threejs flight-log output-file closed-form batch-csv batch-jsonl batch-errors)
+             one-input rounded-threejs flight-log output-file closed-form batch-csv batch-jsonl batch-errors batch-quaternion)
   add_test(NAME convert-cli:${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/convert_cli_test.sh $<TARGET_FILE:rotproof> ${case})
 endforeach()
 

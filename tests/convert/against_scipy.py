@@ -6,6 +6,7 @@ scipy's from_euler / as_matrix / as_quat / as_rotvec / as_euler for every one of
 conventions, active and passive (passive = the inverse rotation), to 1e-12 (angles compared in
 radians, modulo a turn; decodes within 1e-4 of a pole skipped, where scipy's double arithmetic
 loses the first and third angles). The input convention's own columns must give the input back.
+1,000 of scipy's quaternions (as_quat) are read back with --from quaternion and compared the same way.
 A negative control checks that the comparison does detect a mismatch. About 15 s on 2 cores.
 
 usage: against_scipy.py ROTPROOF   (ROTPROOF_SCIPY_ROTATIONS=N for another count)"""
@@ -42,12 +43,22 @@ TO = ",".join(["matrix", "quaternion-xyzw", "rotvec"] + [target(c, p) for c, p i
 def convert(c, passive, angles):
     """rotproof's batch output for rows of angles (degrees) in convention c: {column: array}."""
     text = "a,b,c\n" + "".join(",".join(repr(float(x)) for x in row) + "\n" for row in angles)
-    args = [binary, "convert", "--from", "euler:" + scipy_name(c), "--to", TO, "-"] + (["--passive"] if passive else [])
+    return run_batch(["--from", "euler:" + scipy_name(c)] + (["--passive"] if passive else []), text, len(angles))
+
+
+def convert_quaternions(quats):
+    """rotproof's batch output for scipy's quaternions (x, y, z, w, as as_quat writes them)."""
+    text = "qx,qy,qz,qw\n" + "".join(",".join(repr(float(x)) for x in row) + "\n" for row in quats)
+    return run_batch(["--from", "quaternion"], text, len(quats))
+
+
+def run_batch(from_args, text, rows):
+    args = [binary, "convert"] + from_args + ["--to", TO, "-"]
     out = subprocess.run(args, input=text.encode(), capture_output=True, check=True).stdout.decode()
     header, _, body = out.partition("\n")
     names = header.split(",")
     values = np.loadtxt(io.StringIO(body), delimiter=",", ndmin=2)
-    assert values.shape == (len(angles), len(names)), (values.shape, len(names))
+    assert values.shape == (rows, len(names)), (values.shape, len(names))
     return {name: values[:, i] for i, name in enumerate(names)}
 
 
@@ -110,14 +121,22 @@ def main():
             worst[part] = max(worst.get(part, 0.0), e)
             if not e <= TOL:
                 failures.append(f"{rows.size} rotations from {target(c, passive)}: {part} differs by {e:.3g}")
+    # scipy's own quaternions (doubles, unit to rounding) read back: the same rotations.
+    rotation = Rotation.from_euler("ZYX", draws[:1000], degrees=True)
+    errors, skipped = compare(convert_quaternions(rotation.as_quat()), rotation)
+    skipped_total += skipped
+    for part, e in errors.items():
+        worst["from-quaternion " + part] = e
+        if not e <= TOL:
+            failures.append(f"1000 rotations from scipy's as_quat: {part} differs by {e:.3g}")
     # Negative control: passive conversions compared as if active must be caught.
     c = next(c for c in conventions if c["id"] == "intrinsic-ZYX")
     control_angles = draws[:20]
     control, _ = compare(convert(c, True, control_angles), Rotation.from_euler("ZYX", control_angles, degrees=True))
     if control["matrix"] <= TOL or control["euler"] <= TOL:
         failures.append(f"negative control: passive rotations compared as active passed ({control}): the test cannot fail")
-    print(f"{count} rotations from 48 conventions, each converted by rotproof's batch mode and by scipy to the "
-          f"matrix, quaternion, rotation vector and 48 conventions' angles; largest differences: "
+    print(f"{count} rotations from 48 conventions and 1000 from scipy's quaternions, each converted by rotproof's "
+          f"batch mode and by scipy to the matrix, quaternion, rotation vector and 48 conventions' angles; largest differences: "
           + ", ".join(f"{p} {e:.2g}" for p, e in sorted(worst.items()))
           + f"; {skipped_total} decodes within 1e-4 of a pole skipped")
     if failures:

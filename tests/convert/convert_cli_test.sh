@@ -17,7 +17,7 @@ case "$case_name" in
     run 0 convert --help
     out_has "--euler"; out_has "--matrix"; out_has "--quaternion"; out_has "--axis-angle"; out_has "--rotvec"
     out_has "--column-major"; out_has "--scalar-last"; out_has "--tolerance"; out_has "--to"; out_has "{text,json,csv,jsonl}"
-    out_has "--from euler:CONVENTION"; out_has "Batch mode (--from euler:CONVENTION --to LIST FILE)"; out_has "input FILE"
+    out_has "--from euler:CONVENTION"; out_has "Batch mode (--from euler:CONVENTION|quaternion|matrix --to LIST FILE)"; out_has "input FILE"
     out_has "Exit status: 0 success, 2 bad command line or input"
     ;;
   exact-euler)
@@ -204,8 +204,10 @@ PY
     err_has "line 1"
     run 2 convert --from euler:nope --to quaternion "$tmp/bad.csv"
     err_has "unknown convention"
+    run 2 convert --from rotvec --to quaternion "$tmp/bad.csv"
+    err_has "expected euler:CONVENTION, quaternion or matrix"
     run 2 convert --from quaternion --to quaternion "$tmp/bad.csv"
-    err_has "expected euler:CONVENTION"
+    err_has "no quaternion columns: expected qw, qx, qy, qz"
     run 2 convert --from euler:YZX --to euler "$tmp/bad.csv"
     err_has "unknown part 'euler' for batch mode"
     run 2 convert --from euler:YZX --to quaternion,quaternion-xyzw "$tmp/bad.csv"
@@ -217,6 +219,27 @@ PY
     run 2 convert --from euler:YZX --to quaternion --format text "$tmp/bad.csv"
     run 2 convert --from euler:YZX --to quaternion "$tmp/missing.csv"
     err_has "missing.csv"
+    ;;
+  batch-quaternion)
+    # Quaternions in (as scipy or three.js write them, doubles), angles out; a matrix round trip;
+    # a row that is no rotation stops the run with its line and convert's reason.
+    printf 'qw,qx,qy,qz\n1,0,0,0\n0.5,0.5,0.5,0.5\n0.9238795325112867,0,0.3826834323650898,0\n' >"$tmp/q.csv"
+    run 0 convert --from quaternion --to euler:ZYX,matrix "$tmp/q.csv"
+    [ "$(sed -n 2p "$tmp/out")" = "0,0,0,1,0,0,0,1,0,0,0,1" ] || fail "identity row: $(sed -n 2p "$tmp/out")"
+    [ "$(sed -n 3p "$tmp/out" | cut -d, -f1-3)" = "90,0,90" ] || fail "(1/2, 1/2, 1/2, 1/2) row: $(sed -n 3p "$tmp/out")"
+    cp "$tmp/out" "$tmp/m.csv"
+    run 0 convert --from matrix --to quaternion "$tmp/m.csv"
+    [ "$(sed -n 3p "$tmp/out")" = "0.5,0.5,0.5,0.5" ] || fail "matrix back to the quaternion: $(sed -n 3p "$tmp/out")"
+    printf 'qw,qx,qy,qz\n1,0,0,0\n0.9,0.1,0,0\n' >"$tmp/bad.csv"
+    run 2 convert --from quaternion --to euler:ZYX "$tmp/bad.csv" -o "$tmp/o.csv"
+    err_has "bad.csv: line 3: the quaternion is not a rotation within the tolerance 1e-09"
+    err_has "likely cause: a quaternion scaled by"
+    [ ! -e "$tmp/o.csv" ] || fail "a refused row left an output file"
+    run 0 convert --from quaternion --to euler:ZYX --tolerance 0.1 "$tmp/bad.csv"
+    run 2 convert --from quaternion --passive --to euler:ZYX "$tmp/q.csv"
+    err_has "--passive goes with --from euler:CONVENTION"
+    run 2 convert --from matrix --to quaternion "$tmp/q.csv"
+    err_has "no matrix columns"
     ;;
   *) fail "unknown case $case_name" ;;
 esac

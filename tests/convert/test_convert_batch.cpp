@@ -7,6 +7,7 @@
 #include "validate/convert_decimal.hpp"
 #include "validate/double_double_decimal.hpp"
 #include "validate/double_double_trig.hpp"
+#include "validate/fast_rotation.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -132,5 +133,63 @@ TEST_CASE("batch: double-double sine, cosine and atan2 agree with CLN to 1e-30")
     const double_double back = atan2(sc.sin, sc.cos);
     const cln::cl_R wrapped = exact_x - 2 * cln::pi(format) * cln::round1(exact_x / (2 * cln::pi(format)));
     CHECK(cln::abs(value(back) - wrapped) < cln::cl_float(1e-30, format));
+  }
+}
+
+namespace {
+
+// What the exact path gives for a quaternion or matrix row (convert_rotation directly).
+std::vector<std::string> exact_fields_of(convert_from from, const std::vector<double>& values, const convention& to) {
+  convert_request c;
+  c.from = from;
+  for (const double v : values) c.values.push_back({exact(cln::rational(cln::cl_R(cln::cl_DF(v)))), 0});
+  const conversion out = convert_rotation(c);
+  std::vector<std::string> fields;
+  for (const converted_value& v : out.quaternion) fields.push_back(v.decimal);
+  for (const converted_value& v : out.matrix) fields.push_back(v.decimal);
+  for (const converted_euler& e : out.conventions)
+    if (e.conv->id == to.id && e.passive == to.passive)
+      for (const converted_value& v : e.angles) fields.push_back(v.decimal);
+  return fields;
+}
+
+}  // namespace
+
+TEST_CASE("batch: quaternion and matrix rows (doubles, not exactly unit or orthogonal) agree with the exact path") {
+  using kind = batch_target::kind;
+  std::mt19937_64 random(18);
+  std::normal_distribution<double> normal(0, 1);
+  const convention to = named("ZXY", true);
+  for (const convert_from from : {convert_from::quaternion, convert_from::matrix}) {
+    batch_request request;
+    request.from = from;
+    request.targets = {{kind::quaternion, {}, {}}, {kind::matrix, {}, {}}, {kind::euler, to, to.id}};
+    const batch_converter converter(request);
+    for (int n = 0; n < 20; ++n) {
+      // A random rotation's quaternion or matrix, rounded to doubles as a library writes it.
+      std::array<double, 4> q{normal(random), normal(random), normal(random), normal(random)};
+      const double length = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      for (double& c : q) c /= length;
+      row r;
+      std::vector<double> values;
+      if (from == convert_from::quaternion) {
+        values.assign(q.begin(), q.end());
+        for (int i = 0; i < 4; ++i) r.v[static_cast<std::size_t>(slot_qw + i)] = q[static_cast<std::size_t>(i)];
+      } else {
+        const mat3 m = matrix_from_quaternion(q);
+        values.assign(m.begin(), m.end());
+        for (int i = 0; i < 9; ++i) r.v[static_cast<std::size_t>(matrix_slot(i / 3, i % 3))] = m[static_cast<std::size_t>(i)];
+      }
+      std::vector<std::string> fast;
+      converter.convert(r, fast);
+      CHECK(fast == exact_fields_of(from, values, to));
+    }
+    CHECK(converter.exact_rows() == 0);
+    // Beyond the tolerance: refused with the exact path's reason.
+    row scaled_row;
+    for (int i = 0; i < 4; ++i) scaled_row.v[static_cast<std::size_t>(slot_qw + i)] = 0.6;
+    for (int i = 0; i < 3; ++i) scaled_row.v[static_cast<std::size_t>(matrix_slot(i, i))] = 1.2;
+    std::vector<std::string> fields;
+    CHECK_THROWS_AS(converter.convert(scaled_row, fields), convert_refusal);
   }
 }
