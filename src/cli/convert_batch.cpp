@@ -47,7 +47,7 @@ std::vector<validate::batch_target> batch_targets(const std::string& list) {
   std::string item;
   for (const char ch : list + ",") {
     if (ch != ',') {
-      item += ch;
+      if (ch != ' ') item += ch;  // "quaternion, euler:ZYX" as people type it
       continue;
     }
     if (item.empty()) continue;
@@ -136,7 +136,8 @@ int run_convert_batch(const convert_options& options) {
           text->reserve(rows.size() * columns.size() * 21);
           std::vector<std::string> fields;
           // A row that is no rotation ends the run when its block's turn comes (its line is
-          // known then): the rows before it are written, nothing after.
+          // known then): the rows before it are written (standard output; -o is not replaced
+          // by a run that fails), nothing after.
           std::optional<validate::input_error> refused;
           for (const validate::row& r : rows) {
             fields.clear();
@@ -151,9 +152,9 @@ int run_convert_batch(const convert_options& options) {
           // The header goes out with the first block, so that a file rejected in its first
           // block leaves nothing on standard output.
           return [text, refused, &out, &header](long offset) {
-            if (refused) throw validate::input_error(refused->line + offset, 0, refused->reason);
             out.write({header, *text});
             header.clear();
+            if (refused) throw validate::input_error(refused->line + offset, 0, refused->reason);
           };
         });
   } catch (const validate::input_error& e) {

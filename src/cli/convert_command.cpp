@@ -123,12 +123,14 @@ CLI::App* setup_convert(CLI::App& app, convert_options& options) {
 }
 
 int run_convert(const convert_options& options) {
+  const bool one_rotation = !options.euler.empty() || !options.matrix.empty() || !options.quaternion.empty() ||
+                            !options.axis_angle.empty() || !options.rotvec.empty();
   if (!options.from.empty()) {
+    if (one_rotation) throw usage_error("--from reads a file: give it no --euler, --matrix, --quaternion, --axis-angle or --rotvec");
     if (options.input.empty()) throw usage_error("--from: name the file to convert (or - for standard input)");
     return run_convert_batch(options);
   }
-  if (options.euler.empty() && options.matrix.empty() && options.quaternion.empty() && options.axis_angle.empty() &&
-      options.rotvec.empty())
+  if (!one_rotation)
     throw usage_error("give one rotation (--euler, --matrix, --quaternion, --axis-angle or --rotvec), or --from with a file");
   if (options.convention.passive && options.euler.empty()) throw usage_error("--passive needs --euler or --from");
   if (options.format == "csv" || options.format == "jsonl")

@@ -46,7 +46,7 @@ convert_selection parse_selection(const std::string& list) {
   };
   for (const char ch : list + ",") {
     if (ch != ',') {
-      item += ch;
+      if (ch != ' ') item += ch;  // "quaternion, euler:ZYX" as people type it
       continue;
     }
     if (!item.empty()) take(item);

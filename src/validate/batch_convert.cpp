@@ -14,6 +14,7 @@
 #include <cln/real.h>
 
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -81,20 +82,25 @@ std::optional<bounded_quaternion> quaternion_of_angles(const convention& conv, c
 std::optional<bounded_quaternion> unit_quaternion(const row& r, double tolerance) {
   const dd_quaternion q{dd(r.v[slot_qw]), dd(r.v[slot_qw + 1]), dd(r.v[slot_qw + 2]), dd(r.v[slot_qw + 3])};
   const dd norm2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-  if (!(std::fabs(norm2.hi - 1) <= tolerance / 4)) return std::nullopt;
+  // In double-double: a tolerance below double's rounding (even 0) is judged as the exact path
+  // judges it. The margin leaves every close call to that path.
+  if (!(std::fabs(to_double(norm2 - dd(1))) + 1e-30 <= tolerance / 4)) return std::nullopt;
   const dd length = sqrt(norm2);
   return bounded_quaternion{{q[0] / length, q[1] / length, q[2] / length, q[3] / length}, step_error};
 }
 
+// Entry k (row-major) of the cofactor matrix of x.
+dd cofactor(const dd_matrix& x, int k) {
+  const auto at = [&](int r, int c) -> const dd& { return x[static_cast<std::size_t>(3 * r + c)]; };
+  const int r = k / 3, c = k % 3;
+  const int r1 = (r + 1) % 3, r2 = (r + 2) % 3, c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+  return at(r1, c1) * at(r2, c2) - at(r1, c2) * at(r2, c1);
+}
+
 dd_matrix transpose_of_inverse(const dd_matrix& x) {
   // The cofactor matrix over the determinant: X^-T.
-  const auto at = [&](int r, int c) -> const dd& { return x[static_cast<std::size_t>(3 * r + c)]; };
   dd_matrix cof;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      const int r1 = (r + 1) % 3, r2 = (r + 2) % 3, c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-      cof[static_cast<std::size_t>(3 * r + c)] = at(r1, c1) * at(r2, c2) - at(r1, c2) * at(r2, c1);
-    }
+  for (int k = 0; k < 9; ++k) cof[static_cast<std::size_t>(k)] = cofactor(x, k);
   const dd det = x[0] * cof[0] + x[1] * cof[1] + x[2] * cof[2];
   for (dd& v : cof) v = v / det;
   return cof;
@@ -104,19 +110,19 @@ dd_matrix transpose_of_inverse(const dd_matrix& x) {
 // matrix clearly within the tolerance of one, as a quaternion.
 std::optional<bounded_quaternion> quaternion_of_matrix(const row& r, double tolerance) {
   dd_matrix x;
-  std::array<double, 9> m{};
-  for (std::size_t i = 0; i < 9; ++i) {
-    m[i] = r.v[static_cast<std::size_t>(matrix_slot(static_cast<int>(i / 3), static_cast<int>(i % 3)))];
-    x[i] = m[i];
-  }
-  double off = std::fabs(determinant(m) - 1);
+  for (std::size_t i = 0; i < 9; ++i)
+    x[i] = r.v[static_cast<std::size_t>(matrix_slot(static_cast<int>(i / 3), static_cast<int>(i % 3)))];
+  // The Gram matrix and the determinant in double-double, as for the quaternion above.
+  const auto at = [&](int row_index, int column) -> const dd& { return x[static_cast<std::size_t>(3 * row_index + column)]; };
+  double off = std::fabs(to_double(x[0] * cofactor(x, 0) + x[1] * cofactor(x, 1) +
+                                   x[2] * cofactor(x, 2) - dd(1)));
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      double g = 0;
-      for (int k = 0; k < 3; ++k) g += m[static_cast<std::size_t>(3 * k + i)] * m[static_cast<std::size_t>(3 * k + j)];
-      off = std::max(off, std::fabs(g - (i == j ? 1 : 0)));
+      dd g = at(0, i) * at(0, j) + at(1, i) * at(1, j) + at(2, i) * at(2, j);
+      if (i == j) g = g - dd(1);
+      off = std::max(off, std::fabs(to_double(g)));
     }
-  if (!(off <= tolerance / 4)) return std::nullopt;
+  if (!(off + 1e-30 <= tolerance / 4)) return std::nullopt;
   // Newton's X <- (X + X^-T) / 2 squares the distance to the polar factor each step: from 1e-9,
   // three steps reach double-double's precision; one more after the step falls below 1e-20.
   bool converged = false;
@@ -327,7 +333,12 @@ bool batch_converter::convert_fast(const row& r, std::vector<std::string>& out) 
 }
 
 void batch_converter::convert_exact(const row& r, std::vector<std::string>& out) const {
+  // CLN is not thread-safe; convert_rotation holds cln_mutex() only around its own core (and
+  // runs validate, which takes it too), so the batch workers take turns here, request and
+  // result included, and never meet another CLN user (the constants were made before them).
+  const std::lock_guard<std::mutex> turn(exact_turn_);
   convert_request request;
+  request.find_lattice = false;
   request.from = request_.from;
   request.conv = request_.conv;
   request.radians = request_.radians;

@@ -10,6 +10,7 @@
 #include "validate/convert.hpp"
 
 #include <atomic>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@ class batch_converter {
   void convert_exact(const row& r, std::vector<std::string>& out) const;
   batch_request request_;
   mutable std::atomic<long> exact_rows_{0};
+  mutable std::mutex exact_turn_;  // one exact conversion at a time (CLN)
 };
 
 }  // namespace rotproof::validate

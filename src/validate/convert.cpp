@@ -181,8 +181,17 @@ std::optional<quaternion> exact_quaternion_of(const exact_matrix& m) {
 // Slots: 0-8 matrix, 9-12 quaternion, 13-15 axis, 16 angle, 17-19 rotvec, then 3 per convention.
 constexpr std::size_t matrix_at = 0, quaternion_at = 9, axis_at = 13, angle_at = 16, rotvec_at = 17, euler_at = 20;
 
+// The choices numeric_values makes on values within its own error of 0: the quaternion's sign
+// (by the first component that is not) and the axis at angle 0. Made that close, a choice may
+// change at more digits, and so may every value that follows from it.
+struct numeric_doubts {
+  bool sign = false;
+  bool axis = false;
+};
+
 std::vector<cln::cl_R> numeric_values(const rotation_source& source, const std::vector<convention>& list,
-                                      const std::vector<bool>& singular, bool radians, long digits) {
+                                      const std::vector<bool>& singular, bool radians, long digits,
+                                      numeric_doubts& doubts) {
   high_precision::format = cln::float_format(digits);
   const real_matrix m = source.numeric(digits);
   high_precision::format = cln::float_format(digits);
@@ -209,7 +218,10 @@ std::vector<cln::cl_R> numeric_values(const rotation_source& source, const std::
   }
   const cln::cl_R tiny = cln::expt(cln::cl_RA(10), 15 - digits);
   for (const cln::cl_R& c : q) {
-    if (cln::abs(c) <= tiny) continue;
+    if (cln::abs(c) <= tiny) {
+      doubts.sign = doubts.sign || !cln::zerop(c);
+      continue;
+    }
     if (cln::minusp(c))
       for (cln::cl_R& d : q) d = -d;
     break;
@@ -220,6 +232,7 @@ std::vector<cln::cl_R> numeric_values(const rotation_source& source, const std::
   const cln::cl_R s = hp::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (s <= tiny) {
     v[axis_at] = 1;
+    doubts.axis = doubts.axis || !cln::zerop(s);
   } else {
     const cln::cl_R angle = 2 * hp::atan2(s, q[0]) * to_unit;
     v[angle_at] = angle;
@@ -354,11 +367,18 @@ conversion assemble(const rotation_source& source, const std::vector<convention>
   std::vector<std::optional<std::string>> decimals(slots.size());
   for (long digits = 40; with_decimals; digits *= 2) {
     const bool last = digits >= 640;
-    const std::vector<cln::cl_R> numeric = numeric_values(source, list, singular, radians, digits);
+    numeric_doubts doubts;
+    const std::vector<cln::cl_R> numeric = numeric_values(source, list, singular, radians, digits, doubts);
     const cln::cl_R bound = cln::expt(cln::cl_RA(10), 15 - digits);
     bool done = true;
     for (std::size_t k = 0; k < slots.size(); ++k) {
       if (decimals[k]) continue;
+      // A numeric value that follows from a doubtful choice waits for more digits.
+      const bool after_sign = k >= quaternion_at && k < euler_at, after_axis = k >= axis_at && k < euler_at;
+      if (!slots[k].value && !last && ((doubts.sign && after_sign) || (doubts.axis && after_axis))) {
+        done = false;
+        continue;
+      }
       cln::cl_R x = numeric[k];
       cln::cl_R b = bound;
       if (slots[k].value) {
@@ -429,7 +449,7 @@ conversion convert_rotation(const convert_request& request) {
     for (const converted_euler& e : out.conventions)
       if (e.conv->id == request.conv.id && e.passive == request.conv.passive) out.input_singular = e.singular;
   }
-  if (!source.matrix && request.decimals) {
+  if (!source.matrix && request.decimals && request.find_lattice) {
     if (const auto near = nearby_lattice_rotation(source)) {
       rotation_source lattice;
       lattice.matrix = near->first;

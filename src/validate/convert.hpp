@@ -34,6 +34,9 @@ struct convert_request {
   /// Each convention costs a decode in exact arithmetic; --to euler:NAME and the batch mode's
   /// exact path need one or two.
   std::optional<std::vector<convention>> only_conventions;
+  /// false: no search for the lattice rotation a rounded input is near (conversion::lattice
+  /// stays empty); batch mode prints no notes.
+  bool find_lattice = true;
 };
 
 /// Input that is no rotation (a matrix or quaternion not one within the tolerance, a zero

@@ -54,6 +54,27 @@ cln::cl_R radians_of(const parsed_number& angle, bool radians, long digits) {
   return radians ? c : c * cln::pi(cln::float_format(digits)) / 180;
 }
 
+cln::cl_R turn_radians_of(const parsed_number& angle, bool radians, long digits) {
+  // sin and cos read their argument at `digits` significant digits: a large angle would keep
+  // too few after its point. Whole turns come off first: exactly for rational degrees and
+  // rational multiples of pi, else with as many more digits as the angle has before its point.
+  const bool times_pi = angle.pi_power == 1;
+  if (angle.coefficient.is_rational() && (times_pi || !radians)) {
+    const cln::cl_RA c = angle.coefficient.rational_value();
+    const cln::cl_RA turn = times_pi ? 2 : 360;
+    const cln::cl_RA reduced = c - turn * cln::floor1(c / turn);
+    if (cln::zerop(reduced)) return 0;
+    const cln::cl_R pi = cln::pi(cln::float_format(digits));
+    return times_pi ? reduced * pi : reduced * pi / 180;
+  }
+  const double magnitude = std::fabs(angle.coefficient.to_double());
+  if (!(magnitude > 1e3)) return radians_of(angle, radians, digits);
+  const long wider = digits + static_cast<long>(std::ceil(std::log10(magnitude))) + 2;
+  const cln::cl_R x = radians_of(angle, radians, wider);
+  const cln::cl_R two_pi = 2 * cln::pi(cln::float_format(wider));
+  return x - two_pi * cln::floor1(x / two_pi);
+}
+
 exact_matrix lattice_matrix(const convention& conv, const std::array<int, 3>& degrees) {
   std::array<exact_matrix, 3> e;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -162,7 +183,7 @@ void numeric_axis_angle(const std::array<parsed_number, 3>& a, const parsed_numb
     const cln::cl_R length = high_precision::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (cln::zerop(length)) return real_matrix{1, 0, 0, 0, 1, 0, 0, 0, 1};
     const std::array<cln::cl_R, 3> n{v[0] / length, v[1] / length, v[2] / length};
-    return rodrigues(n, angle_copy ? radians_of(*angle_copy, radians, digits) : length);
+    return rodrigues(n, angle_copy ? turn_radians_of(*angle_copy, radians, digits) : length);
   };
 }
 
@@ -188,7 +209,7 @@ rotation_source from_euler_angles(const convert_request& request) {
   out.numeric = [fc, values, radians](long digits) {
     high_precision::format = cln::float_format(digits);
     std::array<cln::cl_R, 3> r;
-    for (std::size_t i = 0; i < 3; ++i) r[i] = radians_of(values[i], radians, digits);
+    for (std::size_t i = 0; i < 3; ++i) r[i] = turn_radians_of(values[i], radians, digits);
     return generic_matrix_from_angles<cln::cl_R, high_precision>(fc.axes, fc.intrinsic, fc.passive, r);
   };
   return out;

@@ -36,6 +36,10 @@ std::optional<int> lattice_degrees(const parsed_number& angle, bool radians);
 /// The angle in radians at `digits` digits.
 cln::cl_R radians_of(const parsed_number& angle, bool radians, long digits);
 
+/// The same angle less its whole turns, in [0, 2 pi), with an absolute error of 10^-digits
+/// however large the angle: what sin and cos of a rotation's angle need.
+cln::cl_R turn_radians_of(const parsed_number& angle, bool radians, long digits);
+
 /// The exact matrix of lattice angles in a convention (passive: transposed).
 exact_matrix lattice_matrix(const convention& conv, const std::array<int, 3>& degrees);
 

@@ -52,7 +52,9 @@ std::optional<std::string> certified_17_digits(const double_double& v, double bo
     }
     const double t_bound = bound * scale.hi * (1 + 1e-15) + t.hi * 0x1p-100;
     const double whole_low = std::floor(t.lo);
-    const double fraction = t.lo - whole_low;  // exact: whole_low is within 1 of t.lo
+    // Exact for t.lo >= 0; for a negative t.lo it may round, by at most 2^-53, far inside
+    // t_bound (at least 2^-47 of a unit).
+    const double fraction = t.lo - whole_low;
     if (std::fabs(fraction - 0.5) <= t_bound) return std::nullopt;
     const long long digits = static_cast<long long>(t.hi) + static_cast<long long>(whole_low) + (fraction > 0.5 ? 1 : 0);
     if (digits >= 100000000000000000LL) {  // rounded up to 10^17: one digit more

@@ -11,8 +11,9 @@ struct dd_sin_cos {
   double_double sin, cos;
 };
 
-/// sin and cos of x radians. Accurate (absolute error below 1e-31) for |x| up to about 10^4;
-/// beyond that the reduction by pi/2 loses digits, so callers reduce larger angles exactly first.
+/// sin and cos of x radians, with an absolute error below 1e-31 for |x| <= 8 (the callers pass
+/// half angles and atan2's first guesses, within pi). The reduction by pi/2 loses about
+/// 2^-105 |x| beyond that, so callers reduce larger angles by whole turns first.
 dd_sin_cos sin_cos(const double_double& x);
 
 /// The angle of (x, y) in [-pi, pi], as atan2. Its absolute error is below 1e-31 plus the

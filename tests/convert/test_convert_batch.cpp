@@ -193,3 +193,44 @@ TEST_CASE("batch: quaternion and matrix rows (doubles, not exactly unit or ortho
     CHECK_THROWS_AS(converter.convert(scaled_row, fields), convert_refusal);
   }
 }
+
+TEST_CASE("batch: close calls the review found: tolerance 0, signs and axes of tiny components, huge angles") {
+  using kind = batch_target::kind;
+  batch_request q_request;
+  q_request.from = convert_from::quaternion;
+  q_request.targets = {{kind::quaternion, {}, {}}, {kind::axis_angle, {}, {}}};
+  const auto quaternion_row = [](double w, double x, double y, double z) {
+    row r;
+    r.v[slot_qw] = w;
+    r.v[slot_qw + 1] = x;
+    r.v[slot_qw + 2] = y;
+    r.v[slot_qw + 3] = z;
+    return r;
+  };
+  std::vector<std::string> fields;
+  // |q|^2 - 1 = -5.6e-17 is invisible in double but not to the exact path: refused at tolerance 0.
+  q_request.tolerance = 0;
+  const batch_converter strict(q_request);
+  CHECK_THROWS_AS(strict.convert(quaternion_row(0.5, 0.5, 0.5, 0.49999999999999994), fields), convert_refusal);
+  // A w of -1e-30 is the first non-zero component: the sign flips it to 1e-30 and x to -1.
+  q_request.tolerance = 1e-9;
+  const batch_converter loose(q_request);
+  fields.clear();
+  loose.convert(quaternion_row(-1e-30, 1, 0, 0), fields);
+  CHECK(fields[0] == "1.0000000000000001e-30");  // the double nearest 1e-30, to 17 digits
+  CHECK(fields[1] == "-1");
+  // An axis of two tiny components is an axis, not the convention (1, 0, 0) of angle 0.
+  fields.clear();
+  loose.convert(quaternion_row(1, 1e-30, 1e-30, 0), fields);
+  CHECK(fields[4] == "0.70710678118654752");
+  CHECK(fields[5] == "0.70710678118654752");
+  CHECK(fields[6] == "0");
+  // 1e30 degrees is fmod(1e30, 360) degrees: the exact path takes the turns off exactly.
+  batch_request e_request;
+  e_request.targets = {{kind::quaternion, {}, {}}};
+  const batch_converter euler(e_request);
+  std::vector<std::string> huge, reduced;
+  euler.convert(angles_row(1e30, 0, 0), huge);
+  euler.convert(angles_row(std::fmod(1e30, 360.0), 0, 0), reduced);
+  CHECK(huge == reduced);
+}
