@@ -3,6 +3,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # rotproof_catch_test(NAME SOURCES... [LIBS libs...]): a Catch2 executable registered with CTest.
+option(ROTPROOF_EXHAUSTIVE_TESTS "Register the [exhaustive] Catch2 test cases (large grids)" ON)
+
 function(rotproof_catch_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -12,8 +14,9 @@ function(rotproof_catch_test name)
   # therefore need distinct names across the files of one program.
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   # [exhaustive] test cases enumerate large grids through code the smaller cases of the same
-  # program already run: the sanitizer build, several times slower, leaves them to the others.
-  if(ROTPROOF_SANITIZE)
+  # program already run: ./run test runs them once, in the g++ build (the clang++ build turns
+  # ROTPROOF_EXHAUSTIVE_TESTS off; the sanitizer build, several times slower, never runs them).
+  if(ROTPROOF_SANITIZE OR NOT ROTPROOF_EXHAUSTIVE_TESTS)
     catch_discover_tests(${name} TEST_PREFIX "${name}:" TEST_SPEC "~[exhaustive]")
   else()
     catch_discover_tests(${name} TEST_PREFIX "${name}:")

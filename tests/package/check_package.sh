@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Package test: installs the build into a temporary prefix, then configures, builds and runs
 # the consumer project against it with find_package(rotproof).
-# check_package.sh BUILD_DIR CONSUMER_SOURCE_DIR CXX_COMPILER "EXTRA_CXX_FLAGS" VERSION
+# check_package.sh BUILD_DIR CONSUMER_SOURCE_DIR CXX_COMPILER "EXTRA_CXX_FLAGS" VERSION [headers|no-headers]
+# (headers, the default: also compile every installed header on its own)
 set -euo pipefail
 build_dir=$1
 consumer=$2
 cxx=$3
 flags=$4
 version=$5
+header_check=${6:-headers}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -25,16 +27,20 @@ done
 read -r -a ginac_flags <<<"$(pkg-config --cflags ginac)"
 read -r -a extra_flags <<<"$flags"
 headers=0
-for header in "$tmp"/prefix/include/rotproof/*.hpp "$tmp"/prefix/include/rotproof/testing/*.hpp \
-              "$tmp"/prefix/include/rotproof_validate/validate/*.hpp; do
-  name=${header#"$tmp"/prefix/include/}
-  name=${name#rotproof_validate/}
-  echo "#include <$name>" | "$cxx" -std=c++17 -fsyntax-only "${extra_flags[@]}" -I"$tmp/prefix/include" \
-      -I"$tmp/prefix/include/rotproof_validate" "${ginac_flags[@]}" -x c++ - \
-    >"$tmp/header.log" 2>&1 || { cat "$tmp/header.log"; fail "the installed $name does not compile on its own"; }
-  headers=$((headers + 1))
-done
-echo "package: $headers installed headers compile on their own"
+if [ "$header_check" = headers ]; then
+  for header in "$tmp"/prefix/include/rotproof/*.hpp "$tmp"/prefix/include/rotproof/testing/*.hpp \
+                "$tmp"/prefix/include/rotproof_validate/validate/*.hpp; do
+    name=${header#"$tmp"/prefix/include/}
+    name=${name#rotproof_validate/}
+    echo "#include <$name>" | "$cxx" -std=c++17 -fsyntax-only "${extra_flags[@]}" -I"$tmp/prefix/include" \
+        -I"$tmp/prefix/include/rotproof_validate" "${ginac_flags[@]}" -x c++ - \
+      >"$tmp/header.log" 2>&1 || { cat "$tmp/header.log"; fail "the installed $name does not compile on its own"; }
+    headers=$((headers + 1))
+  done
+  echo "package: $headers installed headers compile on their own"
+else
+  echo "package: the headers' one-at-a-time compile is left to another build"
+fi
 # The library directory is lib/ or lib/<multiarch>/, depending on the configured prefix.
 config=$(find "$tmp/prefix" -name rotproofConfig.cmake)
 [ -n "$config" ] || fail "rotproofConfig.cmake is not installed"
