@@ -157,11 +157,14 @@ PY
     ;;
   convention-all)
     # --convention all is the 24 single runs, byte for byte, in `rotproof conventions` order.
+    # ROTPROOF_COARSE_CHECKS (the sanitizer build): the passive and one-worker runs at step 90.
+    fine=45 finer=30
+    [ -n "${ROTPROOF_COARSE_CHECKS:-}" ] && fine=90 finer=90
     python3 "$(dirname "$0")/check_convention_all.py" "$bin" 90 || fail "prove/table --convention all at step 90"
-    python3 "$(dirname "$0")/check_convention_all.py" "$bin" 45 --passive || fail "--convention all --passive at step 45"
+    python3 "$(dirname "$0")/check_convention_all.py" "$bin" $fine --passive || fail "--convention all --passive at step $fine"
     # The same bytes with one worker as with one per core.
-    run 0 prove --convention all --step 30 --format json; mv "$tmp/out" "$tmp/all"
-    ROTPROOF_THREADS=1 "$bin" prove --convention all --step 30 --format json >"$tmp/one" || fail "one worker failed"
+    run 0 prove --convention all --step $finer --format json; mv "$tmp/out" "$tmp/all"
+    ROTPROOF_THREADS=1 "$bin" prove --convention all --step $finer --format json >"$tmp/one" || fail "one worker failed"
     cmp -s "$tmp/all" "$tmp/one" || fail "prove --convention all: one worker and several differ"
     # A file appears whole or not at all; stdout that cannot be written is exit 3.
     run 0 table --convention all --format json -o "$tmp/t.json"

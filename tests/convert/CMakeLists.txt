@@ -11,3 +11,8 @@ endforeach()
 
 # Against scipy (Debian's python3-scipy, under /usr/bin/python3: ./run installs it).
 add_test(NAME convert-scipy COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/against_scipy.py $<TARGET_FILE:rotproof>)
+if(ROTPROOF_SANITIZE)
+  # The same comparison on 1,000 rotations: the sanitizer build is here for memory errors, which
+  # the rows share; the g++ and clang++ builds compare all 10,000.
+  set_tests_properties(convert-scipy PROPERTIES ENVIRONMENT "ROTPROOF_SCIPY_ROTATIONS=1000")
+endif()

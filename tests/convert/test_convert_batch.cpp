@@ -49,6 +49,7 @@ std::vector<std::string> exact_fields(const batch_request& request, const row& r
   c.conv = request.conv;
   c.radians = request.radians;
   for (int i = 0; i < 3; ++i) c.values.push_back({exact(cln::rational(cln::cl_R(cln::cl_DF(r.v[static_cast<std::size_t>(i)])))), 0});
+  c.only_conventions = std::vector<convention>{request.targets.back().conv};
   const conversion out = convert_rotation(c);
   std::vector<std::string> fields;
   for (const converted_value& v : out.quaternion) fields.push_back(v.decimal);
@@ -143,6 +144,7 @@ std::vector<std::string> exact_fields_of(convert_from from, const std::vector<do
   convert_request c;
   c.from = from;
   for (const double v : values) c.values.push_back({exact(cln::rational(cln::cl_R(cln::cl_DF(v)))), 0});
+  c.only_conventions = std::vector<convention>{to};
   const conversion out = convert_rotation(c);
   std::vector<std::string> fields;
   for (const converted_value& v : out.quaternion) fields.push_back(v.decimal);

@@ -188,7 +188,7 @@ void round_trip_own(int step, const convention& c) {
 
 TEST_CASE("round trip: every convention, active and passive, step 90", "[convert][roundtrip]") { round_trip_grid(90); }
 
-TEST_CASE("round trip: every convention, active and passive, step 45", "[convert][roundtrip]") { round_trip_grid(45); }
+TEST_CASE("round trip: every convention, active and passive, step 45", "[convert][roundtrip][exhaustive]") { round_trip_grid(45); }
 
 long entry_exact_count(const conversion& c) {
   long n = 0;
