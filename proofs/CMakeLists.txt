@@ -1,6 +1,7 @@
 # rotproof_proofs: one file per theorem, plus the registry and shared proof helpers.
 add_library(rotproof_proofs
   closed_form.cpp
+  coq_input.cpp
   encodings.cpp
   gimbal_lock.cpp
   grid.cpp

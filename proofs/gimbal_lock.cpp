@@ -5,7 +5,6 @@
 #include "proof_support.hpp"
 
 namespace rotproof {
-namespace {
 
 // R at the pole minus R at the pole with (first, third) -> (first + sign * third, 0), the
 // angle sum expanded by the addition formulas; zero exactly when only that combination matters.
@@ -23,7 +22,11 @@ GiNaC::matrix pole_residual(const symbolic_input& in, int pole_degrees, int sign
   return at_pole.sub(GiNaC::ex_to<GiNaC::matrix>(folded.subs(sum)));
 }
 
-}  // namespace
+int surviving_sign(const symbolic_input& in, int pole_degrees) {
+  for (const int sign : {1, -1})
+    if (vanishes_identically(pole_residual(in, pole_degrees, sign), in.sym)) return sign;
+  return 0;
+}
 
 certificate prove_gimbal_lock(const symbolic_input& in) {
   const auto& n = in.conv.angle_names;
@@ -42,13 +45,7 @@ certificate prove_gimbal_lock(const symbolic_input& in) {
     const std::string label = n[1] + " = " + std::to_string(pole);
     const GiNaC::exmap at{{in.sym.cos[1], to_ex(cos_degrees(pole))}, {in.sym.sin[1], to_ex(sin_degrees(pole))}};
     c.steps.push_back({"R at " + label, canonical_string(GiNaC::ex_to<GiNaC::matrix>(in.rotation.subs(at)), in.sym)});
-    int survivor = 0;
-    for (const int sign : {1, -1}) {
-      if (vanishes_identically(pole_residual(in, pole, sign), in.sym)) {
-        survivor = sign;
-        break;
-      }
-    }
+    const int survivor = surviving_sign(in, pole);
     if (survivor != 0) {
       const std::string combination = n[0] + (survivor > 0 ? " + " : " - ") + n[2];
       c.steps.push_back({"R(" + n[0] + ", " + std::to_string(pole) + ", " + n[2] + ") - R(" + combination + ", " +

@@ -37,6 +37,13 @@ void refute_identity(certificate& c, const GiNaC::matrix& residual, const symbol
 /// refuted with refute_identity's witness otherwise.
 void settle_identity(certificate& c, const GiNaC::matrix& residual, const symbolic_input& in, const std::string& what);
 
+/// The gimbal-lock residual: R at the middle angle's pole (degrees) minus R(first + sign *
+/// third, pole, 0), the angle sum expanded by the addition formulas.
+GiNaC::matrix pole_residual(const symbolic_input& in, int pole_degrees, int sign);
+
+/// The sign (+1 or -1) for which pole_residual vanishes identically, 0 when neither does.
+int surviving_sign(const symbolic_input& in, int pole_degrees);
+
 /// Checks items 0 .. n-1 on every core (check(i) is "" when item i passes, else why it fails;
 /// it must not touch GiNaC objects): c.steps[i] = step(i, failure) in item order, and c is
 /// refuted with counterexample(i, failure) for the first failing item.

@@ -7,7 +7,9 @@
 #include "output.hpp"
 #include "report/certificate_json.hpp"
 #include "report/certificate_text.hpp"
+#include "report/coq_script.hpp"
 #include "report/maxima_script.hpp"
+#include "coq_input.hpp"
 #include "maxima_input.hpp"
 #include "theorem.hpp"
 
@@ -30,10 +32,14 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
   CLI::Option* format = sub->add_option("--format", options.format, "Output format: text or json (default text)")
                             ->check(CLI::IsMember({"text", "json"}));
   sub->add_option("--emit", options.emit,
-                  "Instead of certificates, write a Maxima batch script that re-derives every claim\n"
-                  "on its own and prints PASS or FAIL per claim; run it with\n"
-                  "maxima -q -r 'batchload(\"FILE\")$' </dev/null. Not with --format")
-      ->check(CLI::IsMember({"maxima"}))
+                  "Instead of certificates, write a script another system checks. maxima: a batch\n"
+                  "script that re-derives every claim on its own and prints PASS or FAIL per claim;\n"
+                  "run it with maxima -q -r 'batchload(\"FILE\")$' </dev/null. coq: a Coq proof of\n"
+                  "the closed form, orthogonality, determinant, grid, distinct orientations,\n"
+                  "gimbal lock and group theorems (step 90 only; not the encodings and\n"
+                  "singularities theorems), each step carrying rotproof's certificate; check it\n"
+                  "with coqc FILE. Not with --format")
+      ->check(CLI::IsMember({"maxima", "coq"}))
       ->excludes(format);
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
@@ -88,13 +94,31 @@ int run_prove(const prove_options& options) {
     ran.push_back(t.name);
   }
   if (options.convention.all()) {
-    if (!options.emit.empty()) throw usage_error("--emit maxima writes the script of one convention: name it with --convention");
+    if (!options.emit.empty())
+      throw usage_error("--emit " + options.emit + " writes the script of one convention: name it with --convention");
     return end_process(prove_every_convention(options, chosen));
+  }
+  if (options.emit == "coq") {
+    if (options.step != 90)
+      throw usage_error("--emit coq writes the proofs of the step-90 grid only (not --step " +
+                        std::to_string(options.step) + ")");
+    const auto& supported = coq_supported_theorems();
+    if (!options.theorem.empty() && std::find(supported.begin(), supported.end(), options.theorem) == supported.end())
+      throw usage_error("--emit coq does not state the " + options.theorem + " theorem (it states " +
+                        [&] {
+                          std::string list;
+                          for (const std::string& t : supported) list += (list.empty() ? "" : ", ") + t;
+                          return list;
+                        }() +
+                        ")");
   }
   const auto [input, certificates] = prove_on_genuine_input(options.convention.resolve(), options.step, chosen);
   if (options.emit == "maxima") {
     // The script restates the claims of the theorems just run, from the same input.
     emit(options.output, maxima_script(make_maxima_input(input, ran)));
+  } else if (options.emit == "coq") {
+    // The Coq proof of the theorems just run, with certificates from the same input.
+    emit(options.output, coq_script(make_coq_input(input, options.theorem.empty() ? std::vector<std::string>{} : ran)));
   } else if (options.format == "json") {
     emit(options.output, certificates_to_json(certificates));
   } else {

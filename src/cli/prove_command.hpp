@@ -1,5 +1,5 @@
 /// @file
-/// `rotproof prove [NAME] [--format text|json | --emit maxima] [-o FILE]`: run the theorems, print
+/// `rotproof prove [NAME] [--format text|json | --emit maxima|coq] [-o FILE]`: run the theorems, print
 /// their certificates, or a Maxima script that re-checks their claims.
 #pragma once
 
@@ -17,7 +17,7 @@ struct prove_options {
   unsigned threads = 0;          ///< --threads; 0: the default (ROTPROOF_THREADS, else one per core)
   std::string theorem;          ///< empty: all
   std::string format = "text";  ///< text or json
-  std::string emit;             ///< "maxima": the re-check script instead of certificates
+  std::string emit;             ///< "maxima": the re-check script, "coq": the Coq proof, instead of certificates
   std::string output;           ///< empty: stdout
 };
 

@@ -4,6 +4,7 @@ add_library(rotproof_report
   atomic_file.cpp
   certificate_json.cpp
   certificate_text.cpp
+  coq_script.cpp
   handout_cairo.cpp
   handout_content.cpp
   handout_geometry.cpp

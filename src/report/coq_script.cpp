@@ -1,0 +1,457 @@
+/// @file
+/// Coq proof script: the shared definitions, then one section per theorem, each lemma proven by
+/// a fixed tactic script that only checks rotproof's certificate (no tactic searches).
+#include "report/coq_script.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rotproof {
+namespace {
+
+const char* const entry_names[3][3] = {{"m11", "m12", "m13"}, {"m21", "m22", "m23"}, {"m31", "m32", "m33"}};
+const char* const projections = "m11 m12 m13 m21 m22 m23 m31 m32 m33";
+// The polynomial variables: cosine and sine of the angles in application order.
+const char* const variables = "c1 s1 c2 s2 c3 s3";
+const char* const unit_hypotheses =
+    "  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->\n";
+// The three hypotheses of a polynomial lemma, instantiated at angles t1, t2, t3.
+const char* const at_angles = "(cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) "
+                              "(unit_circle t1) (unit_circle t2) (unit_circle t3)";
+
+bool selected(const coq_input& in, const std::string& theorem) {
+  return in.theorems.empty() || std::find(in.theorems.begin(), in.theorems.end(), theorem) != in.theorems.end();
+}
+
+void check_input(const coq_input& in) {
+  if (in.step != 90 || in.table.step != 90)
+    throw std::invalid_argument("coq_script(): step " + std::to_string(in.step) +
+                                ": the Coq script is written for the step-90 grid only");
+}
+
+// Degrees as a Coq real literal, parenthesised when negative: "90", "(-90)".
+std::string degrees_literal(int d) { return d < 0 ? "(" + std::to_string(d) + ")" : std::to_string(d); }
+// ... and as part of a name: "90", "m90".
+std::string degrees_name(int d) { return d < 0 ? "m" + std::to_string(-d) : std::to_string(d); }
+
+std::string coq_matrix(const exact_matrix& m) {
+  std::string out = "Mat";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out += " (" + m[i][j].to_string() + ")";
+  return out;
+}
+
+// Orientation index, zero-padded so that names sort in table order: "o07".
+std::string orientation_name(int index) { return std::string("o") + (index < 10 ? "0" : "") + std::to_string(index); }
+
+std::string axis_letter(axis a) {
+  switch (a) {
+    case axis::x: return "x";
+    case axis::y: return "y";
+    case axis::z: break;
+  }
+  return "z";
+}
+
+// Definitions every section uses: 3x3 matrices as records, the elementary rotations over a
+// cosine and a sine, the unit circle from Coq's sin2_cos2, and the one certificate lemma.
+const char* const prelude = R"(Require Import Reals Lra List.
+Import ListNotations.
+Open Scope R_scope.
+
+(* 3x3 real matrices, entry by entry. *)
+Record mat : Type := Mat { m11 : R; m12 : R; m13 : R; m21 : R; m22 : R; m23 : R; m31 : R; m32 : R; m33 : R }.
+Definition mmul (a b : mat) : mat := Mat
+  (m11 a * m11 b + m12 a * m21 b + m13 a * m31 b) (m11 a * m12 b + m12 a * m22 b + m13 a * m32 b)
+  (m11 a * m13 b + m12 a * m23 b + m13 a * m33 b)
+  (m21 a * m11 b + m22 a * m21 b + m23 a * m31 b) (m21 a * m12 b + m22 a * m22 b + m23 a * m32 b)
+  (m21 a * m13 b + m22 a * m23 b + m23 a * m33 b)
+  (m31 a * m11 b + m32 a * m21 b + m33 a * m31 b) (m31 a * m12 b + m32 a * m22 b + m33 a * m32 b)
+  (m31 a * m13 b + m32 a * m23 b + m33 a * m33 b).
+Definition mtr (a : mat) : mat := Mat (m11 a) (m21 a) (m31 a) (m12 a) (m22 a) (m32 a) (m13 a) (m23 a) (m33 a).
+Definition mdet (a : mat) : R :=
+  m11 a * (m22 a * m33 a - m23 a * m32 a) - m12 a * (m21 a * m33 a - m23 a * m31 a)
+  + m13 a * (m21 a * m32 a - m22 a * m31 a).
+Definition ident : mat := Mat 1 0 0 0 1 0 0 0 1.
+Lemma mat_eq : forall a b : mat, m11 a = m11 b -> m12 a = m12 b -> m13 a = m13 b -> m21 a = m21 b ->
+  m22 a = m22 b -> m23 a = m23 b -> m31 a = m31 b -> m32 a = m32 b -> m33 a = m33 b -> a = b.
+Proof. intros [] []; simpl; intros; subst; reflexivity. Qed.
+
+(* Active, right-handed rotations about the coordinate axes, by the angle of cosine c and sine s. *)
+Definition ex (c s : R) : mat := Mat 1 0 0 0 c (- s) 0 s c.
+Definition ey (c s : R) : mat := Mat c 0 s 0 1 0 (- s) 0 c.
+Definition ez (c s : R) : mat := Mat c (- s) 0 s c 0 0 0 1.
+
+(* The unit circle, from the standard library, and the one step every identity below uses:
+   p = d follows from p - d = q1 (s1^2 + c1^2 - 1) + q2 (...) + q3 (...), an identity of
+   polynomials that ring checks, with the cofactors q1, q2, q3 given by rotproof. *)
+Lemma unit_circle : forall t : R, sin t ^ 2 + cos t ^ 2 = 1.
+Proof. intro t. pose proof (sin2_cos2 t) as H. unfold Rsqr in H. simpl. lra. Qed.
+Lemma by_certificate : forall c1 s1 c2 s2 c3 s3 p d q1 q2 q3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  p - d = q1 * (s1 ^ 2 + c1 ^ 2 - 1) + q2 * (s2 ^ 2 + c2 ^ 2 - 1) + q3 * (s3 ^ 2 + c3 ^ 2 - 1) -> p = d.
+Proof. intros c1 s1 c2 s2 c3 s3 p d q1 q2 q3 H1 H2 H3 H. rewrite H1, H2, H3 in H. lra. Qed.
+
+(* Angles in degrees. *)
+Definition deg (d : R) : R := d * PI / 180.
+)";
+
+// A lemma over the polynomial variables: lhs = rhs given the unit circle for each angle,
+// proven by the certificate and ring.
+std::string certified_lemma(const std::string& name, const std::string& lhs, const std::string& rhs,
+                            const coq_cofactors& q, const std::string& unfold) {
+  std::string out = "Lemma " + name + " : forall " + variables + " : R,\n" + unit_hypotheses + "  " + lhs + " = " +
+                    rhs + ".\nProof.\n  intros " + variables + " H1 H2 H3.\n";
+  out += "  apply (by_certificate " + std::string(variables) + " _ _\n    (" + q.q[0] + ")\n    (" + q.q[1] +
+         ")\n    (" + q.q[2] + ")\n    H1 H2 H3).\n";
+  out += "  cbv [" + unfold + "]. ring.\nQed.\n";
+  return out;
+}
+
+// mat_eq's nine goals, each closed by the entry lemma name_ij at the angles t1, t2, t3.
+std::string by_entry_lemmas(const std::string& prefix) {
+  std::string out = "  apply mat_eq.\n";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out += "  - exact (" + prefix + "_" + std::to_string(i + 1) + std::to_string(j + 1) + " " + at_angles + ").\n";
+  return out;
+}
+
+std::string closed_form_section(const coq_input& in) {
+  const convention& conv = in.conv;
+  std::array<std::string, 3> factor;
+  for (int i = 0; i < 3; ++i) {
+    const std::string k = std::to_string(i + 1);
+    factor[i] = "(e" + axis_letter(conv.sequence[i]) + " c" + k + " s" + k + ")";
+  }
+  // Intrinsic rotations compose on the right (about the rotated axes), extrinsic ones on the left.
+  if (conv.kind == frame::extrinsic) std::swap(factor[0], factor[2]);
+  std::string product = "mmul (mmul " + factor[0] + " " + factor[1] + ") " + factor[2];
+  // A passive convention rotates the frame: the transposed matrix.
+  if (conv.passive) product = "mtr (" + product + ")";
+  std::string out = "(* The convention: " + conv.frame_string() + " " + conv.sequence_string() +
+                    (conv.passive ? ", passive" : "") + ", R = " + conv.product_string() +
+                    "; angles t1, t2, t3 in application order (" + conv.angle_names[0] + ", " +
+                    conv.angle_names[1] + ", " + conv.angle_names[2] + "). *)\n";
+  out += "Definition product (" + std::string(variables) + " : R) : mat := " + product + ".\n";
+  out += "Definition rot (t1 t2 t3 : R) : mat := product (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3).\n";
+  out += "(* The closed form rotproof states. *)\n";
+  out += "Definition closed (" + std::string(variables) + " : R) : mat := Mat";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out += "\n  (" + in.closed_form[i][j] + ")";
+  out += ".\n\n(* closed-form: the product of the elementary rotations is the closed form, entry by entry. *)\n";
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const std::string e = entry_names[i][j];
+      out += certified_lemma("closed_form_" + std::to_string(i + 1) + std::to_string(j + 1),
+                             e + " (product " + variables + ")", e + " (closed " + variables + ")",
+                             in.closed_form_certificate[i][j], std::string("product closed mmul mtr ex ey ez ") + projections);
+    }
+  }
+  out += "Theorem closed_form : forall t1 t2 t3 : R,\n  rot t1 t2 t3 = closed (cos t1) (sin t1) (cos t2) (sin t2) "
+         "(cos t3) (sin t3).\nProof.\n  intros t1 t2 t3. unfold rot.\n" +
+         by_entry_lemmas("closed_form") + "Qed.\n\n";
+  return out;
+}
+
+std::string orthogonality_section(const coq_input& in) {
+  std::string out = "(* orthogonality: R^T R = I for all real angles. *)\n";
+  const std::string c = std::string("(closed ") + variables + ")";
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const std::string e = entry_names[i][j];
+      out += certified_lemma("orthogonality_" + std::to_string(i + 1) + std::to_string(j + 1),
+                             e + " (mmul (mtr " + c + ") " + c + ")", e + " ident", in.orthogonality_certificate[i][j],
+                             std::string("closed mmul mtr ident ") + projections);
+    }
+  }
+  out += "Theorem orthogonality : forall t1 t2 t3 : R, mmul (mtr (rot t1 t2 t3)) (rot t1 t2 t3) = ident.\n"
+         "Proof.\n  intros t1 t2 t3. rewrite closed_form.\n" +
+         by_entry_lemmas("orthogonality") + "Qed.\n\n";
+  return out;
+}
+
+std::string determinant_section(const coq_input& in) {
+  std::string out = "(* unit-determinant: det R = 1 for all real angles. *)\n";
+  out += certified_lemma("determinant_1", std::string("mdet (closed ") + variables + ")", "1", in.determinant_certificate,
+                         std::string("closed mdet ") + projections);
+  out += "Theorem unit_determinant : forall t1 t2 t3 : R, mdet (rot t1 t2 t3) = 1.\n"
+         "Proof.\n  intros t1 t2 t3. rewrite closed_form.\n  exact (determinant_1 " +
+         std::string(at_angles) + ").\nQed.\n\n";
+  return out;
+}
+
+// cos and sin at d degrees, from Coq's values at 0 and 90 (cos_0, sin_0, cos_PI2, sin_PI2),
+// the addition formulas (d = (d - 90) + 90) and, below 0, evenness and oddness.
+std::string trig_value_lemmas(const std::vector<int>& degrees) {
+  std::string out = "(* Coq's own cosine and sine at the angles used below. *)\n";
+  for (const int d : degrees) {
+    const std::string n = degrees_name(d), lit = degrees_literal(d);
+    const exact c = cos_degrees(d), s = sin_degrees(d);
+    for (const bool is_cos : {true, false}) {
+      const std::string f = is_cos ? "cos" : "sin";
+      out += "Lemma " + f + "_deg_" + n + " : " + f + " (deg " + lit + ") = " + (is_cos ? c : s).to_string() + ".\n";
+      if (d == 0) {
+        out += "Proof. unfold deg. replace (0 * PI / 180) with 0 by lra. rewrite " + f + "_0. reflexivity. Qed.\n";
+      } else if (d == 90) {
+        out += "Proof. unfold deg. replace (90 * PI / 180) with (PI / 2) by lra. rewrite " + f +
+               "_PI2. reflexivity. Qed.\n";
+      } else if (d < 0) {
+        out += "Proof. replace (deg " + lit + ") with (- deg " + std::to_string(-d) + ") by (unfold deg; lra). rewrite " +
+               f + "_neg, " + f + "_deg_" + std::to_string(-d) + ". ring. Qed.\n";
+      } else {
+        const std::string prev = std::to_string(d - 90);
+        // A rewrite replaces every occurrence: the values at 90 once when prev is 90 too.
+        out += "Proof. replace (deg " + lit + ") with (deg " + prev + " + deg 90) by (unfold deg; lra). rewrite " + f +
+               "_plus, " + (prev == "90" ? std::string() : "cos_deg_" + prev + ", sin_deg_" + prev + ", ") +
+               "cos_deg_90, sin_deg_90. ring. Qed.\n";
+      }
+    }
+  }
+  return out + "\n";
+}
+
+// Every angle value the grid, the lock and the lemmas need, each derived once, in an order in
+// which each derivation's predecessors come first.
+std::vector<int> trig_degrees(const coq_input& in) {
+  std::vector<int> out;
+  for (int d = 0; d < 360; d += 90) out.push_back(d);
+  for (const int p : in.poles)
+    if (p < 0) out.push_back(p);
+  return out;
+}
+
+std::string rewrite_values(const std::array<int, 3>& d) {
+  std::vector<int> seen;
+  std::string out;
+  for (const int v : d) {
+    if (std::find(seen.begin(), seen.end(), v) != seen.end()) continue;
+    seen.push_back(v);
+    out += std::string(out.empty() ? "" : ", ") + "cos_deg_" + degrees_name(v) + ", sin_deg_" + degrees_name(v);
+  }
+  return out;
+}
+
+std::string grid_name(const std::array<int, 3>& d) {
+  return "grid_" + degrees_name(d[0]) + "_" + degrees_name(d[1]) + "_" + degrees_name(d[2]);
+}
+
+// Each grid combination, in grid order, with the orientation it reaches.
+struct combination {
+  std::array<int, 3> degrees;
+  const orientation* reaches;
+};
+
+std::vector<combination> combinations(const coq_input& in) {
+  std::vector<combination> out;
+  for (const orientation& o : in.table.orientations)
+    for (const auto& d : o.combinations) out.push_back({d, &o});
+  std::sort(out.begin(), out.end(), [](const combination& a, const combination& b) { return a.degrees < b.degrees; });
+  return out;
+}
+
+std::string grid_section(const coq_input& in) {
+  std::string out = "(* grid: each combination of multiples of " + std::to_string(in.step) +
+                    " degrees gives the exact matrix of the table, from Coq's values of cos and sin. *)\n";
+  for (const combination& c : combinations(in)) {
+    const auto& d = c.degrees;
+    out += "Lemma " + grid_name(d) + " : rot (deg " + degrees_literal(d[0]) + ") (deg " + degrees_literal(d[1]) +
+           ") (deg " + degrees_literal(d[2]) + ") = " + coq_matrix(c.reaches->matrix) + ".\n";
+    out += "Proof. rewrite closed_form, " + rewrite_values(d) + ". apply mat_eq; cbv [closed " + projections +
+           "]; ring. Qed.\n";
+  }
+  return out + "\n";
+}
+
+std::string twenty_four_section(const coq_input& in) {
+  const std::vector<orientation>& os = in.table.orientations;
+  std::string out = "(* twenty-four: the distinct orientations of the table. *)\n";
+  for (const orientation& o : os) out += "Definition " + orientation_name(o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
+  out += "Definition orientations : list mat := [";
+  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + orientation_name(os[k].index);
+  out += "].\nDefinition grid_angles : list R := [";
+  for (int d = 0; d < 360; d += in.step) out += (d > 0 ? "; " : "") + std::to_string(d);
+  out += "].\n";
+  out += "Theorem orientations_count : length orientations = " + std::to_string(os.size()) + "%nat.\n"
+         "Proof. reflexivity. Qed.\n";
+
+  // Every combination reaches one of the listed matrices: each case rewritten by its grid
+  // lemma, then the member named by rotproof's table (so many "right"s, then "left").
+  out += "Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->\n"
+         "  In (rot (deg a) (deg b) (deg c)) orientations.\nProof.\n"
+         "  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb, Hc.\n";
+  // [<- | [<- | [<- | [<- | []]]]]: one case per grid value, the last (False) closed.
+  const std::string pattern = "[" + [&] {
+    std::string p;
+    int n = 0;
+    for (int d = 0; d < 360; d += in.step, ++n) p += "<- | [";
+    p += "]";
+    return p + std::string(static_cast<std::size_t>(n), ']');
+  }();
+  out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + "; destruct Hc as " + pattern + ".\n";
+  for (const combination& c : combinations(in)) {
+    const auto at = std::find_if(os.begin(), os.end(), [&](const orientation& o) { return &o == c.reaches; });
+    const auto position = at - os.begin();
+    out += "  - rewrite " + grid_name(c.degrees) + ". cbv [orientations In]. " +
+           (position > 0 ? "do " + std::to_string(position) + " right. " : "") + "left. reflexivity.\n";
+  }
+  out += "Qed.\n";
+
+  // Pairwise different: for each pair, one entry (the first that differs) tells them apart.
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    for (std::size_t j = i + 1; j < os.size(); ++j) {
+      std::string entry;
+      for (int r = 0; r < 3 && entry.empty(); ++r)
+        for (int k = 0; k < 3 && entry.empty(); ++k)
+          if (!(os[i].matrix[r][k] == os[j].matrix[r][k])) entry = entry_names[r][k];
+      if (entry.empty()) throw std::logic_error("coq_script(): orientations " + orientation_name(os[i].index) + " and " +
+                                                orientation_name(os[j].index) + " are equal");
+      const std::string a = orientation_name(os[i].index), b = orientation_name(os[j].index);
+      out += "Lemma distinct_" + a + "_" + b + " : " + a + " <> " + b + ".\nProof. intro H. apply (f_equal " + entry +
+             ") in H. cbv [" + a + " " + b + " " + entry + "] in H. lra. Qed.\n";
+    }
+  }
+  // NoDup, element by element: a later member equal to this one contradicts their lemma.
+  out += "Theorem orientations_distinct : NoDup orientations.\nProof.\n  unfold orientations.\n";
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    out += "  apply NoDup_cons.\n  { intro H. cbv [In] in H.";
+    for (std::size_t j = i + 1; j < os.size(); ++j)
+      out += "\n    destruct H as [H | H]; [exact (distinct_" + orientation_name(os[i].index) + "_" +
+             orientation_name(os[j].index) + " (eq_sym H)) |].";
+    out += "\n    destruct H. }\n";
+  }
+  out += "  apply NoDup_nil.\nQed.\n\n";
+  return out;
+}
+
+std::string gimbal_lock_section(const coq_input& in) {
+  std::string out = "(* gimbal-lock: at each pole of the middle angle only t1 + t3 or t1 - t3 matters. *)\n";
+  for (int k = 0; k < 2; ++k) {
+    const int pole = in.poles[k];
+    const bool plus = in.pole_signs[k] > 0;
+    const std::string lit = degrees_literal(pole), n = degrees_name(pole);
+    out += "Theorem gimbal_lock_at_" + n + " : forall t1 t3 : R,\n  rot t1 (deg " + lit + ") t3 = rot (t1 " +
+           (plus ? "+" : "-") + " t3) (deg " + lit + ") 0.\n";
+    out += "Proof.\n  intros t1 t3. rewrite !closed_form, cos_deg_" + n + ", sin_deg_" + n + ", " +
+           (plus ? "cos_plus, sin_plus" : "cos_minus, sin_minus") + ", cos_0, sin_0.\n";
+    out += "  apply mat_eq; cbv [closed " + std::string(projections) + "]; ring.\nQed.\n";
+  }
+  return out + "\n";
+}
+
+std::string group_section(const coq_input& in) {
+  const std::vector<orientation>& os = in.table.orientations;
+  if (in.table.composition.size() != os.size())
+    throw std::invalid_argument("coq_script(): the table has no composition table");
+  std::string out = "(* group: the composition table (each product of two orientations is the tabulated one),\n"
+                    "   and every inverse (the transpose, by orthogonality) is among them. *)\n";
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    for (std::size_t j = 0; j < os.size(); ++j) {
+      const std::string a = orientation_name(os[i].index), b = orientation_name(os[j].index);
+      const std::string p = orientation_name(in.table.composition[i][j]);
+      out += "Lemma product_" + a + "_" + b + " : mmul " + a + " " + b + " = " + p + ".\nProof. apply mat_eq; cbv [mmul " +
+             a + " " + b + " " + p + " " + projections + "]; ring. Qed.\n";
+    }
+  }
+  // The inverse of o_i: the o_k with o_i o_k = I, read off the composition table.
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    std::size_t k = 0;
+    while (k < os.size() && !is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
+    if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(os[i].index) + " has no inverse");
+    const std::string a = orientation_name(os[i].index), b = orientation_name(os[k].index);
+    out += "Lemma inverse_" + a + " : mmul " + a + " " + b + " = ident /\\ mmul " + b + " " + a + " = ident.\n" +
+           "Proof. split; apply mat_eq; cbv [mmul ident " + a + " " + b + " " + projections + "]; ring. Qed.\n";
+  }
+  // Closure: every product of two members is a member (the tabulated one).
+  const std::string pattern = [&] {
+    std::string p = "[";
+    for (std::size_t k = 0; k < os.size(); ++k) p += "<- | [";
+    p += "]";
+    return p + std::string(os.size(), ']');
+  }();
+  out += "Theorem group_closed : forall a b : mat, In a orientations -> In b orientations -> In (mmul a b) orientations.\n"
+         "Proof.\n  intros a b Ha Hb. cbv [orientations In] in Ha, Hb.\n  destruct Ha as " + pattern +
+         "; destruct Hb as " + pattern + ".\n";
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    for (std::size_t j = 0; j < os.size(); ++j) {
+      const int k = in.table.composition[i][j];
+      const auto position = std::find_if(os.begin(), os.end(), [&](const orientation& o) { return o.index == k; }) - os.begin();
+      out += "  - rewrite product_" + orientation_name(os[i].index) + "_" + orientation_name(os[j].index) +
+             ". cbv [orientations In]. " + (position > 0 ? "do " + std::to_string(position) + " right. " : "") +
+             "left. reflexivity.\n";
+    }
+  }
+  out += "Qed.\n";
+  out += "Theorem group_inverses : forall a : mat, In a orientations -> exists b : mat, In b orientations /\\ "
+         "mmul a b = ident /\\ mmul b a = ident.\n"
+         "Proof.\n  intros a Ha. cbv [orientations In] in Ha.\n  destruct Ha as " + pattern + ".\n";
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    std::size_t k = 0;
+    while (!is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
+    out += "  - exists " + orientation_name(os[k].index) + ". split; [cbv [orientations In]; " +
+           (k > 0 ? "do " + std::to_string(k) + " right; " : "") + "left; reflexivity | exact inverse_" +
+           orientation_name(os[i].index) + "].\n";
+  }
+  out += "Qed.\n\n";
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& coq_supported_theorems() {
+  static const std::vector<std::string> names{"closed-form", "orthogonality", "unit-determinant", "grid",
+                                              "twenty-four", "gimbal-lock", "group"};
+  return names;
+}
+
+std::vector<std::string> coq_theorem_names(const coq_input& in) {
+  check_input(in);
+  std::vector<std::string> out{"closed_form"};  // every other theorem rests on it
+  if (selected(in, "orthogonality")) out.push_back("orthogonality");
+  if (selected(in, "unit-determinant")) out.push_back("unit_determinant");
+  if (selected(in, "twenty-four")) {
+    out.push_back("orientations_count");
+    out.push_back("grid_orientations");
+    out.push_back("orientations_distinct");
+  }
+  if (selected(in, "gimbal-lock"))
+    for (const int p : in.poles) out.push_back("gimbal_lock_at_" + degrees_name(p));
+  if (selected(in, "group")) {
+    out.push_back("group_closed");
+    out.push_back("group_inverses");
+  }
+  return out;
+}
+
+std::string coq_script(const coq_input& in) {
+  const std::vector<std::string> main = coq_theorem_names(in);
+  const convention& conv = in.conv;
+  std::string out = "(* rotproof: a Coq proof of what `rotproof prove` certifies for " + conv.name + " (" +
+                    conv.full_id() + ", R = " + conv.product_string() + "), step " + std::to_string(in.step) +
+                    ".\n   Check it: coqc FILE. Main theorems:";
+  for (const std::string& t : main) out += " " + t;
+  out += ".\n   Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);\n"
+         "   the tactics only check it (ring, lra on numbers), none searches for a proof. *)\n";
+  out += prelude;
+  out += closed_form_section(in);
+  if (selected(in, "orthogonality")) out += orthogonality_section(in);
+  if (selected(in, "unit-determinant")) out += determinant_section(in);
+  const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
+  if (grid || selected(in, "gimbal-lock")) out += trig_value_lemmas(trig_degrees(in));
+  if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
+  if (selected(in, "twenty-four") || selected(in, "group")) {
+    // The orientation definitions live in the twenty-four section; the group needs them.
+    std::string section = twenty_four_section(in);
+    if (!selected(in, "twenty-four")) {
+      // Only the definitions (the group's theorems are about them), not the grid claims.
+      section = section.substr(0, section.find("Theorem orientations_count"));
+    }
+    out += section;
+  }
+  if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
+  if (selected(in, "group")) out += group_section(in);
+  for (const std::string& t : main) out += "Print Assumptions " + t + ".\n";
+  return out;
+}
+
+}  // namespace rotproof

@@ -1,0 +1,25 @@
+/// @file
+/// A Coq proof script of what `rotproof prove` certifies, over Coq's own real numbers, sin,
+/// cos and PI: every algebraic step carries rotproof's certificate, so `coqc FILE` only checks.
+#pragma once
+
+#include "rotproof/coq_input.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rotproof {
+
+/// The theorems of rotproof that the Coq script states, in script order.
+const std::vector<std::string>& coq_supported_theorems();
+
+/// The names of the script's main theorems (those a reader runs `Print Assumptions` on), in
+/// script order, for the theorems selected in in.theorems (empty: all supported ones).
+/// Throws std::invalid_argument when in.step is not 90 or the table is not of that step.
+std::vector<std::string> coq_theorem_names(const coq_input& in);
+
+/// The script: `coqc FILE` accepts it exactly when every certificate checks. Byte-identical
+/// across runs (every value comes from canonical printers). Throws as coq_theorem_names.
+std::string coq_script(const coq_input& in);
+
+}  // namespace rotproof

@@ -1,0 +1,35 @@
+# The Coq proofs: `rotproof prove --emit coq` for every convention, active and passive, checked
+# by coqc (one CTest test per file, so ctest -j spreads them over the cores), refutations (a
+# corrupted claim must make coqc fail, in the corrupted lemma), and the assumption check.
+find_program(ROTPROOF_COQC coqc)
+if(NOT ROTPROOF_COQC)
+  message(STATUS "coqc not found: the coq: tests are not registered (apt-get install coq; ./run installs it)")
+  return()
+endif()
+set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(sequences XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)
+if(ROTPROOF_SANITIZE)
+  # The sanitized binary emits the same text several times slower: one convention is enough
+  # there (the others are checked by the g++ and clang++ builds).
+  set(checked intrinsic-YZX)
+else()
+  set(checked)
+  foreach(s ${sequences})
+    list(APPEND checked intrinsic-${s} extrinsic-${s})
+  endforeach()
+endif()
+foreach(c ${checked})
+  foreach(mode active passive)
+    if(ROTPROOF_SANITIZE AND mode STREQUAL passive)
+      continue()
+    endif()
+    add_test(NAME coq:${c}:${mode}
+             COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${c} ${mode})
+  endforeach()
+endforeach()
+foreach(kind closed-form-sign grid-entry cofactor gimbal-lock composition)
+  add_test(NAME coq:refute:${kind} COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${kind})
+endforeach()
+# A self-test of the assumption check: an axiom of our own must be caught.
+add_test(NAME coq:assumptions-self-test COMMAND bash ${dir}/assumptions_self_test.sh ${ROTPROOF_COQC})
+

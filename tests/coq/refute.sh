@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Refutation: refute.sh ROTPROOF COQC KIND. Emits the heading-attitude-bank proof, corrupts one
+# claim of the kind given (sed on the emitted text), and expects coqc to reject the file at the
+# lemma that claim lives in (coqc stops at the first error; its line is inside that lemma).
+set -euo pipefail
+rotproof=$1 coqc=$2 kind=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$rotproof" prove --emit coq -o "$tmp/proofs.v"
+f=$tmp/proofs.v
+case $kind in
+  closed-form-sign)  # a sign in the stated closed form: entry (2, 2) is cos(t2) cos(t3), not its negative
+    lemma=closed_form_22
+    perl -0pi -e 's/(Definition closed \(c1 s1 c2 s2 c3 s3 : R\) : mat := Mat\n  \([^\n]*\)\n  \([^\n]*\)\n  \([^\n]*\)\n  \([^\n]*\)\n  \()/$1-/' "$f" ;;
+  grid-entry)  # one entry of one grid matrix: (1, 1) of heading = 90, attitude = 0, bank = 270
+    lemma=grid_90_0_270
+    perl -pi -e 's/^(Lemma grid_90_0_270 : .* = Mat) \(([^)]*)\)/$1 (1 + $2)/' "$f" ;;
+  cofactor)  # one cofactor of the orthogonality certificate of entry (1, 1)
+    lemma=orthogonality_11
+    perl -0pi -e 's/(Lemma orthogonality_11 .*?apply \(by_certificate c1 s1 c2 s2 c3 s3 _ _\n    \()/$1 1 + /s' "$f" ;;
+  gimbal-lock)  # the surviving combination at the first pole: t1 - t3 instead of t1 + t3
+    lemma=gimbal_lock_at_90
+    perl -0pi -e 's/(Theorem gimbal_lock_at_90 : forall t1 t3 : R,\n  rot t1 \(deg 90\) t3 = rot \(t1) \+ t3/$1 - t3/; s/(Proof.\n  intros t1 t3. rewrite !closed_form, cos_deg_90, sin_deg_90, )cos_plus, sin_plus/$1cos_minus, sin_minus/' "$f" ;;
+  composition)  # one entry of the composition table: o02 o03 said to be o02 o03's neighbour
+    lemma=product_o02_o03
+    perl -pi -e 'if (/^Lemma product_o02_o03 : mmul o02 o03 = o(\d\d)\./) { my $k = sprintf("%02d", $1 % 24 + 1); s/= o\d\d\./= o$k./; s/(cbv \[mmul o02 o03 )o\d\d/$1o$k/ }' "$f" ;;
+  *) echo "refute.sh: unknown kind $kind"; exit 2 ;;
+esac
+if cmp -s "$f" <(cd "$tmp" && "$rotproof" prove --emit coq); then
+  echo "FAIL: the corruption $kind changed nothing"; exit 1
+fi
+if (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
+  echo "FAIL: coqc accepted the file with the $kind corruption"; exit 1
+fi
+line=$(grep -o -m1 'line [0-9]*' "$tmp/coqc.out" | grep -o '[0-9]*' || true)
+[ -n "$line" ] || { cat "$tmp/coqc.out"; echo "FAIL: coqc's error names no line"; exit 1; }
+# The lemma whose statement or proof holds that line: the last Lemma/Theorem at or before it.
+failed=$(head -n "$line" "$f" | grep -E '^(Lemma|Theorem) ' | tail -n 1 | awk '{print $2}')
+case $failed in
+  "$lemma"*) echo "coqc rejected the $kind corruption in $failed: $(grep -m1 '^Error' -A1 "$tmp/coqc.out" | tr '\n' ' ')" ;;
+  *) cat "$tmp/coqc.out"; echo "FAIL: coqc failed in $failed, not in $lemma"; exit 1 ;;
+esac
