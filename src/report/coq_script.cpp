@@ -55,7 +55,7 @@ std::string axis_letter(axis a) {
 
 // Definitions every section uses: 3x3 matrices as records, the elementary rotations over a
 // cosine and a sine, the unit circle from Coq's sin2_cos2, and the one certificate lemma.
-const char* const prelude = R"(Require Import Reals Lra List.
+const char* const prelude = R"(Require Import ZArith Reals Lra List.
 Import ListNotations.
 Open Scope R_scope.
 
@@ -272,11 +272,18 @@ std::string twenty_four_section(const coq_input& in) {
   out += "].\nDefinition grid_angles : list R := [";
   for (int d = 0; d < 360; d += in.step) out += (d > 0 ? "; " : "") + std::to_string(d);
   out += "].\n";
+  // Membership of each, as the proof term of its place in the list (In unfolds to nested ors).
+  for (std::size_t k = 0; k < os.size(); ++k) {
+    std::string path = "or_introl eq_refl";
+    for (std::size_t r = 0; r < k; ++r) path = "or_intror (" + path + ")";
+    out += "Lemma in_" + orientation_name(os[k].index) + " : In " + orientation_name(os[k].index) +
+           " orientations.\nProof. exact (" + path + "). Qed.\n";
+  }
   out += "Theorem orientations_count : length orientations = " + std::to_string(os.size()) + "%nat.\n"
          "Proof. reflexivity. Qed.\n";
 
-  // Every combination reaches one of the listed matrices: each case rewritten by its grid
-  // lemma, then the member named by rotproof's table (so many "right"s, then "left").
+  // Every combination reaches one of the listed matrices: each case is its grid lemma and the
+  // membership of the orientation rotproof's table says it reaches.
   out += "Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->\n"
          "  In (rot (deg a) (deg b) (deg c)) orientations.\nProof.\n"
          "  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb, Hc.\n";
@@ -290,10 +297,8 @@ std::string twenty_four_section(const coq_input& in) {
   }();
   out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + "; destruct Hc as " + pattern + ".\n";
   for (const combination& c : combinations(in)) {
-    const auto at = std::find_if(os.begin(), os.end(), [&](const orientation& o) { return &o == c.reaches; });
-    const auto position = at - os.begin();
-    out += "  - rewrite " + grid_name(c.degrees) + ". cbv [orientations In]. " +
-           (position > 0 ? "do " + std::to_string(position) + " right. " : "") + "left. reflexivity.\n";
+    out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(c.reaches->index) + " " +
+           grid_name(c.degrees) + ").\n";
   }
   out += "Qed.\n";
 
@@ -345,12 +350,39 @@ std::string group_section(const coq_input& in) {
     throw std::invalid_argument("coq_script(): the table has no composition table");
   std::string out = "(* group: the composition table (each product of two orientations is the tabulated one),\n"
                     "   and every inverse (the transpose, by orthogonality) is among them. *)\n";
+  // The quarter-turn matrices are integer: each product is computed in Z by the kernel
+  // (eq_refl) and carried to R by to_r_mul, instead of nine ring calls per product.
+  out += R"(Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
+Definition zmul (a b : zmat) : zmat := ZMat
+  (z11 a * z11 b + z12 a * z21 b + z13 a * z31 b) (z11 a * z12 b + z12 a * z22 b + z13 a * z32 b)
+  (z11 a * z13 b + z12 a * z23 b + z13 a * z33 b)
+  (z21 a * z11 b + z22 a * z21 b + z23 a * z31 b) (z21 a * z12 b + z22 a * z22 b + z23 a * z32 b)
+  (z21 a * z13 b + z22 a * z23 b + z23 a * z33 b)
+  (z31 a * z11 b + z32 a * z21 b + z33 a * z31 b) (z31 a * z12 b + z32 a * z22 b + z33 a * z32 b)
+  (z31 a * z13 b + z32 a * z23 b + z33 a * z33 b).
+Definition to_r (a : zmat) : mat := Mat (IZR (z11 a)) (IZR (z12 a)) (IZR (z13 a)) (IZR (z21 a)) (IZR (z22 a))
+  (IZR (z23 a)) (IZR (z31 a)) (IZR (z32 a)) (IZR (z33 a)).
+Lemma to_r_mul : forall a b : zmat, to_r (zmul a b) = mmul (to_r a) (to_r b).
+Proof.
+  intros [] []. cbv [to_r zmul mmul z11 z12 z13 z21 z22 z23 z31 z32 z33 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  f_equal; rewrite ?plus_IZR, ?mult_IZR; ring.
+Qed.
+Lemma product_by_z : forall a b c : zmat, zmul a b = c -> mmul (to_r a) (to_r b) = to_r c.
+Proof. intros a b c H. rewrite <- H. symmetry. apply to_r_mul. Qed.
+Definition zid : zmat := ZMat 1 0 0 0 1 0 0 0 1.
+)";
+  for (const orientation& o : os) {
+    out += "Definition z" + orientation_name(o.index) + " : zmat := ZMat";
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) out += " (" + o.matrix[r][k].to_string() + ")";
+    out += ".\n";
+  }
   for (std::size_t i = 0; i < os.size(); ++i) {
     for (std::size_t j = 0; j < os.size(); ++j) {
       const std::string a = orientation_name(os[i].index), b = orientation_name(os[j].index);
       const std::string p = orientation_name(in.table.composition[i][j]);
-      out += "Lemma product_" + a + "_" + b + " : mmul " + a + " " + b + " = " + p + ".\nProof. apply mat_eq; cbv [mmul " +
-             a + " " + b + " " + p + " " + projections + "]; ring. Qed.\n";
+      out += "Lemma product_" + a + "_" + b + " : mmul " + a + " " + b + " = " + p + ".\nProof. exact (product_by_z z" +
+             a + " z" + b + " z" + p + " eq_refl). Qed.\n";
     }
   }
   // The inverse of o_i: the o_k with o_i o_k = I, read off the composition table.
@@ -360,7 +392,8 @@ std::string group_section(const coq_input& in) {
     if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(os[i].index) + " has no inverse");
     const std::string a = orientation_name(os[i].index), b = orientation_name(os[k].index);
     out += "Lemma inverse_" + a + " : mmul " + a + " " + b + " = ident /\\ mmul " + b + " " + a + " = ident.\n" +
-           "Proof. split; apply mat_eq; cbv [mmul ident " + a + " " + b + " " + projections + "]; ring. Qed.\n";
+           "Proof. exact (conj (product_by_z z" + a + " z" + b + " zid eq_refl) (product_by_z z" + b + " z" + a +
+           " zid eq_refl)). Qed.\n";
   }
   // Closure: every product of two members is a member (the tabulated one).
   const std::string pattern = [&] {
@@ -374,11 +407,8 @@ std::string group_section(const coq_input& in) {
          "; destruct Hb as " + pattern + ".\n";
   for (std::size_t i = 0; i < os.size(); ++i) {
     for (std::size_t j = 0; j < os.size(); ++j) {
-      const int k = in.table.composition[i][j];
-      const auto position = std::find_if(os.begin(), os.end(), [&](const orientation& o) { return o.index == k; }) - os.begin();
-      out += "  - rewrite product_" + orientation_name(os[i].index) + "_" + orientation_name(os[j].index) +
-             ". cbv [orientations In]. " + (position > 0 ? "do " + std::to_string(position) + " right. " : "") +
-             "left. reflexivity.\n";
+      out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(in.table.composition[i][j]) +
+             " product_" + orientation_name(os[i].index) + "_" + orientation_name(os[j].index) + ").\n";
     }
   }
   out += "Qed.\n";
@@ -388,9 +418,8 @@ std::string group_section(const coq_input& in) {
   for (std::size_t i = 0; i < os.size(); ++i) {
     std::size_t k = 0;
     while (!is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
-    out += "  - exists " + orientation_name(os[k].index) + ". split; [cbv [orientations In]; " +
-           (k > 0 ? "do " + std::to_string(k) + " right; " : "") + "left; reflexivity | exact inverse_" +
-           orientation_name(os[i].index) + "].\n";
+    out += "  - exact (ex_intro _ " + orientation_name(os[k].index) + " (conj in_" + orientation_name(os[k].index) +
+           " inverse_" + orientation_name(os[i].index) + ")).\n";
   }
   out += "Qed.\n\n";
   return out;
@@ -450,7 +479,13 @@ std::string coq_script(const coq_input& in) {
   }
   if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
   if (selected(in, "group")) out += group_section(in);
-  for (const std::string& t : main) out += "Print Assumptions " + t + ".\n";
+  // One Print Assumptions per theorem costs about 1.5 s (it walks the Reals library): the
+  // orthogonality theorem's alone, then one statement that uses every main theorem.
+  out += "Definition all_claims := (";
+  for (std::size_t k = 0; k < main.size(); ++k) out += (k > 0 ? ", " : "") + main[k];
+  out += ").\n";
+  if (selected(in, "orthogonality")) out += "Print Assumptions orthogonality.\n";
+  out += "Print Assumptions all_claims.\n";
   return out;
 }
 
