@@ -33,3 +33,4 @@ endforeach()
 # A self-test of the assumption check: an axiom of our own must be caught.
 add_test(NAME coq:assumptions-self-test COMMAND bash ${dir}/assumptions_self_test.sh ${ROTPROOF_COQC})
 
+add_test(NAME coq:cli-refusals COMMAND bash ${dir}/cli_refusals.sh $<TARGET_FILE:rotproof>)

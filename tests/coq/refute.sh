@@ -26,7 +26,7 @@ case $kind in
     perl -pi -e 'if (/^Lemma product_o02_o03 : mmul o02 o03 = o(\d\d)\./) { my $k = sprintf("%02d", $1 % 24 + 1); s/= o\d\d\./= o$k./; s/(cbv \[mmul o02 o03 )o\d\d/$1o$k/ }' "$f" ;;
   *) echo "refute.sh: unknown kind $kind"; exit 2 ;;
 esac
-if cmp -s "$f" <(cd "$tmp" && "$rotproof" prove --emit coq); then
+if cmp -s "$f" <("$rotproof" prove --emit coq); then
   echo "FAIL: the corruption $kind changed nothing"; exit 1
 fi
 if (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# prove --emit coq refuses what it cannot write, with exit 2 and a message naming the reason:
+# cli_refusals.sh ROTPROOF.
+set -uo pipefail
+rotproof=$1
+status=0
+expect_refusal() {
+  local want=$1; shift
+  local err code
+  err=$("$rotproof" "$@" 2>&1 >/dev/null); code=$?
+  if [ "$code" -ne 2 ] || ! grep -q -- "$want" <<<"$err"; then
+    echo "FAIL: rotproof $* gave exit $code and '$err' (expected 2 and '$want')"; status=1
+  fi
+}
+expect_refusal "step-90 grid only" prove --emit coq --step 45
+expect_refusal "does not state the encodings theorem" prove encodings --emit coq
+expect_refusal "does not state the singularities theorem" prove singularities --emit coq
+expect_refusal "one convention" prove --emit coq --convention all
+expect_refusal "Excludes" prove --emit coq --format json
+"$rotproof" prove --help | grep -q "coq: a Coq proof" || { echo "FAIL: prove --help does not describe --emit coq"; status=1; }
+[ $status -eq 0 ] && echo "prove --emit coq refuses what it cannot write"
+exit $status
