@@ -16,7 +16,7 @@ expect_refusal "step-90 grid only" prove --emit coq --step 45
 expect_refusal "does not state the encodings theorem" prove encodings --emit coq
 expect_refusal "does not state the singularities theorem" prove singularities --emit coq
 expect_refusal "one convention" prove --emit coq --convention all
-expect_refusal "Excludes" prove --emit coq --format json
+expect_refusal "excludes" prove --emit coq --format json
 "$rotproof" prove --help | grep -q "coq: a Coq proof" || { echo "FAIL: prove --help does not describe --emit coq"; status=1; }
 [ $status -eq 0 ] && echo "prove --emit coq refuses what it cannot write"
 exit $status
