@@ -15,10 +15,11 @@ passive=()
 if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture)\b' "$tmp/proofs.v"; then
   echo "FAIL: the emitted file assumes something (lines above)"; exit 1
 fi
-start=$(date +%s.%N)
+start=$(date +%s%N)
 if ! (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
   cat "$tmp/coqc.out"; echo "FAIL: coqc rejected the proof of $convention ($mode)"; exit 1
 fi
-end=$(date +%s.%N)
+end=$(date +%s%N)
 bash "$here/check_assumptions.sh" "$tmp/coqc.out"
-echo "coqc accepted $convention ($mode) in $(echo "$end - $start" | bc) s"
+ms=$(( (end - start) / 1000000 ))
+echo "coqc accepted $convention ($mode) in $((ms / 1000)).$(printf %03d $((ms % 1000))) s"
