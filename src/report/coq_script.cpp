@@ -250,6 +250,62 @@ std::vector<combination> combinations(const coq_input& in) {
   return out;
 }
 
+// Integer matrices, for the step-90 grid and the group: their entries are integers, so each
+// product is computed in Z by the kernel (eq_refl) and carried to R by to_r_mul, instead of
+// nine ring calls per matrix.
+std::string integer_section(const coq_input& in) {
+  const convention& conv = in.conv;
+  std::array<std::string, 3> factor;
+  for (int i = 0; i < 3; ++i) {
+    const std::string k = std::to_string(i + 1);
+    factor[i] = "(ze" + axis_letter(conv.sequence[i]) + " c" + k + " s" + k + ")";
+  }
+  if (conv.kind == frame::extrinsic) std::swap(factor[0], factor[2]);
+  std::string product = "zmul (zmul " + factor[0] + " " + factor[1] + ") " + factor[2];
+  if (conv.passive) product = "ztr (" + product + ")";
+  std::string out = "(* Integer matrices: products computed by the kernel, carried to R by to_r. *)\n";
+  out += R"(Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
+Definition zmul (a b : zmat) : zmat := ZMat
+  (z11 a * z11 b + z12 a * z21 b + z13 a * z31 b) (z11 a * z12 b + z12 a * z22 b + z13 a * z32 b)
+  (z11 a * z13 b + z12 a * z23 b + z13 a * z33 b)
+  (z21 a * z11 b + z22 a * z21 b + z23 a * z31 b) (z21 a * z12 b + z22 a * z22 b + z23 a * z32 b)
+  (z21 a * z13 b + z22 a * z23 b + z23 a * z33 b)
+  (z31 a * z11 b + z32 a * z21 b + z33 a * z31 b) (z31 a * z12 b + z32 a * z22 b + z33 a * z32 b)
+  (z31 a * z13 b + z32 a * z23 b + z33 a * z33 b).
+Definition to_r (a : zmat) : mat := Mat (IZR (z11 a)) (IZR (z12 a)) (IZR (z13 a)) (IZR (z21 a)) (IZR (z22 a))
+  (IZR (z23 a)) (IZR (z31 a)) (IZR (z32 a)) (IZR (z33 a)).
+Lemma to_r_mul : forall a b : zmat, to_r (zmul a b) = mmul (to_r a) (to_r b).
+Proof.
+  intros [] []. cbv [to_r zmul mmul z11 z12 z13 z21 z22 z23 z31 z32 z33 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  f_equal; rewrite ?plus_IZR, ?mult_IZR; ring.
+Qed.
+Lemma product_by_z : forall a b c : zmat, zmul a b = c -> mmul (to_r a) (to_r b) = to_r c.
+Proof. intros a b c H. rewrite <- H. symmetry. apply to_r_mul. Qed.
+Definition zid : zmat := ZMat 1 0 0 0 1 0 0 0 1.
+Definition ztr (a : zmat) : zmat := ZMat (z11 a) (z21 a) (z31 a) (z12 a) (z22 a) (z32 a) (z13 a) (z23 a) (z33 a).
+Lemma to_r_tr : forall a : zmat, to_r (ztr a) = mtr (to_r a).
+Proof. intros []. reflexivity. Qed.
+Definition zex (c s : Z) : zmat := ZMat 1 0 0 0 c (- s) 0 s c.
+Definition zey (c s : Z) : zmat := ZMat c 0 s 0 1 0 (- s) 0 c.
+Definition zez (c s : Z) : zmat := ZMat c (- s) 0 s c 0 0 0 1.
+Lemma ex_z : forall c s : Z, ex (IZR c) (IZR s) = to_r (zex c s).
+Proof. intros c s. cbv [ex to_r zex z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
+Lemma ey_z : forall c s : Z, ey (IZR c) (IZR s) = to_r (zey c s).
+Proof. intros c s. cbv [ey to_r zey z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
+Lemma ez_z : forall c s : Z, ez (IZR c) (IZR s) = to_r (zez c s).
+Proof. intros c s. cbv [ez to_r zez z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
+)";
+  out += "Definition zproduct (" + std::string(variables) + " : Z) : zmat := " + product + ".\n";
+  out += "Lemma product_z : forall " + std::string(variables) +
+         " : Z,\n  product (IZR c1) (IZR s1) (IZR c2) (IZR s2) (IZR c3) (IZR s3) = to_r (zproduct " + variables +
+         ").\nProof.\n  intros " + variables + ". unfold product, zproduct.\n"
+         "  rewrite ?to_r_tr, ?to_r_mul, ?ex_z, ?ey_z, ?ez_z. reflexivity.\nQed.\n"
+         "Lemma grid_by_z : forall (" + variables + " : Z) (m : zmat), zproduct " + variables +
+         " = m ->\n  product (IZR c1) (IZR s1) (IZR c2) (IZR s2) (IZR c3) (IZR s3) = to_r m.\n"
+         "Proof. intros " + variables + " m H. rewrite product_z, H. reflexivity. Qed.\n\n";
+  return out;
+}
+
 std::string grid_section(const coq_input& in) {
   std::string out = "(* grid: each combination of multiples of " + std::to_string(in.step) +
                     " degrees gives the exact matrix of the table, from Coq's values of cos and sin. *)\n";
@@ -257,8 +313,15 @@ std::string grid_section(const coq_input& in) {
     const auto& d = c.degrees;
     out += "Lemma " + grid_name(d) + " : rot (deg " + degrees_literal(d[0]) + ") (deg " + degrees_literal(d[1]) +
            ") (deg " + degrees_literal(d[2]) + ") = " + coq_matrix(c.reaches->matrix) + ".\n";
-    out += "Proof. rewrite closed_form, " + rewrite_values(d) + ". apply mat_eq; cbv [closed " + projections +
-           "]; ring. Qed.\n";
+    // After Coq's values are rewritten in, the kernel multiplies the integer matrices.
+    std::string args;
+    for (int k = 0; k < 3; ++k)
+      args += " (" + cos_degrees(d[k]).to_string() + ") (" + sin_degrees(d[k]).to_string() + ")";
+    std::string zm = "ZMat";
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) zm += " (" + c.reaches->matrix[r][k].to_string() + ")";
+    out += "Proof. unfold rot. rewrite " + rewrite_values(d) + ". exact (grid_by_z" + args + " (" + zm +
+           ") eq_refl). Qed.\n";
   }
   return out + "\n";
 }
@@ -351,26 +414,7 @@ std::string group_section(const coq_input& in) {
   std::string out = "(* group: the composition table (each product of two orientations is the tabulated one),\n"
                     "   and every inverse (the transpose, by orthogonality) is among them. *)\n";
   // The quarter-turn matrices are integer: each product is computed in Z by the kernel
-  // (eq_refl) and carried to R by to_r_mul, instead of nine ring calls per product.
-  out += R"(Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
-Definition zmul (a b : zmat) : zmat := ZMat
-  (z11 a * z11 b + z12 a * z21 b + z13 a * z31 b) (z11 a * z12 b + z12 a * z22 b + z13 a * z32 b)
-  (z11 a * z13 b + z12 a * z23 b + z13 a * z33 b)
-  (z21 a * z11 b + z22 a * z21 b + z23 a * z31 b) (z21 a * z12 b + z22 a * z22 b + z23 a * z32 b)
-  (z21 a * z13 b + z22 a * z23 b + z23 a * z33 b)
-  (z31 a * z11 b + z32 a * z21 b + z33 a * z31 b) (z31 a * z12 b + z32 a * z22 b + z33 a * z32 b)
-  (z31 a * z13 b + z32 a * z23 b + z33 a * z33 b).
-Definition to_r (a : zmat) : mat := Mat (IZR (z11 a)) (IZR (z12 a)) (IZR (z13 a)) (IZR (z21 a)) (IZR (z22 a))
-  (IZR (z23 a)) (IZR (z31 a)) (IZR (z32 a)) (IZR (z33 a)).
-Lemma to_r_mul : forall a b : zmat, to_r (zmul a b) = mmul (to_r a) (to_r b).
-Proof.
-  intros [] []. cbv [to_r zmul mmul z11 z12 z13 z21 z22 z23 z31 z32 z33 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  f_equal; rewrite ?plus_IZR, ?mult_IZR; ring.
-Qed.
-Lemma product_by_z : forall a b c : zmat, zmul a b = c -> mmul (to_r a) (to_r b) = to_r c.
-Proof. intros a b c H. rewrite <- H. symmetry. apply to_r_mul. Qed.
-Definition zid : zmat := ZMat 1 0 0 0 1 0 0 0 1.
-)";
+  // (eq_refl, see integer_section) and carried to R by to_r_mul.
   for (const orientation& o : os) {
     out += "Definition z" + orientation_name(o.index) + " : zmat := ZMat";
     for (int r = 0; r < 3; ++r)
@@ -395,23 +439,54 @@ Definition zid : zmat := ZMat 1 0 0 0 1 0 0 0 1.
            "Proof. exact (conj (product_by_z z" + a + " z" + b + " zid eq_refl) (product_by_z z" + b + " z" + a +
            " zid eq_refl)). Qed.\n";
   }
-  // Closure: every product of two members is a member (the tabulated one).
+  // Closure: every product of two members is a member. The composition table above names
+  // each product; closure over the whole list is one computation in Z (zclosed, checked by
+  // the kernel), carried to R by zmem_in.
+  out += R"(Definition zeqb (a b : zmat) : bool :=
+  Z.eqb (z11 a) (z11 b) && Z.eqb (z12 a) (z12 b) && Z.eqb (z13 a) (z13 b) && Z.eqb (z21 a) (z21 b) &&
+  Z.eqb (z22 a) (z22 b) && Z.eqb (z23 a) (z23 b) && Z.eqb (z31 a) (z31 b) && Z.eqb (z32 a) (z32 b) &&
+  Z.eqb (z33 a) (z33 b).
+Lemma zeqb_eq : forall a b : zmat, zeqb a b = true -> a = b.
+Proof.
+  intros [] [] H. cbv [zeqb z11 z12 z13 z21 z22 z23 z31 z32 z33] in H.
+  repeat rewrite Bool.andb_true_iff in H.
+  destruct H as [[[[[[[[H1 H2] H3] H4] H5] H6] H7] H8] H9].
+  rewrite Z.eqb_eq in H1, H2, H3, H4, H5, H6, H7, H8, H9. subst. reflexivity.
+Qed.
+Fixpoint zmem (m : zmat) (l : list zmat) : bool :=
+  match l with [] => false | x :: r => zeqb x m || zmem m r end.
+Lemma zmem_in : forall (m : zmat) (l : list zmat), zmem m l = true -> In (to_r m) (map to_r l).
+Proof.
+  intros m l. induction l as [| x r IH]; simpl; intro H.
+  - discriminate H.
+  - apply Bool.orb_true_iff in H. destruct H as [H | H].
+    + left. rewrite (zeqb_eq x m H). reflexivity.
+    + right. apply IH. exact H.
+Qed.
+)";
+  out += "Definition zorientations : list zmat := [";
+  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + std::string("z") + orientation_name(os[k].index);
+  out += R"(].
+Lemma orientations_z : orientations = map to_r zorientations.
+Proof. reflexivity. Qed.
+Lemma zclosed : forallb (fun a => forallb (fun b => zmem (zmul a b) zorientations) zorientations) zorientations = true.
+Proof. reflexivity. Qed.
+Theorem group_closed : forall a b : mat, In a orientations -> In b orientations -> In (mmul a b) orientations.
+Proof.
+  intros a b Ha Hb. rewrite orientations_z in *.
+  apply in_map_iff in Ha. destruct Ha as [za [<- Ha]].
+  apply in_map_iff in Hb. destruct Hb as [zb [<- Hb]].
+  rewrite <- to_r_mul. apply zmem_in.
+  pose proof zclosed as H. rewrite forallb_forall in H. specialize (H za Ha).
+  rewrite forallb_forall in H. exact (H zb Hb).
+Qed.
+)";
   const std::string pattern = [&] {
     std::string p = "[";
     for (std::size_t k = 0; k < os.size(); ++k) p += "<- | [";
     p += "]";
     return p + std::string(os.size(), ']');
   }();
-  out += "Theorem group_closed : forall a b : mat, In a orientations -> In b orientations -> In (mmul a b) orientations.\n"
-         "Proof.\n  intros a b Ha Hb. cbv [orientations In] in Ha, Hb.\n  destruct Ha as " + pattern +
-         "; destruct Hb as " + pattern + ".\n";
-  for (std::size_t i = 0; i < os.size(); ++i) {
-    for (std::size_t j = 0; j < os.size(); ++j) {
-      out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(in.table.composition[i][j]) +
-             " product_" + orientation_name(os[i].index) + "_" + orientation_name(os[j].index) + ").\n";
-    }
-  }
-  out += "Qed.\n";
   out += "Theorem group_inverses : forall a : mat, In a orientations -> exists b : mat, In b orientations /\\ "
          "mmul a b = ident /\\ mmul b a = ident.\n"
          "Proof.\n  intros a Ha. cbv [orientations In] in Ha.\n  destruct Ha as " + pattern + ".\n";
@@ -467,6 +542,7 @@ std::string coq_script(const coq_input& in) {
   if (selected(in, "unit-determinant")) out += determinant_section(in);
   const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
   if (grid || selected(in, "gimbal-lock")) out += trig_value_lemmas(trig_degrees(in));
+  if (grid) out += integer_section(in);
   if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
   if (selected(in, "twenty-four") || selected(in, "group")) {
     // The orientation definitions live in the twenty-four section; the group needs them.
