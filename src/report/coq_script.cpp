@@ -4,6 +4,7 @@
 #include "report/coq_script.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 namespace rotproof {
@@ -193,6 +194,11 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
       out += "Lemma " + f + "_deg_" + n + " : " + f + " (deg " + lit + ") = " + (is_cos ? c : s).to_string() + ".\n";
       if (d == 0) {
         out += "Proof. unfold deg. replace (0 * PI / 180) with 0 by lra. rewrite " + f + "_0. reflexivity. Qed.\n";
+      } else if (d == 30 || d == 60) {
+        // Coq's cos_PI6, sin_PI6 (30 degrees) and cos_PI3, sin_PI3 (60): values in sqrt 3.
+        const std::string angle = d == 30 ? "PI6" : "PI3";
+        out += "Proof. unfold deg. replace (" + std::to_string(d) + " * PI / 180) with (PI / " + (d == 30 ? "6" : "3") +
+               ") by lra. rewrite " + f + "_" + angle + ". field. Qed.\n";
       } else if (d == 90) {
         out += "Proof. unfold deg. replace (90 * PI / 180) with (PI / 2) by lra. rewrite " + f +
                "_PI2. reflexivity. Qed.\n";
@@ -204,7 +210,7 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
         // A rewrite replaces every occurrence: the values at 90 once when prev is 90 too.
         out += "Proof. replace (deg " + lit + ") with (deg " + prev + " + deg 90) by (unfold deg; lra). rewrite " + f +
                "_plus, " + (prev == "90" ? std::string() : "cos_deg_" + prev + ", sin_deg_" + prev + ", ") +
-               "cos_deg_90, sin_deg_90. ring. Qed.\n";
+               "cos_deg_90, sin_deg_90. field. Qed.\n";
       }
     }
   }
@@ -214,11 +220,28 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
 // Every angle value the grid, the lock and the lemmas need, each derived once, in an order in
 // which each derivation's predecessors come first.
 std::vector<int> trig_degrees(const coq_input& in) {
-  std::vector<int> out;
-  for (int d = 0; d < 360; d += 90) out.push_back(d);
-  for (const int p : in.poles)
-    if (p < 0) out.push_back(p);
-  return out;
+  std::vector<int> wanted;
+  for (int d = 0; d < 360; d += 90) wanted.push_back(d);
+  for (const int p : in.poles) wanted.push_back(p);
+  if (selected(in, "encodings"))
+    for (const coq_encoding& e : in.encodings) wanted.push_back(e.angle_degrees);
+  // Each value with the chain it is derived from: d - 90, d - 180, ... down to 0, 30, 60 or
+  // 90 (negative values from their opposites).
+  std::vector<int> positive, negative;
+  for (const int w : wanted) {
+    if (w % 30 != 0) throw std::invalid_argument("coq_script(): no derivation of cos and sin at " + std::to_string(w));
+    if (w < 0) negative.push_back(w);
+    for (int d = w < 0 ? -w : w; d >= 0; d -= 90) {
+      positive.push_back(d);
+      if (d <= 90) break;
+    }
+  }
+  std::sort(positive.begin(), positive.end());
+  positive.erase(std::unique(positive.begin(), positive.end()), positive.end());
+  std::sort(negative.begin(), negative.end(), std::greater<int>());
+  negative.erase(std::unique(negative.begin(), negative.end()), negative.end());
+  positive.insert(positive.end(), negative.begin(), negative.end());
+  return positive;
 }
 
 std::string rewrite_values(const std::array<int, 3>& d) {
@@ -392,6 +415,56 @@ std::string twenty_four_section(const coq_input& in) {
   return out;
 }
 
+// The radical facts, proven from sqrt_sqrt, and the certificate step for values in sqrt 2
+// and sqrt 3: p = d from p - d = q2 (sqrt 2 ^ 2 - 2) + q3 (sqrt 3 ^ 2 - 3).
+const char* const radical_prelude = R"((* Encodings: the quaternion's matrix and Rodrigues' formula. *)
+Lemma sqrt2_sq : sqrt 2 ^ 2 = 2.
+Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
+Lemma sqrt3_sq : sqrt 3 ^ 2 = 3.
+Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
+Lemma by_radicals : forall p d q2 q3 : R, p - d = q2 * (sqrt 2 ^ 2 - 2) + q3 * (sqrt 3 ^ 2 - 3) -> p = d.
+Proof. intros p d q2 q3 H. rewrite sqrt2_sq, sqrt3_sq in H. lra. Qed.
+(* The rotation matrix of the unit quaternion w + x i + y j + z k. *)
+Definition qmat (w x y z : R) : mat := Mat
+  (1 - 2 * (y * y + z * z)) (2 * (x * y - z * w)) (2 * (x * z + y * w))
+  (2 * (x * y + z * w)) (1 - 2 * (x * x + z * z)) (2 * (y * z - x * w))
+  (2 * (x * z - y * w)) (2 * (y * z + x * w)) (1 - 2 * (x * x + y * y)).
+(* Rodrigues: I + s K + (1 - c) K^2, K the cross-product matrix of the unit axis. *)
+Definition madd (a b : mat) : mat := Mat (m11 a + m11 b) (m12 a + m12 b) (m13 a + m13 b) (m21 a + m21 b)
+  (m22 a + m22 b) (m23 a + m23 b) (m31 a + m31 b) (m32 a + m32 b) (m33 a + m33 b).
+Definition mscale (k : R) (a : mat) : mat := Mat (k * m11 a) (k * m12 a) (k * m13 a) (k * m21 a) (k * m22 a)
+  (k * m23 a) (k * m31 a) (k * m32 a) (k * m33 a).
+Definition cross (n1 n2 n3 : R) : mat := Mat 0 (- n3) n2 n3 0 (- n1) (- n2) n1 0.
+Definition rodrigues (n1 n2 n3 c s : R) : mat :=
+  madd ident (madd (mscale s (cross n1 n2 n3)) (mscale (1 - c) (mmul (cross n1 n2 n3) (cross n1 n2 n3)))).
+)";
+
+std::string radical_steps(const std::array<std::array<coq_radical_cofactors, 3>, 3>& cert) {
+  std::string out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out += "  - apply (by_radicals _ _ (" + cert[i][j].q2 + ") (" + cert[i][j].q3 + ")). field.\n";
+  return out;
+}
+
+std::string encodings_section(const coq_input& in) {
+  std::string out = radical_prelude;
+  for (std::size_t k = 0; k < in.encodings.size(); ++k) {
+    const coq_encoding& e = in.encodings[k];
+    const std::string o = orientation_name(in.table.orientations[k].index);
+    out += "Lemma quaternion_" + o + " : qmat (" + e.quaternion[0] + ") (" + e.quaternion[1] + ") (" + e.quaternion[2] +
+           ") (" + e.quaternion[3] + ") = " + o + ".\nProof.\n  apply mat_eq; cbv [qmat " + o + " " + projections +
+           "].\n" + radical_steps(e.quaternion_certificate) + "Qed.\n";
+    const std::string t = degrees_name(e.angle_degrees);
+    out += "Lemma axis_angle_" + o + " : rodrigues (" + e.axis[0] + ") (" + e.axis[1] + ") (" + e.axis[2] +
+           ") (cos (deg " + degrees_literal(e.angle_degrees) + ")) (sin (deg " + degrees_literal(e.angle_degrees) +
+           ")) = " + o + ".\nProof.\n  rewrite cos_deg_" + t + ", sin_deg_" + t +
+           ". apply mat_eq; cbv [rodrigues madd mscale cross mmul ident " + o + " " + projections + "].\n" +
+           radical_steps(e.axis_angle_certificate) + "Qed.\n";
+  }
+  return out + "\n";
+}
+
 std::string gimbal_lock_section(const coq_input& in) {
   std::string out = "(* gimbal-lock: at each pole of the middle angle only t1 + t3 or t1 - t3 matters. *)\n";
   for (int k = 0; k < 2; ++k) {
@@ -504,7 +577,7 @@ Qed.
 
 const std::vector<std::string>& coq_supported_theorems() {
   static const std::vector<std::string> names{"closed-form", "orthogonality", "unit-determinant", "grid",
-                                              "twenty-four", "gimbal-lock", "group"};
+                                              "twenty-four", "gimbal-lock", "encodings", "group"};
   return names;
 }
 
@@ -520,6 +593,12 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
   }
   if (selected(in, "gimbal-lock"))
     for (const int p : in.poles) out.push_back("gimbal_lock_at_" + degrees_name(p));
+  if (selected(in, "encodings")) {
+    for (const orientation& o : in.table.orientations) {
+      out.push_back("quaternion_" + orientation_name(o.index));
+      out.push_back("axis_angle_" + orientation_name(o.index));
+    }
+  }
   if (selected(in, "group")) {
     out.push_back("group_closed");
     out.push_back("group_inverses");
@@ -541,26 +620,28 @@ std::string coq_script(const coq_input& in) {
   if (selected(in, "orthogonality")) out += orthogonality_section(in);
   if (selected(in, "unit-determinant")) out += determinant_section(in);
   const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
-  if (grid || selected(in, "gimbal-lock")) out += trig_value_lemmas(trig_degrees(in));
+  const bool orientations = grid || selected(in, "encodings");
+  if (orientations || selected(in, "gimbal-lock")) out += trig_value_lemmas(trig_degrees(in));
   if (grid) out += integer_section(in);
   if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
-  if (selected(in, "twenty-four") || selected(in, "group")) {
-    // The orientation definitions live in the twenty-four section; the group needs them.
+  if (selected(in, "twenty-four") || selected(in, "group") || selected(in, "encodings")) {
+    // The orientation definitions live in the twenty-four section; the group and the encodings
+    // need them.
     std::string section = twenty_four_section(in);
     if (!selected(in, "twenty-four")) {
-      // Only the definitions (the group's theorems are about them), not the grid claims.
+      // Only the definitions, not the grid claims.
       section = section.substr(0, section.find("Theorem orientations_count"));
     }
     out += section;
   }
   if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
+  if (selected(in, "encodings")) out += encodings_section(in);
   if (selected(in, "group")) out += group_section(in);
-  // One Print Assumptions per theorem costs about 1.5 s (it walks the Reals library): the
-  // orthogonality theorem's alone, then one statement that uses every main theorem.
+  // One Print Assumptions costs about 1.2 s (it walks the Reals library): one, of a
+  // statement that uses every main theorem, so its axioms are theirs together.
   out += "Definition all_claims := (";
   for (std::size_t k = 0; k < main.size(); ++k) out += (k > 0 ? ", " : "") + main[k];
   out += ").\n";
-  if (selected(in, "orthogonality")) out += "Print Assumptions orthogonality.\n";
   out += "Print Assumptions all_claims.\n";
   return out;
 }

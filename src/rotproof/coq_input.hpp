@@ -21,6 +21,24 @@ struct coq_cofactors {
   std::array<std::string, 3> q{"0", "0", "0"};
 };
 
+/// A certificate that p = d for real algebraic numbers in sqrt 2 and sqrt 3: the cofactors
+/// with p - d = q2 (sqrt(2)^2 - 2) + q3 (sqrt(3)^2 - 3) as polynomials in sqrt(2) and sqrt(3)
+/// (Coq's `field` checks it, the radicals taken as atoms). Coq syntax, "0" when not needed.
+struct coq_radical_cofactors {
+  std::string q2 = "0", q3 = "0";
+};
+
+/// One orientation's encodings as Coq states them: the quaternion (w, x, y, z) and the
+/// axis-angle pair (unit axis, angle in degrees) in Coq syntax, and the certificates that
+/// each gives the orientation's matrix, entry by entry.
+struct coq_encoding {
+  std::array<std::string, 4> quaternion;
+  std::array<std::string, 3> axis;
+  int angle_degrees = 0;
+  std::array<std::array<coq_radical_cofactors, 3>, 3> quaternion_certificate;
+  std::array<std::array<coq_radical_cofactors, 3>, 3> axis_angle_certificate;
+};
+
 /// The data of `rotproof prove --emit coq`.
 struct coq_input {
   convention conv;
@@ -40,6 +58,7 @@ struct coq_input {
   std::array<int, 2> poles{};
   std::array<int, 2> pole_signs{};
   orientation_table table;  ///< the step's table: orientations, their grid combinations, the group
+  std::vector<coq_encoding> encodings;  ///< one per orientation of the table, in table order
   std::vector<std::string> theorems;  ///< state only these theorems' claims; empty: all
 };
 
