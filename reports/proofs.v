@@ -1,5 +1,5 @@
 (* rotproof: a Coq proof of what `rotproof prove` certifies for heading-attitude-bank (intrinsic-YZX, R = Ry(heading) Rz(attitude) Rx(bank)), step 90.
-   Check it: coqc FILE. Main theorems: closed_form orthogonality unit_determinant orientations_count grid_orientations orientations_distinct gimbal_lock_at_90 gimbal_lock_at_m90 group_closed group_inverses.
+   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (58 of them).
    Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);
    the tactics only check it (ring, lra on numbers), none searches for a proof. *)
 Require Import ZArith Reals Lra List.
@@ -329,152 +329,202 @@ Lemma cos_deg_0 : cos (deg 0) = 1.
 Proof. unfold deg. replace (0 * PI / 180) with 0 by lra. rewrite cos_0. reflexivity. Qed.
 Lemma sin_deg_0 : sin (deg 0) = 0.
 Proof. unfold deg. replace (0 * PI / 180) with 0 by lra. rewrite sin_0. reflexivity. Qed.
+Lemma cos_deg_30 : cos (deg 30) = sqrt(3)/2.
+Proof. unfold deg. replace (30 * PI / 180) with (PI / 6) by lra. rewrite cos_PI6. field. Qed.
+Lemma sin_deg_30 : sin (deg 30) = 1/2.
+Proof. unfold deg. replace (30 * PI / 180) with (PI / 6) by lra. rewrite sin_PI6. field. Qed.
 Lemma cos_deg_90 : cos (deg 90) = 0.
 Proof. unfold deg. replace (90 * PI / 180) with (PI / 2) by lra. rewrite cos_PI2. reflexivity. Qed.
 Lemma sin_deg_90 : sin (deg 90) = 1.
 Proof. unfold deg. replace (90 * PI / 180) with (PI / 2) by lra. rewrite sin_PI2. reflexivity. Qed.
+Lemma cos_deg_120 : cos (deg 120) = -1/2.
+Proof. replace (deg 120) with (deg 30 + deg 90) by (unfold deg; lra). rewrite cos_plus, cos_deg_30, sin_deg_30, cos_deg_90, sin_deg_90. field. Qed.
+Lemma sin_deg_120 : sin (deg 120) = sqrt(3)/2.
+Proof. replace (deg 120) with (deg 30 + deg 90) by (unfold deg; lra). rewrite sin_plus, cos_deg_30, sin_deg_30, cos_deg_90, sin_deg_90. field. Qed.
 Lemma cos_deg_180 : cos (deg 180) = -1.
-Proof. replace (deg 180) with (deg 90 + deg 90) by (unfold deg; lra). rewrite cos_plus, cos_deg_90, sin_deg_90. ring. Qed.
+Proof. replace (deg 180) with (deg 90 + deg 90) by (unfold deg; lra). rewrite cos_plus, cos_deg_90, sin_deg_90. field. Qed.
 Lemma sin_deg_180 : sin (deg 180) = 0.
-Proof. replace (deg 180) with (deg 90 + deg 90) by (unfold deg; lra). rewrite sin_plus, cos_deg_90, sin_deg_90. ring. Qed.
+Proof. replace (deg 180) with (deg 90 + deg 90) by (unfold deg; lra). rewrite sin_plus, cos_deg_90, sin_deg_90. field. Qed.
 Lemma cos_deg_270 : cos (deg 270) = 0.
-Proof. replace (deg 270) with (deg 180 + deg 90) by (unfold deg; lra). rewrite cos_plus, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. ring. Qed.
+Proof. replace (deg 270) with (deg 180 + deg 90) by (unfold deg; lra). rewrite cos_plus, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. field. Qed.
 Lemma sin_deg_270 : sin (deg 270) = -1.
-Proof. replace (deg 270) with (deg 180 + deg 90) by (unfold deg; lra). rewrite sin_plus, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. ring. Qed.
+Proof. replace (deg 270) with (deg 180 + deg 90) by (unfold deg; lra). rewrite sin_plus, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. field. Qed.
 Lemma cos_deg_m90 : cos (deg (-90)) = 0.
 Proof. replace (deg (-90)) with (- deg 90) by (unfold deg; lra). rewrite cos_neg, cos_deg_90. ring. Qed.
 Lemma sin_deg_m90 : sin (deg (-90)) = -1.
 Proof. replace (deg (-90)) with (- deg 90) by (unfold deg; lra). rewrite sin_neg, sin_deg_90. ring. Qed.
 
+(* Integer matrices: products computed by the kernel, carried to R by to_r. *)
+Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
+Definition zmul (a b : zmat) : zmat := ZMat
+  (z11 a * z11 b + z12 a * z21 b + z13 a * z31 b) (z11 a * z12 b + z12 a * z22 b + z13 a * z32 b)
+  (z11 a * z13 b + z12 a * z23 b + z13 a * z33 b)
+  (z21 a * z11 b + z22 a * z21 b + z23 a * z31 b) (z21 a * z12 b + z22 a * z22 b + z23 a * z32 b)
+  (z21 a * z13 b + z22 a * z23 b + z23 a * z33 b)
+  (z31 a * z11 b + z32 a * z21 b + z33 a * z31 b) (z31 a * z12 b + z32 a * z22 b + z33 a * z32 b)
+  (z31 a * z13 b + z32 a * z23 b + z33 a * z33 b).
+Definition to_r (a : zmat) : mat := Mat (IZR (z11 a)) (IZR (z12 a)) (IZR (z13 a)) (IZR (z21 a)) (IZR (z22 a))
+  (IZR (z23 a)) (IZR (z31 a)) (IZR (z32 a)) (IZR (z33 a)).
+Lemma to_r_mul : forall a b : zmat, to_r (zmul a b) = mmul (to_r a) (to_r b).
+Proof.
+  intros [] []. cbv [to_r zmul mmul z11 z12 z13 z21 z22 z23 z31 z32 z33 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  f_equal; rewrite ?plus_IZR, ?mult_IZR; ring.
+Qed.
+Lemma product_by_z : forall a b c : zmat, zmul a b = c -> mmul (to_r a) (to_r b) = to_r c.
+Proof. intros a b c H. rewrite <- H. symmetry. apply to_r_mul. Qed.
+Definition zid : zmat := ZMat 1 0 0 0 1 0 0 0 1.
+Definition ztr (a : zmat) : zmat := ZMat (z11 a) (z21 a) (z31 a) (z12 a) (z22 a) (z32 a) (z13 a) (z23 a) (z33 a).
+Lemma to_r_tr : forall a : zmat, to_r (ztr a) = mtr (to_r a).
+Proof. intros []. reflexivity. Qed.
+Definition zex (c s : Z) : zmat := ZMat 1 0 0 0 c (- s) 0 s c.
+Definition zey (c s : Z) : zmat := ZMat c 0 s 0 1 0 (- s) 0 c.
+Definition zez (c s : Z) : zmat := ZMat c (- s) 0 s c 0 0 0 1.
+Lemma ex_z : forall c s : Z, ex (IZR c) (IZR s) = to_r (zex c s).
+Proof. intros c s. cbv [ex to_r zex z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
+Lemma ey_z : forall c s : Z, ey (IZR c) (IZR s) = to_r (zey c s).
+Proof. intros c s. cbv [ey to_r zey z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
+Lemma ez_z : forall c s : Z, ez (IZR c) (IZR s) = to_r (zez c s).
+Proof. intros c s. cbv [ez to_r zez z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
+Definition zproduct (c1 s1 c2 s2 c3 s3 : Z) : zmat := zmul (zmul (zey c1 s1) (zez c2 s2)) (zex c3 s3).
+Lemma product_z : forall c1 s1 c2 s2 c3 s3 : Z,
+  product (IZR c1) (IZR s1) (IZR c2) (IZR s2) (IZR c3) (IZR s3) = to_r (zproduct c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3. unfold product, zproduct.
+  rewrite ?to_r_tr, ?to_r_mul, ?ex_z, ?ey_z, ?ez_z. reflexivity.
+Qed.
+Lemma grid_by_z : forall (c1 s1 c2 s2 c3 s3 : Z) (m : zmat), zproduct c1 s1 c2 s2 c3 s3 = m ->
+  product (IZR c1) (IZR s1) (IZR c2) (IZR s2) (IZR c3) (IZR s3) = to_r m.
+Proof. intros c1 s1 c2 s2 c3 s3 m H. rewrite product_z, H. reflexivity. Qed.
+
 (* grid: each combination of multiples of 90 degrees gives the exact matrix of the table, from Coq's values of cos and sin. *)
 Lemma grid_0_0_0 : rot (deg 0) (deg 0) (deg 0) = Mat (1) (0) (0) (0) (1) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0. exact (grid_by_z (1) (0) (1) (0) (1) (0) (ZMat (1) (0) (0) (0) (1) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_0_0_90 : rot (deg 0) (deg 0) (deg 90) = Mat (1) (0) (0) (0) (0) (-1) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. exact (grid_by_z (1) (0) (1) (0) (0) (1) (ZMat (1) (0) (0) (0) (0) (-1) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_0_0_180 : rot (deg 0) (deg 0) (deg 180) = Mat (1) (0) (0) (0) (-1) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. exact (grid_by_z (1) (0) (1) (0) (-1) (0) (ZMat (1) (0) (0) (0) (-1) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_0_0_270 : rot (deg 0) (deg 0) (deg 270) = Mat (1) (0) (0) (0) (0) (1) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. exact (grid_by_z (1) (0) (1) (0) (0) (-1) (ZMat (1) (0) (0) (0) (0) (1) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_0_90_0 : rot (deg 0) (deg 90) (deg 0) = Mat (0) (-1) (0) (1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. exact (grid_by_z (1) (0) (0) (1) (1) (0) (ZMat (0) (-1) (0) (1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_0_90_90 : rot (deg 0) (deg 90) (deg 90) = Mat (0) (0) (1) (1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. exact (grid_by_z (1) (0) (0) (1) (0) (1) (ZMat (0) (0) (1) (1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_0_90_180 : rot (deg 0) (deg 90) (deg 180) = Mat (0) (1) (0) (1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. exact (grid_by_z (1) (0) (0) (1) (-1) (0) (ZMat (0) (1) (0) (1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_0_90_270 : rot (deg 0) (deg 90) (deg 270) = Mat (0) (0) (-1) (1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. exact (grid_by_z (1) (0) (0) (1) (0) (-1) (ZMat (0) (0) (-1) (1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_0_180_0 : rot (deg 0) (deg 180) (deg 0) = Mat (-1) (0) (0) (0) (-1) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. exact (grid_by_z (1) (0) (-1) (0) (1) (0) (ZMat (-1) (0) (0) (0) (-1) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_0_180_90 : rot (deg 0) (deg 180) (deg 90) = Mat (-1) (0) (0) (0) (0) (1) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. exact (grid_by_z (1) (0) (-1) (0) (0) (1) (ZMat (-1) (0) (0) (0) (0) (1) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_0_180_180 : rot (deg 0) (deg 180) (deg 180) = Mat (-1) (0) (0) (0) (1) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. exact (grid_by_z (1) (0) (-1) (0) (-1) (0) (ZMat (-1) (0) (0) (0) (1) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_0_180_270 : rot (deg 0) (deg 180) (deg 270) = Mat (-1) (0) (0) (0) (0) (-1) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. exact (grid_by_z (1) (0) (-1) (0) (0) (-1) (ZMat (-1) (0) (0) (0) (0) (-1) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_0_270_0 : rot (deg 0) (deg 270) (deg 0) = Mat (0) (1) (0) (-1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. exact (grid_by_z (1) (0) (0) (-1) (1) (0) (ZMat (0) (1) (0) (-1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_0_270_90 : rot (deg 0) (deg 270) (deg 90) = Mat (0) (0) (-1) (-1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. exact (grid_by_z (1) (0) (0) (-1) (0) (1) (ZMat (0) (0) (-1) (-1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_0_270_180 : rot (deg 0) (deg 270) (deg 180) = Mat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. exact (grid_by_z (1) (0) (0) (-1) (-1) (0) (ZMat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_0_270_270 : rot (deg 0) (deg 270) (deg 270) = Mat (0) (0) (1) (-1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. exact (grid_by_z (1) (0) (0) (-1) (0) (-1) (ZMat (0) (0) (1) (-1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_90_0_0 : rot (deg 90) (deg 0) (deg 0) = Mat (0) (0) (1) (0) (1) (0) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (1) (1) (0) (1) (0) (ZMat (0) (0) (1) (0) (1) (0) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_0_90 : rot (deg 90) (deg 0) (deg 90) = Mat (0) (1) (0) (0) (0) (-1) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (1) (1) (0) (0) (1) (ZMat (0) (1) (0) (0) (0) (-1) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_0_180 : rot (deg 90) (deg 0) (deg 180) = Mat (0) (0) (-1) (0) (-1) (0) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (1) (1) (0) (-1) (0) (ZMat (0) (0) (-1) (0) (-1) (0) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_0_270 : rot (deg 90) (deg 0) (deg 270) = Mat (0) (-1) (0) (0) (0) (1) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. exact (grid_by_z (0) (1) (1) (0) (0) (-1) (ZMat (0) (-1) (0) (0) (0) (1) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_90_0 : rot (deg 90) (deg 90) (deg 0) = Mat (0) (0) (1) (1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (1) (0) (1) (1) (0) (ZMat (0) (0) (1) (1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_90_90_90 : rot (deg 90) (deg 90) (deg 90) = Mat (0) (1) (0) (1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90. exact (grid_by_z (0) (1) (0) (1) (0) (1) (ZMat (0) (1) (0) (1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_90_90_180 : rot (deg 90) (deg 90) (deg 180) = Mat (0) (0) (-1) (1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (1) (0) (1) (-1) (0) (ZMat (0) (0) (-1) (1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_90_90_270 : rot (deg 90) (deg 90) (deg 270) = Mat (0) (-1) (0) (1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. exact (grid_by_z (0) (1) (0) (1) (0) (-1) (ZMat (0) (-1) (0) (1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_90_180_0 : rot (deg 90) (deg 180) (deg 0) = Mat (0) (0) (1) (0) (-1) (0) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (1) (-1) (0) (1) (0) (ZMat (0) (0) (1) (0) (-1) (0) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_180_90 : rot (deg 90) (deg 180) (deg 90) = Mat (0) (1) (0) (0) (0) (1) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (1) (-1) (0) (0) (1) (ZMat (0) (1) (0) (0) (0) (1) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_180_180 : rot (deg 90) (deg 180) (deg 180) = Mat (0) (0) (-1) (0) (1) (0) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (1) (-1) (0) (-1) (0) (ZMat (0) (0) (-1) (0) (1) (0) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_180_270 : rot (deg 90) (deg 180) (deg 270) = Mat (0) (-1) (0) (0) (0) (-1) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. exact (grid_by_z (0) (1) (-1) (0) (0) (-1) (ZMat (0) (-1) (0) (0) (0) (-1) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_90_270_0 : rot (deg 90) (deg 270) (deg 0) = Mat (0) (0) (1) (-1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (1) (0) (-1) (1) (0) (ZMat (0) (0) (1) (-1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_90_270_90 : rot (deg 90) (deg 270) (deg 90) = Mat (0) (1) (0) (-1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. exact (grid_by_z (0) (1) (0) (-1) (0) (1) (ZMat (0) (1) (0) (-1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_90_270_180 : rot (deg 90) (deg 270) (deg 180) = Mat (0) (0) (-1) (-1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (1) (0) (-1) (-1) (0) (ZMat (0) (0) (-1) (-1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_90_270_270 : rot (deg 90) (deg 270) (deg 270) = Mat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. exact (grid_by_z (0) (1) (0) (-1) (0) (-1) (ZMat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_180_0_0 : rot (deg 180) (deg 0) (deg 0) = Mat (-1) (0) (0) (0) (1) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. exact (grid_by_z (-1) (0) (1) (0) (1) (0) (ZMat (-1) (0) (0) (0) (1) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_180_0_90 : rot (deg 180) (deg 0) (deg 90) = Mat (-1) (0) (0) (0) (0) (-1) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. exact (grid_by_z (-1) (0) (1) (0) (0) (1) (ZMat (-1) (0) (0) (0) (0) (-1) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_180_0_180 : rot (deg 180) (deg 0) (deg 180) = Mat (-1) (0) (0) (0) (-1) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. exact (grid_by_z (-1) (0) (1) (0) (-1) (0) (ZMat (-1) (0) (0) (0) (-1) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_180_0_270 : rot (deg 180) (deg 0) (deg 270) = Mat (-1) (0) (0) (0) (0) (1) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0, cos_deg_270, sin_deg_270. exact (grid_by_z (-1) (0) (1) (0) (0) (-1) (ZMat (-1) (0) (0) (0) (0) (1) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_180_90_0 : rot (deg 180) (deg 90) (deg 0) = Mat (0) (1) (0) (1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. exact (grid_by_z (-1) (0) (0) (1) (1) (0) (ZMat (0) (1) (0) (1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_180_90_90 : rot (deg 180) (deg 90) (deg 90) = Mat (0) (0) (-1) (1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. exact (grid_by_z (-1) (0) (0) (1) (0) (1) (ZMat (0) (0) (-1) (1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_180_90_180 : rot (deg 180) (deg 90) (deg 180) = Mat (0) (-1) (0) (1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. exact (grid_by_z (-1) (0) (0) (1) (-1) (0) (ZMat (0) (-1) (0) (1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_180_90_270 : rot (deg 180) (deg 90) (deg 270) = Mat (0) (0) (1) (1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90, cos_deg_270, sin_deg_270. exact (grid_by_z (-1) (0) (0) (1) (0) (-1) (ZMat (0) (0) (1) (1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_180_180_0 : rot (deg 180) (deg 180) (deg 0) = Mat (1) (0) (0) (0) (-1) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. exact (grid_by_z (-1) (0) (-1) (0) (1) (0) (ZMat (1) (0) (0) (0) (-1) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_180_180_90 : rot (deg 180) (deg 180) (deg 90) = Mat (1) (0) (0) (0) (0) (1) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. exact (grid_by_z (-1) (0) (-1) (0) (0) (1) (ZMat (1) (0) (0) (0) (0) (1) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_180_180_180 : rot (deg 180) (deg 180) (deg 180) = Mat (1) (0) (0) (0) (1) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180. exact (grid_by_z (-1) (0) (-1) (0) (-1) (0) (ZMat (1) (0) (0) (0) (1) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_180_180_270 : rot (deg 180) (deg 180) (deg 270) = Mat (1) (0) (0) (0) (0) (-1) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. exact (grid_by_z (-1) (0) (-1) (0) (0) (-1) (ZMat (1) (0) (0) (0) (0) (-1) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_180_270_0 : rot (deg 180) (deg 270) (deg 0) = Mat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. exact (grid_by_z (-1) (0) (0) (-1) (1) (0) (ZMat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_180_270_90 : rot (deg 180) (deg 270) (deg 90) = Mat (0) (0) (1) (-1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. exact (grid_by_z (-1) (0) (0) (-1) (0) (1) (ZMat (0) (0) (1) (-1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_180_270_180 : rot (deg 180) (deg 270) (deg 180) = Mat (0) (1) (0) (-1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. exact (grid_by_z (-1) (0) (0) (-1) (-1) (0) (ZMat (0) (1) (0) (-1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_180_270_270 : rot (deg 180) (deg 270) (deg 270) = Mat (0) (0) (-1) (-1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_180, sin_deg_180, cos_deg_270, sin_deg_270. exact (grid_by_z (-1) (0) (0) (-1) (0) (-1) (ZMat (0) (0) (-1) (-1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_270_0_0 : rot (deg 270) (deg 0) (deg 0) = Mat (0) (0) (-1) (0) (1) (0) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (-1) (1) (0) (1) (0) (ZMat (0) (0) (-1) (0) (1) (0) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_0_90 : rot (deg 270) (deg 0) (deg 90) = Mat (0) (-1) (0) (0) (0) (-1) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0, cos_deg_90, sin_deg_90. exact (grid_by_z (0) (-1) (1) (0) (0) (1) (ZMat (0) (-1) (0) (0) (0) (-1) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_0_180 : rot (deg 270) (deg 0) (deg 180) = Mat (0) (0) (1) (0) (-1) (0) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (-1) (1) (0) (-1) (0) (ZMat (0) (0) (1) (0) (-1) (0) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_0_270 : rot (deg 270) (deg 0) (deg 270) = Mat (0) (1) (0) (0) (0) (1) (1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (-1) (1) (0) (0) (-1) (ZMat (0) (1) (0) (0) (0) (1) (1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_90_0 : rot (deg 270) (deg 90) (deg 0) = Mat (0) (0) (-1) (1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (-1) (0) (1) (1) (0) (ZMat (0) (0) (-1) (1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_270_90_90 : rot (deg 270) (deg 90) (deg 90) = Mat (0) (-1) (0) (1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. exact (grid_by_z (0) (-1) (0) (1) (0) (1) (ZMat (0) (-1) (0) (1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 Lemma grid_270_90_180 : rot (deg 270) (deg 90) (deg 180) = Mat (0) (0) (1) (1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (-1) (0) (1) (-1) (0) (ZMat (0) (0) (1) (1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_270_90_270 : rot (deg 270) (deg 90) (deg 270) = Mat (0) (1) (0) (1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. exact (grid_by_z (0) (-1) (0) (1) (0) (-1) (ZMat (0) (1) (0) (1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_270_180_0 : rot (deg 270) (deg 180) (deg 0) = Mat (0) (0) (-1) (0) (-1) (0) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (-1) (-1) (0) (1) (0) (ZMat (0) (0) (-1) (0) (-1) (0) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_180_90 : rot (deg 270) (deg 180) (deg 90) = Mat (0) (-1) (0) (0) (0) (1) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180, cos_deg_90, sin_deg_90. exact (grid_by_z (0) (-1) (-1) (0) (0) (1) (ZMat (0) (-1) (0) (0) (0) (1) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_180_180 : rot (deg 270) (deg 180) (deg 180) = Mat (0) (0) (1) (0) (1) (0) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (-1) (-1) (0) (-1) (0) (ZMat (0) (0) (1) (0) (1) (0) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_180_270 : rot (deg 270) (deg 180) (deg 270) = Mat (0) (1) (0) (0) (0) (-1) (-1) (0) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (-1) (-1) (0) (0) (-1) (ZMat (0) (1) (0) (0) (0) (-1) (-1) (0) (0)) eq_refl). Qed.
 Lemma grid_270_270_0 : rot (deg 270) (deg 270) (deg 0) = Mat (0) (0) (-1) (-1) (0) (0) (0) (1) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_0, sin_deg_0. exact (grid_by_z (0) (-1) (0) (-1) (1) (0) (ZMat (0) (0) (-1) (-1) (0) (0) (0) (1) (0)) eq_refl). Qed.
 Lemma grid_270_270_90 : rot (deg 270) (deg 270) (deg 90) = Mat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_90, sin_deg_90. exact (grid_by_z (0) (-1) (0) (-1) (0) (1) (ZMat (0) (-1) (0) (-1) (0) (0) (0) (0) (-1)) eq_refl). Qed.
 Lemma grid_270_270_180 : rot (deg 270) (deg 270) (deg 180) = Mat (0) (0) (1) (-1) (0) (0) (0) (-1) (0).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270, cos_deg_180, sin_deg_180. exact (grid_by_z (0) (-1) (0) (-1) (-1) (0) (ZMat (0) (0) (1) (-1) (0) (0) (0) (-1) (0)) eq_refl). Qed.
 Lemma grid_270_270_270 : rot (deg 270) (deg 270) (deg 270) = Mat (0) (1) (0) (-1) (0) (0) (0) (0) (1).
-Proof. rewrite closed_form, cos_deg_270, sin_deg_270. apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring. Qed.
+Proof. unfold rot. rewrite cos_deg_270, sin_deg_270. exact (grid_by_z (0) (-1) (0) (-1) (0) (-1) (ZMat (0) (1) (0) (-1) (0) (0) (0) (0) (1)) eq_refl). Qed.
 
 (* twenty-four: the distinct orientations of the table. *)
 Definition o01 : mat := Mat (1) (0) (0) (0) (1) (0) (0) (0) (1).
@@ -1543,26 +1593,653 @@ Proof.
   apply mat_eq; cbv [closed m11 m12 m13 m21 m22 m23 m31 m32 m33]; ring.
 Qed.
 
+(* Encodings: the quaternion's matrix and Rodrigues' formula. *)
+Lemma sqrt2_sq : sqrt 2 ^ 2 = 2.
+Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
+Lemma sqrt3_sq : sqrt 3 ^ 2 = 3.
+Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
+Lemma by_radicals : forall p d q2 q3 : R, p - d = q2 * (sqrt 2 ^ 2 - 2) + q3 * (sqrt 3 ^ 2 - 3) -> p = d.
+Proof. intros p d q2 q3 H. rewrite sqrt2_sq, sqrt3_sq in H. lra. Qed.
+(* The rotation matrix of the unit quaternion w + x i + y j + z k. *)
+Definition qmat (w x y z : R) : mat := Mat
+  (1 - 2 * (y * y + z * z)) (2 * (x * y - z * w)) (2 * (x * z + y * w))
+  (2 * (x * y + z * w)) (1 - 2 * (x * x + z * z)) (2 * (y * z - x * w))
+  (2 * (x * z - y * w)) (2 * (y * z + x * w)) (1 - 2 * (x * x + y * y)).
+(* Rodrigues: I + s K + (1 - c) K^2, K the cross-product matrix of the unit axis. *)
+Definition madd (a b : mat) : mat := Mat (m11 a + m11 b) (m12 a + m12 b) (m13 a + m13 b) (m21 a + m21 b)
+  (m22 a + m22 b) (m23 a + m23 b) (m31 a + m31 b) (m32 a + m32 b) (m33 a + m33 b).
+Definition mscale (k : R) (a : mat) : mat := Mat (k * m11 a) (k * m12 a) (k * m13 a) (k * m21 a) (k * m22 a)
+  (k * m23 a) (k * m31 a) (k * m32 a) (k * m33 a).
+Definition cross (n1 n2 n3 : R) : mat := Mat 0 (- n3) n2 n3 0 (- n1) (- n2) n1 0.
+Definition rodrigues (n1 n2 n3 c s : R) : mat :=
+  madd ident (madd (mscale s (cross n1 n2 n3)) (mscale (1 - c) (mmul (cross n1 n2 n3) (cross n1 n2 n3)))).
+Lemma quaternion_o01 : qmat (1) (0) (0) (0) = o01.
+Proof.
+  apply mat_eq; cbv [qmat o01 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o01 : rodrigues (1) (0) (0) (cos (deg 0)) (sin (deg 0)) = o01.
+Proof.
+  rewrite cos_deg_0, sin_deg_0. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o01 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o02 : qmat (sqrt(2)/2) (0) (sqrt(2)/2) (0) = o02.
+Proof.
+  apply mat_eq; cbv [qmat o02 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o02 : rodrigues (0) (1) (0) (cos (deg 90)) (sin (deg 90)) = o02.
+Proof.
+  rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o02 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o03 : qmat (0) (0) (1) (0) = o03.
+Proof.
+  apply mat_eq; cbv [qmat o03 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o03 : rodrigues (0) (1) (0) (cos (deg 180)) (sin (deg 180)) = o03.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o03 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o04 : qmat (sqrt(2)/2) (0) (-sqrt(2)/2) (0) = o04.
+Proof.
+  apply mat_eq; cbv [qmat o04 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o04 : rodrigues (0) (-1) (0) (cos (deg 90)) (sin (deg 90)) = o04.
+Proof.
+  rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o04 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o05 : qmat (sqrt(2)/2) (0) (0) (sqrt(2)/2) = o05.
+Proof.
+  apply mat_eq; cbv [qmat o05 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o05 : rodrigues (0) (0) (1) (cos (deg 90)) (sin (deg 90)) = o05.
+Proof.
+  rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o05 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o06 : qmat (1/2) (1/2) (1/2) (1/2) = o06.
+Proof.
+  apply mat_eq; cbv [qmat o06 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o06 : rodrigues (sqrt(3)/3) (sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o06.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o06 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+Lemma quaternion_o07 : qmat (0) (sqrt(2)/2) (sqrt(2)/2) (0) = o07.
+Proof.
+  apply mat_eq; cbv [qmat o07 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+Qed.
+Lemma axis_angle_o07 : rodrigues (sqrt(2)/2) (sqrt(2)/2) (0) (cos (deg 180)) (sin (deg 180)) = o07.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o07 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+Qed.
+Lemma quaternion_o08 : qmat (1/2) (-1/2) (-1/2) (1/2) = o08.
+Proof.
+  apply mat_eq; cbv [qmat o08 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o08 : rodrigues (-sqrt(3)/3) (-sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o08.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o08 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+Lemma quaternion_o09 : qmat (sqrt(2)/2) (0) (0) (-sqrt(2)/2) = o09.
+Proof.
+  apply mat_eq; cbv [qmat o09 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o09 : rodrigues (0) (0) (-1) (cos (deg 90)) (sin (deg 90)) = o09.
+Proof.
+  rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o09 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o10 : qmat (1/2) (-1/2) (1/2) (-1/2) = o10.
+Proof.
+  apply mat_eq; cbv [qmat o10 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o10 : rodrigues (-sqrt(3)/3) (sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o10.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o10 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+Lemma quaternion_o11 : qmat (0) (sqrt(2)/2) (-sqrt(2)/2) (0) = o11.
+Proof.
+  apply mat_eq; cbv [qmat o11 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+Qed.
+Lemma axis_angle_o11 : rodrigues (sqrt(2)/2) (-sqrt(2)/2) (0) (cos (deg 180)) (sin (deg 180)) = o11.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o11 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+Qed.
+Lemma quaternion_o12 : qmat (1/2) (1/2) (-1/2) (-1/2) = o12.
+Proof.
+  apply mat_eq; cbv [qmat o12 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o12 : rodrigues (sqrt(3)/3) (-sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o12.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o12 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+Lemma quaternion_o13 : qmat (sqrt(2)/2) (sqrt(2)/2) (0) (0) = o13.
+Proof.
+  apply mat_eq; cbv [qmat o13 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o13 : rodrigues (1) (0) (0) (cos (deg 90)) (sin (deg 90)) = o13.
+Proof.
+  rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o13 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o14 : qmat (1/2) (1/2) (1/2) (-1/2) = o14.
+Proof.
+  apply mat_eq; cbv [qmat o14 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o14 : rodrigues (sqrt(3)/3) (sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o14.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o14 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+Lemma quaternion_o15 : qmat (0) (0) (sqrt(2)/2) (-sqrt(2)/2) = o15.
+Proof.
+  apply mat_eq; cbv [qmat o15 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o15 : rodrigues (0) (sqrt(2)/2) (-sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o15.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o15 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma quaternion_o16 : qmat (1/2) (1/2) (-1/2) (1/2) = o16.
+Proof.
+  apply mat_eq; cbv [qmat o16 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o16 : rodrigues (sqrt(3)/3) (-sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o16.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o16 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+Lemma quaternion_o17 : qmat (0) (1) (0) (0) = o17.
+Proof.
+  apply mat_eq; cbv [qmat o17 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o17 : rodrigues (1) (0) (0) (cos (deg 180)) (sin (deg 180)) = o17.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o17 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o18 : qmat (0) (sqrt(2)/2) (0) (-sqrt(2)/2) = o18.
+Proof.
+  apply mat_eq; cbv [qmat o18 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o18 : rodrigues (sqrt(2)/2) (0) (-sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o18.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o18 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma quaternion_o19 : qmat (0) (0) (0) (1) = o19.
+Proof.
+  apply mat_eq; cbv [qmat o19 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o19 : rodrigues (0) (0) (1) (cos (deg 180)) (sin (deg 180)) = o19.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o19 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o20 : qmat (0) (sqrt(2)/2) (0) (sqrt(2)/2) = o20.
+Proof.
+  apply mat_eq; cbv [qmat o20 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o20 : rodrigues (sqrt(2)/2) (0) (sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o20.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o20 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma quaternion_o21 : qmat (sqrt(2)/2) (-sqrt(2)/2) (0) (0) = o21.
+Proof.
+  apply mat_eq; cbv [qmat o21 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o21 : rodrigues (-1) (0) (0) (cos (deg 90)) (sin (deg 90)) = o21.
+Proof.
+  rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o21 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma quaternion_o22 : qmat (1/2) (-1/2) (1/2) (1/2) = o22.
+Proof.
+  apply mat_eq; cbv [qmat o22 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o22 : rodrigues (-sqrt(3)/3) (sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o22.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o22 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+Lemma quaternion_o23 : qmat (0) (0) (sqrt(2)/2) (sqrt(2)/2) = o23.
+Proof.
+  apply mat_eq; cbv [qmat o23 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma axis_angle_o23 : rodrigues (0) (sqrt(2)/2) (sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o23.
+Proof.
+  rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o23 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). field.
+Qed.
+Lemma quaternion_o24 : qmat (1/2) (-1/2) (-1/2) (-1/2) = o24.
+Proof.
+  apply mat_eq; cbv [qmat o24 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+Qed.
+Lemma axis_angle_o24 : rodrigues (-sqrt(3)/3) (-sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o24.
+Proof.
+  rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o24 m11 m12 m13 m21 m22 m23 m31 m32 m33].
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (1/3)). field.
+  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). field.
+Qed.
+
 (* group: the composition table (each product of two orientations is the tabulated one),
    and every inverse (the transpose, by orthogonality) is among them. *)
-Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
-Definition zmul (a b : zmat) : zmat := ZMat
-  (z11 a * z11 b + z12 a * z21 b + z13 a * z31 b) (z11 a * z12 b + z12 a * z22 b + z13 a * z32 b)
-  (z11 a * z13 b + z12 a * z23 b + z13 a * z33 b)
-  (z21 a * z11 b + z22 a * z21 b + z23 a * z31 b) (z21 a * z12 b + z22 a * z22 b + z23 a * z32 b)
-  (z21 a * z13 b + z22 a * z23 b + z23 a * z33 b)
-  (z31 a * z11 b + z32 a * z21 b + z33 a * z31 b) (z31 a * z12 b + z32 a * z22 b + z33 a * z32 b)
-  (z31 a * z13 b + z32 a * z23 b + z33 a * z33 b).
-Definition to_r (a : zmat) : mat := Mat (IZR (z11 a)) (IZR (z12 a)) (IZR (z13 a)) (IZR (z21 a)) (IZR (z22 a))
-  (IZR (z23 a)) (IZR (z31 a)) (IZR (z32 a)) (IZR (z33 a)).
-Lemma to_r_mul : forall a b : zmat, to_r (zmul a b) = mmul (to_r a) (to_r b).
-Proof.
-  intros [] []. cbv [to_r zmul mmul z11 z12 z13 z21 z22 z23 z31 z32 z33 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  f_equal; rewrite ?plus_IZR, ?mult_IZR; ring.
-Qed.
-Lemma product_by_z : forall a b c : zmat, zmul a b = c -> mmul (to_r a) (to_r b) = to_r c.
-Proof. intros a b c H. rewrite <- H. symmetry. apply to_r_mul. Qed.
-Definition zid : zmat := ZMat 1 0 0 0 1 0 0 0 1.
 Definition zo01 : zmat := ZMat (1) (0) (0) (0) (1) (0) (0) (0) (1).
 Definition zo02 : zmat := ZMat (0) (0) (1) (0) (1) (0) (-1) (0) (0).
 Definition zo03 : zmat := ZMat (-1) (0) (0) (0) (1) (0) (0) (0) (-1).
@@ -2787,586 +3464,40 @@ Lemma inverse_o23 : mmul o23 o23 = ident /\ mmul o23 o23 = ident.
 Proof. exact (conj (product_by_z zo23 zo23 zid eq_refl) (product_by_z zo23 zo23 zid eq_refl)). Qed.
 Lemma inverse_o24 : mmul o24 o06 = ident /\ mmul o06 o24 = ident.
 Proof. exact (conj (product_by_z zo24 zo06 zid eq_refl) (product_by_z zo06 zo24 zid eq_refl)). Qed.
+Definition zeqb (a b : zmat) : bool :=
+  Z.eqb (z11 a) (z11 b) && Z.eqb (z12 a) (z12 b) && Z.eqb (z13 a) (z13 b) && Z.eqb (z21 a) (z21 b) &&
+  Z.eqb (z22 a) (z22 b) && Z.eqb (z23 a) (z23 b) && Z.eqb (z31 a) (z31 b) && Z.eqb (z32 a) (z32 b) &&
+  Z.eqb (z33 a) (z33 b).
+Lemma zeqb_eq : forall a b : zmat, zeqb a b = true -> a = b.
+Proof.
+  intros [] [] H. cbv [zeqb z11 z12 z13 z21 z22 z23 z31 z32 z33] in H.
+  repeat rewrite Bool.andb_true_iff in H.
+  destruct H as [[[[[[[[H1 H2] H3] H4] H5] H6] H7] H8] H9].
+  rewrite Z.eqb_eq in H1, H2, H3, H4, H5, H6, H7, H8, H9. subst. reflexivity.
+Qed.
+Fixpoint zmem (m : zmat) (l : list zmat) : bool :=
+  match l with [] => false | x :: r => zeqb x m || zmem m r end.
+Lemma zmem_in : forall (m : zmat) (l : list zmat), zmem m l = true -> In (to_r m) (map to_r l).
+Proof.
+  intros m l. induction l as [| x r IH]; simpl; intro H.
+  - discriminate H.
+  - apply Bool.orb_true_iff in H. destruct H as [H | H].
+    + left. rewrite (zeqb_eq x m H). reflexivity.
+    + right. apply IH. exact H.
+Qed.
+Definition zorientations : list zmat := [zo01; zo02; zo03; zo04; zo05; zo06; zo07; zo08; zo09; zo10; zo11; zo12; zo13; zo14; zo15; zo16; zo17; zo18; zo19; zo20; zo21; zo22; zo23; zo24].
+Lemma orientations_z : orientations = map to_r zorientations.
+Proof. reflexivity. Qed.
+Lemma zclosed : forallb (fun a => forallb (fun b => zmem (zmul a b) zorientations) zorientations) zorientations = true.
+Proof. reflexivity. Qed.
 Theorem group_closed : forall a b : mat, In a orientations -> In b orientations -> In (mmul a b) orientations.
 Proof.
-  intros a b Ha Hb. cbv [orientations In] in Ha, Hb.
-  destruct Ha as [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | []]]]]]]]]]]]]]]]]]]]]]]]]; destruct Hb as [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | [<- | []]]]]]]]]]]]]]]]]]]]]]]]].
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o01_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o01_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o01_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o01_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o01_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o01_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o01_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o01_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o01_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o01_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o01_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o01_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o01_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o01_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o01_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o01_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o01_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o01_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o01_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o01_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o01_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o01_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o01_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o01_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o02_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o02_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o02_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o02_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o02_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o02_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o02_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o02_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o02_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o02_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o02_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o02_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o02_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o02_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o02_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o02_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o02_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o02_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o02_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o02_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o02_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o02_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o02_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o02_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o03_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o03_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o03_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o03_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o03_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o03_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o03_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o03_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o03_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o03_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o03_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o03_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o03_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o03_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o03_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o03_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o03_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o03_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o03_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o03_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o03_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o03_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o03_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o03_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o04_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o04_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o04_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o04_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o04_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o04_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o04_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o04_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o04_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o04_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o04_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o04_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o04_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o04_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o04_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o04_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o04_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o04_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o04_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o04_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o04_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o04_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o04_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o04_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o05_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o05_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o05_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o05_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o05_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o05_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o05_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o05_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o05_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o05_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o05_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o05_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o05_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o05_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o05_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o05_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o05_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o05_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o05_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o05_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o05_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o05_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o05_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o05_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o06_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o06_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o06_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o06_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o06_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o06_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o06_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o06_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o06_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o06_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o06_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o06_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o06_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o06_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o06_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o06_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o06_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o06_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o06_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o06_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o06_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o06_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o06_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o06_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o07_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o07_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o07_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o07_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o07_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o07_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o07_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o07_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o07_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o07_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o07_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o07_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o07_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o07_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o07_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o07_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o07_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o07_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o07_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o07_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o07_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o07_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o07_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o07_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o08_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o08_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o08_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o08_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o08_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o08_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o08_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o08_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o08_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o08_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o08_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o08_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o08_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o08_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o08_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o08_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o08_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o08_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o08_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o08_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o08_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o08_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o08_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o08_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o09_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o09_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o09_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o09_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o09_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o09_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o09_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o09_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o09_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o09_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o09_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o09_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o09_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o09_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o09_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o09_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o09_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o09_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o09_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o09_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o09_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o09_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o09_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o09_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o10_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o10_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o10_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o10_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o10_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o10_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o10_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o10_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o10_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o10_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o10_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o10_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o10_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o10_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o10_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o10_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o10_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o10_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o10_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o10_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o10_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o10_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o10_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o10_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o11_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o11_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o11_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o11_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o11_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o11_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o11_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o11_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o11_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o11_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o11_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o11_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o11_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o11_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o11_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o11_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o11_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o11_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o11_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o11_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o11_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o11_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o11_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o11_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o12_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o12_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o12_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o12_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o12_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o12_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o12_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o12_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o12_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o12_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o12_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o12_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o12_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o12_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o12_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o12_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o12_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o12_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o12_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o12_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o12_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o12_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o12_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o12_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o13_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o13_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o13_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o13_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o13_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o13_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o13_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o13_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o13_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o13_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o13_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o13_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o13_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o13_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o13_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o13_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o13_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o13_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o13_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o13_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o13_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o13_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o13_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o13_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o14_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o14_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o14_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o14_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o14_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o14_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o14_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o14_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o14_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o14_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o14_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o14_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o14_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o14_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o14_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o14_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o14_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o14_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o14_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o14_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o14_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o14_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o14_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o14_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o15_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o15_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o15_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o15_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o15_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o15_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o15_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o15_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o15_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o15_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o15_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o15_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o15_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o15_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o15_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o15_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o15_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o15_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o15_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o15_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o15_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o15_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o15_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o15_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o16_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o16_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o16_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o16_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o16_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o16_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o16_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o16_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o16_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o16_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o16_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o16_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o16_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o16_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o16_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o16_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o16_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o16_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o16_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o16_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o16_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o16_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o16_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o16_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o17_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o17_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o17_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o17_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o17_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o17_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o17_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o17_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o17_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o17_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o17_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o17_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o17_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o17_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o17_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o17_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o17_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o17_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o17_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o17_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o17_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o17_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o17_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o17_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o18_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o18_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o18_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o18_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o18_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o18_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o18_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o18_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o18_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o18_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o18_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o18_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o18_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o18_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o18_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o18_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o18_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o18_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o18_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o18_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o18_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o18_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o18_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o18_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o19_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o19_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o19_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o19_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o19_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o19_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o19_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o19_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o19_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o19_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o19_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o19_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o19_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o19_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o19_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o19_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o19_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o19_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o19_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o19_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o19_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o19_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o19_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o19_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o20_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o20_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o20_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o20_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o20_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o20_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o20_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o20_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o20_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o20_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o20_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o20_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o20_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o20_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o20_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o20_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o20_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o20_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o20_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o20_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o20_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o20_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o20_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o20_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o21_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o21_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o21_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o21_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o21_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o21_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o21_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o21_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o21_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o21_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o21_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o21_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o21_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o21_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o21_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o21_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o21_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o21_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o21_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o21_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o21_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o21_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o21_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o21_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o22_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o22_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o22_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o22_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o22_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o22_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o22_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o22_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o22_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o22_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o22_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o22_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o22_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o22_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o22_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o22_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o22_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o22_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o22_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o22_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o22_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o22_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o22_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o22_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o23_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o23_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o23_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o23_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o23_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o23_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o23_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o23_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o23_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o23_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o23_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o23_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o23_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o23_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o23_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o23_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o23_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o23_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o23_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o23_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o23_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o23_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o23_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o23_o24).
-  - exact (eq_ind_r (fun m => In m orientations) in_o24 product_o24_o01).
-  - exact (eq_ind_r (fun m => In m orientations) in_o09 product_o24_o02).
-  - exact (eq_ind_r (fun m => In m orientations) in_o14 product_o24_o03).
-  - exact (eq_ind_r (fun m => In m orientations) in_o07 product_o24_o04).
-  - exact (eq_ind_r (fun m => In m orientations) in_o21 product_o24_o05).
-  - exact (eq_ind_r (fun m => In m orientations) in_o01 product_o24_o06).
-  - exact (eq_ind_r (fun m => In m orientations) in_o13 product_o24_o07).
-  - exact (eq_ind_r (fun m => In m orientations) in_o17 product_o24_o08).
-  - exact (eq_ind_r (fun m => In m orientations) in_o23 product_o24_o09).
-  - exact (eq_ind_r (fun m => In m orientations) in_o19 product_o24_o10).
-  - exact (eq_ind_r (fun m => In m orientations) in_o15 product_o24_o11).
-  - exact (eq_ind_r (fun m => In m orientations) in_o03 product_o24_o12).
-  - exact (eq_ind_r (fun m => In m orientations) in_o04 product_o24_o13).
-  - exact (eq_ind_r (fun m => In m orientations) in_o12 product_o24_o14).
-  - exact (eq_ind_r (fun m => In m orientations) in_o18 product_o24_o15).
-  - exact (eq_ind_r (fun m => In m orientations) in_o08 product_o24_o16).
-  - exact (eq_ind_r (fun m => In m orientations) in_o16 product_o24_o17).
-  - exact (eq_ind_r (fun m => In m orientations) in_o11 product_o24_o18).
-  - exact (eq_ind_r (fun m => In m orientations) in_o22 product_o24_o19).
-  - exact (eq_ind_r (fun m => In m orientations) in_o05 product_o24_o20).
-  - exact (eq_ind_r (fun m => In m orientations) in_o20 product_o24_o21).
-  - exact (eq_ind_r (fun m => In m orientations) in_o10 product_o24_o22).
-  - exact (eq_ind_r (fun m => In m orientations) in_o02 product_o24_o23).
-  - exact (eq_ind_r (fun m => In m orientations) in_o06 product_o24_o24).
+  intros a b Ha Hb. rewrite orientations_z in *.
+  apply in_map_iff in Ha. destruct Ha as [za [<- Ha]].
+  apply in_map_iff in Hb. destruct Hb as [zb [<- Hb]].
+  rewrite <- to_r_mul. apply zmem_in.
+  pose proof zclosed as H. rewrite forallb_forall in H. specialize (H za Ha).
+  rewrite forallb_forall in H. exact (H zb Hb).
 Qed.
 Theorem group_inverses : forall a : mat, In a orientations -> exists b : mat, In b orientations /\ mmul a b = ident /\ mmul b a = ident.
 Proof.
@@ -3398,6 +3529,5 @@ Proof.
   - exact (ex_intro _ o06 (conj in_o06 inverse_o24)).
 Qed.
 
-Definition all_claims := (closed_form, orthogonality, unit_determinant, orientations_count, grid_orientations, orientations_distinct, gimbal_lock_at_90, gimbal_lock_at_m90, group_closed, group_inverses).
-Print Assumptions orthogonality.
+Definition all_claims := (closed_form, orthogonality, unit_determinant, orientations_count, grid_orientations, orientations_distinct, gimbal_lock_at_90, gimbal_lock_at_m90, quaternion_o01, axis_angle_o01, quaternion_o02, axis_angle_o02, quaternion_o03, axis_angle_o03, quaternion_o04, axis_angle_o04, quaternion_o05, axis_angle_o05, quaternion_o06, axis_angle_o06, quaternion_o07, axis_angle_o07, quaternion_o08, axis_angle_o08, quaternion_o09, axis_angle_o09, quaternion_o10, axis_angle_o10, quaternion_o11, axis_angle_o11, quaternion_o12, axis_angle_o12, quaternion_o13, axis_angle_o13, quaternion_o14, axis_angle_o14, quaternion_o15, axis_angle_o15, quaternion_o16, axis_angle_o16, quaternion_o17, axis_angle_o17, quaternion_o18, axis_angle_o18, quaternion_o19, axis_angle_o19, quaternion_o20, axis_angle_o20, quaternion_o21, axis_angle_o21, quaternion_o22, axis_angle_o22, quaternion_o23, axis_angle_o23, quaternion_o24, axis_angle_o24, group_closed, group_inverses).
 Print Assumptions all_claims.

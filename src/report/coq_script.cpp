@@ -611,9 +611,8 @@ std::string coq_script(const coq_input& in) {
   const convention& conv = in.conv;
   std::string out = "(* rotproof: a Coq proof of what `rotproof prove` certifies for " + conv.name + " (" +
                     conv.full_id() + ", R = " + conv.product_string() + "), step " + std::to_string(in.step) +
-                    ".\n   Check it: coqc FILE. Main theorems:";
-  for (const std::string& t : main) out += " " + t;
-  out += ".\n   Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);\n"
+                    ".\n   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (" +
+                    std::to_string(main.size()) + " of them).\n   Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);\n"
          "   the tactics only check it (ring, lra on numbers), none searches for a proof. *)\n";
   out += prelude;
   out += closed_form_section(in);

@@ -27,7 +27,7 @@ foreach(c ${checked})
              COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${c} ${mode})
   endforeach()
 endforeach()
-foreach(kind closed-form-sign grid-entry cofactor gimbal-lock composition)
+foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composition)
   add_test(NAME coq:refute:${kind} COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${kind})
 endforeach()
 # A self-test of the assumption check: an axiom of our own must be caught.

@@ -13,7 +13,6 @@ expect_refusal() {
   fi
 }
 expect_refusal "step-90 grid only" prove --emit coq --step 45
-expect_refusal "does not state the encodings theorem" prove encodings --emit coq
 expect_refusal "does not state the singularities theorem" prove singularities --emit coq
 expect_refusal "one convention" prove --emit coq --convention all
 expect_refusal "excludes" prove --emit coq --format json

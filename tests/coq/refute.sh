@@ -21,6 +21,9 @@ case $kind in
   gimbal-lock)  # the surviving combination at the first pole: t1 - t3 instead of t1 + t3
     lemma=gimbal_lock_at_90
     perl -0pi -e 's/(Theorem gimbal_lock_at_90 : forall t1 t3 : R,\n  rot t1 \(deg 90\) t3 = rot \(t1) \+ t3/$1 - t3/; s/(Proof.\n  intros t1 t3. rewrite !closed_form, cos_deg_90, sin_deg_90, )cos_plus, sin_plus/$1cos_minus, sin_minus/' "$f" ;;
+  quaternion)  # one quaternion component: w of orientation 2 negated
+    lemma=quaternion_o02
+    perl -pi -e 's/^(Lemma quaternion_o02 : qmat )\(([^)]*\)?[^)]*)\)/$1(-($2))/' "$f" ;;
   composition)  # one entry of the composition table: o02 o03 said to be o02 o03's neighbour
     lemma=product_o02_o03
     perl -pi -e 'if (/^Lemma product_o02_o03 : mmul o02 o03 = o(\d\d)\./) { my $k = sprintf("%02d", $1 % 24 + 1); s/= o\d\d\./= o$k./; s/(cbv \[mmul o02 o03 )o\d\d/$1o$k/ }' "$f" ;;
