@@ -1,7 +1,8 @@
 (* rotproof: a Coq proof of what `rotproof prove` certifies for heading-attitude-bank (intrinsic-YZX, R = Ry(heading) Rz(attitude) Rx(bank)), step 90.
    Check it: coqc FILE. The main theorems are gathered in all_claims at the end (58 of them).
    Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);
-   the tactics only check it (ring, lra on numbers), none searches for a proof. *)
+   the tactics only check it (ring, field, lra, and the kernel computing in Z), none searches
+   for a proof. *)
 Require Import ZArith Reals Lra List.
 Import ListNotations.
 Open Scope R_scope.
@@ -1616,626 +1617,626 @@ Definition rodrigues (n1 n2 n3 c s : R) : mat :=
 Lemma quaternion_o01 : qmat (1) (0) (0) (0) = o01.
 Proof.
   apply mat_eq; cbv [qmat o01 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o01 : rodrigues (1) (0) (0) (cos (deg 0)) (sin (deg 0)) = o01.
 Proof.
   rewrite cos_deg_0, sin_deg_0. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o01 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o02 : qmat (sqrt(2)/2) (0) (sqrt(2)/2) (0) = o02.
 Proof.
   apply mat_eq; cbv [qmat o02 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o02 : rodrigues (0) (1) (0) (cos (deg 90)) (sin (deg 90)) = o02.
 Proof.
   rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o02 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o03 : qmat (0) (0) (1) (0) = o03.
 Proof.
   apply mat_eq; cbv [qmat o03 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o03 : rodrigues (0) (1) (0) (cos (deg 180)) (sin (deg 180)) = o03.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o03 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o04 : qmat (sqrt(2)/2) (0) (-sqrt(2)/2) (0) = o04.
 Proof.
   apply mat_eq; cbv [qmat o04 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o04 : rodrigues (0) (-1) (0) (cos (deg 90)) (sin (deg 90)) = o04.
 Proof.
   rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o04 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o05 : qmat (sqrt(2)/2) (0) (0) (sqrt(2)/2) = o05.
 Proof.
   apply mat_eq; cbv [qmat o05 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o05 : rodrigues (0) (0) (1) (cos (deg 90)) (sin (deg 90)) = o05.
 Proof.
   rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o05 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o06 : qmat (1/2) (1/2) (1/2) (1/2) = o06.
 Proof.
   apply mat_eq; cbv [qmat o06 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o06 : rodrigues (sqrt(3)/3) (sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o06.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o06 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 Lemma quaternion_o07 : qmat (0) (sqrt(2)/2) (sqrt(2)/2) (0) = o07.
 Proof.
   apply mat_eq; cbv [qmat o07 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
 Qed.
 Lemma axis_angle_o07 : rodrigues (sqrt(2)/2) (sqrt(2)/2) (0) (cos (deg 180)) (sin (deg 180)) = o07.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o07 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
 Qed.
 Lemma quaternion_o08 : qmat (1/2) (-1/2) (-1/2) (1/2) = o08.
 Proof.
   apply mat_eq; cbv [qmat o08 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o08 : rodrigues (-sqrt(3)/3) (-sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o08.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o08 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 Lemma quaternion_o09 : qmat (sqrt(2)/2) (0) (0) (-sqrt(2)/2) = o09.
 Proof.
   apply mat_eq; cbv [qmat o09 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o09 : rodrigues (0) (0) (-1) (cos (deg 90)) (sin (deg 90)) = o09.
 Proof.
   rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o09 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o10 : qmat (1/2) (-1/2) (1/2) (-1/2) = o10.
 Proof.
   apply mat_eq; cbv [qmat o10 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o10 : rodrigues (-sqrt(3)/3) (sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o10.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o10 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 Lemma quaternion_o11 : qmat (0) (sqrt(2)/2) (-sqrt(2)/2) (0) = o11.
 Proof.
   apply mat_eq; cbv [qmat o11 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
 Qed.
 Lemma axis_angle_o11 : rodrigues (sqrt(2)/2) (-sqrt(2)/2) (0) (cos (deg 180)) (sin (deg 180)) = o11.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o11 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
 Qed.
 Lemma quaternion_o12 : qmat (1/2) (1/2) (-1/2) (-1/2) = o12.
 Proof.
   apply mat_eq; cbv [qmat o12 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o12 : rodrigues (sqrt(3)/3) (-sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o12.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o12 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 Lemma quaternion_o13 : qmat (sqrt(2)/2) (sqrt(2)/2) (0) (0) = o13.
 Proof.
   apply mat_eq; cbv [qmat o13 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o13 : rodrigues (1) (0) (0) (cos (deg 90)) (sin (deg 90)) = o13.
 Proof.
   rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o13 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o14 : qmat (1/2) (1/2) (1/2) (-1/2) = o14.
 Proof.
   apply mat_eq; cbv [qmat o14 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o14 : rodrigues (sqrt(3)/3) (sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o14.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o14 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 Lemma quaternion_o15 : qmat (0) (0) (sqrt(2)/2) (-sqrt(2)/2) = o15.
 Proof.
   apply mat_eq; cbv [qmat o15 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o15 : rodrigues (0) (sqrt(2)/2) (-sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o15.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o15 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma quaternion_o16 : qmat (1/2) (1/2) (-1/2) (1/2) = o16.
 Proof.
   apply mat_eq; cbv [qmat o16 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o16 : rodrigues (sqrt(3)/3) (-sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o16.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o16 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 Lemma quaternion_o17 : qmat (0) (1) (0) (0) = o17.
 Proof.
   apply mat_eq; cbv [qmat o17 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o17 : rodrigues (1) (0) (0) (cos (deg 180)) (sin (deg 180)) = o17.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o17 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o18 : qmat (0) (sqrt(2)/2) (0) (-sqrt(2)/2) = o18.
 Proof.
   apply mat_eq; cbv [qmat o18 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o18 : rodrigues (sqrt(2)/2) (0) (-sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o18.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o18 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma quaternion_o19 : qmat (0) (0) (0) (1) = o19.
 Proof.
   apply mat_eq; cbv [qmat o19 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o19 : rodrigues (0) (0) (1) (cos (deg 180)) (sin (deg 180)) = o19.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o19 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o20 : qmat (0) (sqrt(2)/2) (0) (sqrt(2)/2) = o20.
 Proof.
   apply mat_eq; cbv [qmat o20 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o20 : rodrigues (sqrt(2)/2) (0) (sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o20.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o20 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma quaternion_o21 : qmat (sqrt(2)/2) (-sqrt(2)/2) (0) (0) = o21.
 Proof.
   apply mat_eq; cbv [qmat o21 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o21 : rodrigues (-1) (0) (0) (cos (deg 90)) (sin (deg 90)) = o21.
 Proof.
   rewrite cos_deg_90, sin_deg_90. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o21 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma quaternion_o22 : qmat (1/2) (-1/2) (1/2) (1/2) = o22.
 Proof.
   apply mat_eq; cbv [qmat o22 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o22 : rodrigues (-sqrt(3)/3) (sqrt(3)/3) (sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o22.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o22 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 Lemma quaternion_o23 : qmat (0) (0) (sqrt(2)/2) (sqrt(2)/2) = o23.
 Proof.
   apply mat_eq; cbv [qmat o23 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma axis_angle_o23 : rodrigues (0) (sqrt(2)/2) (sqrt(2)/2) (cos (deg 180)) (sin (deg 180)) = o23.
 Proof.
   rewrite cos_deg_180, sin_deg_180. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o23 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (-1) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (1/2) (0)). field.
-  - apply (by_radicals _ _ (-1/2) (0)). field.
+  - apply (by_radicals _ _ (-1) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (1/2) (0)). lra.
+  - apply (by_radicals _ _ (-1/2) (0)). lra.
 Qed.
 Lemma quaternion_o24 : qmat (1/2) (-1/2) (-1/2) (-1/2) = o24.
 Proof.
   apply mat_eq; cbv [qmat o24 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
 Qed.
 Lemma axis_angle_o24 : rodrigues (-sqrt(3)/3) (-sqrt(3)/3) (-sqrt(3)/3) (cos (deg 120)) (sin (deg 120)) = o24.
 Proof.
   rewrite cos_deg_120, sin_deg_120. apply mat_eq; cbv [rodrigues madd mscale cross mmul ident o24 m11 m12 m13 m21 m22 m23 m31 m32 m33].
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (1/3)). field.
-  - apply (by_radicals _ _ (0) (0)). field.
-  - apply (by_radicals _ _ (0) (-1/3)). field.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (1/3)). lra.
+  - apply (by_radicals _ _ (0) (0)). lra.
+  - apply (by_radicals _ _ (0) (-1/3)). lra.
 Qed.
 
 (* group: the composition table (each product of two orientations is the tabulated one),

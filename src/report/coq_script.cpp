@@ -443,7 +443,7 @@ std::string radical_steps(const std::array<std::array<coq_radical_cofactors, 3>,
   std::string out;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      out += "  - apply (by_radicals _ _ (" + cert[i][j].q2 + ") (" + cert[i][j].q3 + ")). field.\n";
+      out += "  - apply (by_radicals _ _ (" + cert[i][j].q2 + ") (" + cert[i][j].q3 + ")). lra.\n";
   return out;
 }
 
@@ -613,7 +613,8 @@ std::string coq_script(const coq_input& in) {
                     conv.full_id() + ", R = " + conv.product_string() + "), step " + std::to_string(in.step) +
                     ".\n   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (" +
                     std::to_string(main.size()) + " of them).\n   Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);\n"
-         "   the tactics only check it (ring, lra on numbers), none searches for a proof. *)\n";
+         "   the tactics only check it (ring, field, lra, and the kernel computing in Z), none searches\n"
+         "   for a proof. *)\n";
   out += prelude;
   out += closed_form_section(in);
   if (selected(in, "orthogonality")) out += orthogonality_section(in);
