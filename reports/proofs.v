@@ -3530,5 +3530,5 @@ Proof.
   - exact (ex_intro _ o06 (conj in_o06 inverse_o24)).
 Qed.
 
+(* The main theorems together: append Print Assumptions all_claims. to see their axioms. *)
 Definition all_claims := (closed_form, orthogonality, unit_determinant, orientations_count, grid_orientations, orientations_distinct, gimbal_lock_at_90, gimbal_lock_at_m90, quaternion_o01, axis_angle_o01, quaternion_o02, axis_angle_o02, quaternion_o03, axis_angle_o03, quaternion_o04, axis_angle_o04, quaternion_o05, axis_angle_o05, quaternion_o06, axis_angle_o06, quaternion_o07, axis_angle_o07, quaternion_o08, axis_angle_o08, quaternion_o09, axis_angle_o09, quaternion_o10, axis_angle_o10, quaternion_o11, axis_angle_o11, quaternion_o12, axis_angle_o12, quaternion_o13, axis_angle_o13, quaternion_o14, axis_angle_o14, quaternion_o15, axis_angle_o15, quaternion_o16, axis_angle_o16, quaternion_o17, axis_angle_o17, quaternion_o18, axis_angle_o18, quaternion_o19, axis_angle_o19, quaternion_o20, axis_angle_o20, quaternion_o21, axis_angle_o21, quaternion_o22, axis_angle_o22, quaternion_o23, axis_angle_o23, quaternion_o24, axis_angle_o24, group_closed, group_inverses).
-Print Assumptions all_claims.

@@ -637,12 +637,13 @@ std::string coq_script(const coq_input& in) {
   if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
   if (selected(in, "encodings")) out += encodings_section(in);
   if (selected(in, "group")) out += group_section(in);
-  // One Print Assumptions costs about 1.2 s (it walks the Reals library): one, of a
-  // statement that uses every main theorem, so its axioms are theirs together.
+  // Every main theorem in one term, so that one `Print Assumptions all_claims.` lists the
+  // axioms of them all. The script does not print it itself: that costs about 1.5 s (it
+  // walks the Reals library), so tests/coq asks for it once, not in every convention's run.
+  out += "(* The main theorems together: append Print Assumptions all_claims. to see their axioms. *)\n";
   out += "Definition all_claims := (";
   for (std::size_t k = 0; k < main.size(); ++k) out += (k > 0 ? ", " : "") + main[k];
   out += ").\n";
-  out += "Print Assumptions all_claims.\n";
   return out;
 }
 

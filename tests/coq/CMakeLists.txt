@@ -23,8 +23,14 @@ foreach(c ${checked})
     if(ROTPROOF_SANITIZE AND mode STREQUAL passive)
       continue()
     endif()
+    # The assumption check on heading-attitude-bank's runs (the statements of every other
+    # convention use the same definitions and lemmas of the standard library).
+    set(assumptions "")
+    if(c STREQUAL intrinsic-YZX)
+      set(assumptions assumptions)
+    endif()
     add_test(NAME coq:${c}:${mode}
-             COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${c} ${mode})
+             COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${c} ${mode} ${assumptions})
   endforeach()
 endforeach()
 foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composition)

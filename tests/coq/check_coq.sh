@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# One Coq proof checked: check_coq.sh ROTPROOF COQC CONVENTION active|passive.
+# One Coq proof checked: check_coq.sh ROTPROOF COQC CONVENTION active|passive [assumptions].
 # Emits `rotproof prove --emit coq`, refuses a file that admits anything or declares its own
-# axioms, runs coqc on it, and checks that Print Assumptions of every main theorem names only
-# the standard library's real-number axioms. Prints the coqc time.
+# axioms, and runs coqc on it. With "assumptions", Print Assumptions of the orthogonality
+# theorem and of all_claims (every main theorem) is appended first, and must name only the
+# standard library's real-number axioms (about 1.5 s each, so asked for in a few runs only).
+# Prints the coqc time.
 set -euo pipefail
-rotproof=$1 coqc=$2 convention=$3 mode=$4
+rotproof=$1 coqc=$2 convention=$3 mode=$4 assumptions=${5:-}
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -15,11 +17,17 @@ passive=()
 if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture)\b' "$tmp/proofs.v"; then
   echo "FAIL: the emitted file assumes something (lines above)"; exit 1
 fi
+if [ "$assumptions" = assumptions ]; then
+  printf 'Print Assumptions orthogonality.\nPrint Assumptions all_claims.\n' >>"$tmp/proofs.v"
+fi
 start=$(date +%s%N)
 if ! (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
   cat "$tmp/coqc.out"; echo "FAIL: coqc rejected the proof of $convention ($mode)"; exit 1
 fi
 end=$(date +%s%N)
-bash "$here/check_assumptions.sh" "$tmp/coqc.out"
+if [ "$assumptions" = assumptions ]; then
+  bash "$here/check_assumptions.sh" "$tmp/coqc.out"
+  cat "$tmp/coqc.out"
+fi
 ms=$(( (end - start) / 1000000 ))
 echo "coqc accepted $convention ($mode) in $((ms / 1000)).$(printf %03d $((ms % 1000))) s"
