@@ -586,6 +586,8 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
   std::vector<std::string> out{"closed_form"};  // every other theorem rests on it
   if (selected(in, "orthogonality")) out.push_back("orthogonality");
   if (selected(in, "unit-determinant")) out.push_back("unit_determinant");
+  if (selected(in, "grid") && !selected(in, "twenty-four"))  // else grid_orientations gathers them
+    for (const combination& c : combinations(in)) out.push_back(grid_name(c.degrees));
   if (selected(in, "twenty-four")) {
     out.push_back("orientations_count");
     out.push_back("grid_orientations");
