@@ -3,7 +3,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # rotproof_catch_test(NAME SOURCES... [LIBS libs...]): a Catch2 executable registered with CTest.
-option(ROTPROOF_EXHAUSTIVE_TESTS "Register the [exhaustive] Catch2 test cases (large grids)" ON)
+option(ROTPROOF_EXHAUSTIVE_TESTS "Register the exhaustive tests: the [exhaustive] Catch2 cases (large grids) and coqc on all 48 conventions" ON)
 
 function(rotproof_catch_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})

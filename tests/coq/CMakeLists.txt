@@ -8,9 +8,10 @@ if(NOT ROTPROOF_COQC)
 endif()
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(sequences XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)
-if(ROTPROOF_SANITIZE)
-  # The sanitized binary emits the same text several times slower: one convention is enough
-  # there (the others are checked by the g++ and clang++ builds).
+if(ROTPROOF_SANITIZE OR NOT ROTPROOF_EXHAUSTIVE_TESTS)
+  # The emitted text is the same from every build (./run compares the reports of g++ and
+  # clang++ byte for byte): the 48 coqc runs are made once, in the g++ build; the clang++ and
+  # sanitizer builds check heading-attitude-bank (active) and the refutations.
   set(checked intrinsic-YZX)
 else()
   set(checked)
@@ -20,7 +21,7 @@ else()
 endif()
 foreach(c ${checked})
   foreach(mode active passive)
-    if(ROTPROOF_SANITIZE AND mode STREQUAL passive)
+    if((ROTPROOF_SANITIZE OR NOT ROTPROOF_EXHAUSTIVE_TESTS) AND mode STREQUAL passive)
       continue()
     endif()
     # The assumption check on heading-attitude-bank's runs (the statements of every other
