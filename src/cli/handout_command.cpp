@@ -6,6 +6,7 @@
 #include "output.hpp"
 #include "report/handout_cairo.hpp"
 #include "report/handout_html.hpp"
+#include "report/handout_page.hpp"
 #include "report/handout_tikz.hpp"
 #include "rotproof/table_builder.hpp"
 
@@ -19,9 +20,10 @@ CLI::App* setup_handout(CLI::App& app, handout_options& options) {
   add_step_option(sub, options.step);
   add_threads_option(sub, options.threads);
   sub->add_option("--format", options.format,
-                  "Output format: pdf, svg (cairo, vector), tex (LaTeX + TikZ) or html (one page, inline SVG); "
-                  "default pdf")
-      ->check(CLI::IsMember({"pdf", "svg", "tex", "html"}));
+                  "Output format: pdf, svg (cairo, vector), tex (LaTeX + TikZ), html (one page, inline SVG) or "
+                  "page (one self-contained interactive HTML file: a slider per angle over the grid, the aeroplane "
+                  "redrawn, the exact values of the combination; steps 90, 45, 30 and 15 only); default pdf")
+      ->check(CLI::IsMember({"pdf", "svg", "tex", "html", "page"}));
   add_output_option(sub, options.output);
   sub->footer("Exit status: 0 success, 2 bad command line, 3 the output file could not be written.\n");
   return sub;
@@ -30,7 +32,13 @@ CLI::App* setup_handout(CLI::App& app, handout_options& options) {
 int run_handout(const handout_options& options) {
   use_threads(options.threads);
   const convention conv = options.convention.resolve();
+  if (options.format == "page" && !handout::page_step_supported(options.step))
+    throw usage_error("handout --format page draws the steps 90, 45, 30 and 15, not " + std::to_string(options.step));
   const orientation_table table = build_orientation_table(conv, options.step);
+  if (options.format == "page") {
+    emit(options.output, handout::handout_to_page(table, conv));
+    return exit_ok;
+  }
   const handout::handout_content content = handout::build_handout(table, conv);
   std::string bytes;
   if (options.format == "svg") bytes = handout::handout_to_svg(content);

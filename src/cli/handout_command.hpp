@@ -1,5 +1,5 @@
 /// @file
-/// `rotproof handout [--convention C] [--passive] [--step S] [--format pdf|svg|tex|html] [-o FILE]`.
+/// `rotproof handout [--convention C] [--passive] [--step S] [--format pdf|svg|tex|html|page] [-o FILE]`.
 #pragma once
 
 #include "convention_option.hpp"
@@ -14,7 +14,7 @@ struct handout_options {
   convention_choice convention;
   int step = 90;                ///< grid step in degrees (validated by add_step_option)
   unsigned threads = 0;         ///< --threads; 0: the default (ROTPROOF_THREADS, else one per core)
-  std::string format = "pdf";   ///< pdf, svg, tex or html
+  std::string format = "pdf";   ///< pdf, svg, tex, html or page
   std::string output;           ///< empty: stdout
 };
 

@@ -9,6 +9,10 @@ add_library(rotproof_report
   handout_content.cpp
   handout_geometry.cpp
   handout_html.cpp
+  handout_page.cpp
+  handout_page_data.cpp
+  handout_page_script.cpp
+  handout_page_style.cpp
   handout_tikz.cpp
   maxima_script.cpp
   table_csv.cpp

@@ -1,0 +1,267 @@
+/// @file
+/// The interactive page's script: builds the sliders, looks the exact values up, draws the SVG.
+#include "report/handout_page.hpp"
+
+namespace rotproof::handout {
+
+// The drawing follows aeroplane_figure() (handout_geometry.hpp): the same projection, model,
+// painter's order, body axes, tripod and, at a singularity, the two coinciding rotation axes.
+// The exact strings are shown exactly as rotproof wrote them; doubles for the drawing come
+// from reading those strings (integers, + - * /, parentheses and sqrt only).
+const char* handout_page_script() {
+  return R"JS("use strict";
+(function () {
+  var data = JSON.parse(document.getElementById("rotproof-data").textContent);
+  var svgNS = "http://www.w3.org/2000/svg";
+  var step = data.step, n = 360 / step, names = data.names, rows = data.orientations, strings = data.strings;
+  var rad = Math.PI / 180;
+  var ca = Math.cos(data.view.azimuth * rad), sa = Math.sin(data.view.azimuth * rad);
+  var ce = Math.cos(data.view.elevation * rad), se = Math.sin(data.view.elevation * rad);
+  var ROW = {index: 0, angles: 1, singular: 4, matrix: 5, quaternion: 14, axis: 18, angle: 21, cos: 22};
+
+  function project(w) {
+    var toward = -sa * w[0] + ca * w[2];
+    return [ca * w[0] + sa * w[2], ce * w[1] - se * toward, se * w[1] + ce * toward];
+  }
+
+  function evaluate(text) {
+    var at = 0;
+    function fail(why) { throw new Error("cannot read the exact value '" + text + "': " + why + " at " + at); }
+    function skip() { while (text.charAt(at) === " ") at++; }
+    function sum() {
+      var v = product();
+      for (;;) {
+        skip();
+        var c = text.charAt(at);
+        if (c === "+") { at++; v += product(); } else if (c === "-") { at++; v -= product(); } else return v;
+      }
+    }
+    function product() {
+      var v = unary();
+      for (;;) {
+        skip();
+        var c = text.charAt(at);
+        if (c === "*") { at++; v *= unary(); } else if (c === "/") { at++; v /= unary(); } else return v;
+      }
+    }
+    function unary() { skip(); if (text.charAt(at) === "-") { at++; return -unary(); } return atom(); }
+    function parenthesised() {
+      if (text.charAt(at) !== "(") fail("expected (");
+      at++;
+      var v = sum();
+      skip();
+      if (text.charAt(at) !== ")") fail("expected )");
+      at++;
+      return v;
+    }
+    function atom() {
+      skip();
+      if (text.substr(at, 4) === "sqrt") { at += 4; return Math.sqrt(parenthesised()); }
+      if (text.charAt(at) === "(") return parenthesised();
+      var digits = /^[0-9]+/.exec(text.slice(at));
+      if (!digits) fail("expected a number");
+      at += digits[0].length;
+      return Number(digits[0]);
+    }
+    var value = sum();
+    skip();
+    if (at !== text.length) fail("unexpected text");
+    return value;
+  }
+
+  // The rotation that turns the aeroplane: the table's matrix, transposed when passive.
+  var activeCache = {};
+  function activeMatrix(r) {
+    if (activeCache[r]) return activeCache[r];
+    var row = rows[r], m = [[0, 0, 0], [0, 0, 0], [0, 0, 0]];
+    for (var i = 0; i < 3; i++)
+      for (var j = 0; j < 3; j++) {
+        var value = evaluate(strings[row[ROW.matrix + 3 * i + j]]);
+        if (data.passive) m[j][i] = value; else m[i][j] = value;
+      }
+    return (activeCache[r] = m);
+  }
+  function times(m, v) {
+    return [m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2], m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+            m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]];
+  }
+  function unit(k) { var e = [0, 0, 0]; e[k] = 1; return e; }
+
+  // Every grid combination of each orientation, in the table's order (angles in [0, 360)).
+  var combinations = rows.map(function () { return []; });
+  data.grid.forEach(function (r, g) {
+    combinations[r].push([Math.floor(g / (n * n)) * step, (Math.floor(g / n) % n) * step, (g % n) * step]);
+  });
+
+  function element(name, attributes, parent) {
+    var e = document.createElementNS(svgNS, name);
+    for (var key in attributes) e.setAttribute(key, String(attributes[key]));
+    if (parent) parent.appendChild(e);
+    return e;
+  }
+  function html(name, attributes, parent, text) {
+    var e = document.createElement(name);
+    for (var key in attributes) e.setAttribute(key, attributes[key]);
+    if (text !== undefined) e.textContent = text;
+    if (parent) parent.appendChild(e);
+    return e;
+  }
+  function strokeOf(colour, width, dash) {
+    var a = {stroke: colour, "stroke-width": width, "stroke-linejoin": "round"};
+    if (dash === "dashed") a["stroke-dasharray"] = "3 2";
+    if (dash === "dotted") { a["stroke-dasharray"] = "0.01 " + 2 * width; a["stroke-linecap"] = "round"; }
+    return a;
+  }
+  function withStroke(a, s) { for (var k in s) a[k] = s[k]; return a; }
+  function pointsText(points) { return points.map(function (p) { return p[0] + "," + p[1]; }).join(" "); }
+  function arrowHead(parent, from, to, length, colour) {
+    var dx = to[0] - from[0], dy = to[1] - from[1], norm = Math.hypot(dx, dy);
+    if (norm < 1e-9) return;  // an axis seen end-on has no direction on the page
+    var ux = dx / norm, uy = dy / norm, half = 0.35 * length;
+    element("polygon", {points: pointsText([to, [to[0] - length * ux - half * uy, to[1] - length * uy + half * ux],
+                                            [to[0] - length * ux + half * uy, to[1] - length * uy - half * ux]]),
+                        fill: colour, stroke: "none"}, parent);
+  }
+  function label(parent, at, text, size, italic, attributes) {
+    var a = {x: at[0], y: at[1] + 0.35 * size, "font-size": size, "text-anchor": "middle"};
+    if (italic) a["font-style"] = "italic";
+    for (var k in attributes || {}) a[k] = attributes[k];
+    element("text", a, parent).textContent = text;
+  }
+
+  var svg = document.getElementById("picture");
+  var box = svg.viewBox.baseVal;
+  var scale = data.fill * Math.min(box.width, box.height), center = [box.width / 2, box.height / 2];
+  function place(origin, length, world) {
+    var p = project(world);
+    return [origin[0] + length * p[0], origin[1] - length * p[1]];
+  }
+
+  function draw(r) {
+    while (svg.firstChild) svg.removeChild(svg.firstChild);
+    var m = activeMatrix(r), dark = "#595959", grey = "#8c8c8c";
+    var parts = data.model.map(function (part) {
+      var depth = 0, points = part.points.map(function (p) {
+        var world = times(m, p);
+        depth += project(world)[2];
+        return place(center, scale, world);
+      });
+      return {part: part, points: points, depth: depth / part.points.length};
+    });
+    parts.sort(function (a, b) { return a.depth - b.depth; });  // far to near; stable for ties
+    parts.forEach(function (d) {
+      element("polygon", withStroke({points: pointsText(d.points), fill: d.part.fill, "data-part": d.part.part},
+                                    strokeOf(d.part.stroke, d.part.width, d.part.dash)), svg);
+    });
+    var lines = [], axisNames = ["x", "y", "z"], worldNames = ["X", "Y", "Z"];
+    for (var k = 0; k < 3; k++) {
+      var world = times(m, unit(k)), tip = place(center, data.axis_length * scale, world);
+      arrowHead(svg, center, tip, 3.5, dark);
+      lines.push([{x1: center[0], y1: center[1], x2: tip[0], y2: tip[1], id: "body-axis-" + axisNames[k],
+                   "data-role": "body-axis"}, strokeOf(dark, 0.5, "dashed")]);
+    }
+    var tripod = Math.min(14, 0.12 * Math.min(box.width, box.height)), origin = [tripod * 0.9, box.height - tripod * 0.6];
+    for (k = 0; k < 3; k++) {
+      var end = place(origin, tripod, unit(k));
+      arrowHead(svg, origin, end, 2.5, grey);
+      lines.push([{x1: origin[0], y1: origin[1], x2: end[0], y2: end[1], id: "world-axis-" + worldNames[k],
+                   "data-role": "world-axis"}, strokeOf(grey, 0.6, "solid")]);
+    }
+    var row = rows[r], singular = row[ROW.singular] === 1, texts = [];
+    if (singular) {
+      // The first rotation's axis and the third's lie on one line (as on the handout's page 1):
+      // intrinsic, the first is the world's and the third the body's; extrinsic, the reverse.
+      var first = data.axes[0], third = data.axes[2], intrinsic = data.frame === "intrinsic";
+      var firstAxis = intrinsic ? unit(first) : times(m, unit(first));
+      var thirdAxis = intrinsic ? times(m, unit(third)) : unit(third);
+      var same = firstAxis[0] * thirdAxis[0] + firstAxis[1] * thirdAxis[1] + firstAxis[2] * thirdAxis[2] > 0;
+      var reach = 1.3 * scale, beyond = reach + 0.22 * scale;
+      [[firstAxis, "dashed", 0.9, names[0], true, "first"], [thirdAxis, "dotted", 1.6, names[2], !same, "third"]]
+        .forEach(function (c) {
+          var a = place(center, -reach, c[0]), b = place(center, reach, c[0]);
+          lines.push([{x1: a[0], y1: a[1], x2: b[0], y2: b[1], id: "coinciding-axis-" + c[5], "data-role": "rotation-axis"},
+                      strokeOf("#000000", c[2], c[1])]);
+          texts.push([place(center, c[4] ? beyond : -beyond, c[0]), c[3] + " axis", 6.5, false]);
+        });
+    }
+    lines.forEach(function (l) { element("line", withStroke(l[0], l[1]), svg); });
+    for (k = 0; k < 3; k++)
+      label(svg, place(center, (data.axis_length + 0.16) * scale, times(m, unit(k))), axisNames[k], 6.5, true);
+    for (k = 0; k < 3; k++) label(svg, place(origin, tripod + 4.5, unit(k)), worldNames[k], 5.5, false);
+    texts.forEach(function (t) { label(svg, t[0], t[1], t[2], t[3]); });
+  }
+
+  // ---- the controls and the values beside the picture ----------------------------------------
+  var form = document.getElementById("sliders"), sliders = [], outputs = [];
+  html("p", {}, form, data.product + "  (rotations applied in this order, " + data.frame +
+       (data.passive ? ", passive" : ", active") + ")");
+  for (var s = 0; s < 3; s++) {
+    var row = html("label", {}, form);
+    html("span", {}, row, (s + 1) + ". " + names[s] + " (about " + "xyz".charAt(data.axes[s]) + ")");
+    sliders.push(html("input", {type: "range", id: "angle-" + s, min: -180, max: 180, step: step, value: 0,
+                                "aria-label": names[s]}, row));
+    outputs.push(html("output", {id: "angle-" + s + "-value", for: "angle-" + s}, row, "0"));
+  }
+  document.getElementById("view-note").textContent =
+    "Fixed view from azimuth " + data.view.azimuth + "\u00b0, elevation " + data.view.elevation +
+    "\u00b0: the dashed arrows x, y, z are the nose, the top and the right wing (R x, R y, R z of the active rotation); " +
+    "the grey tripod X, Y, Z is the world.";
+
+  var panel = document.getElementById("values");
+  var current = html("p", {id: "combination"}, panel);
+  var flag = html("p", {id: "singular", hidden: ""}, panel);
+  html("h2", {}, panel, "Exact matrix R" + (data.passive ? " (passive: rows are the nose, top, right wing)" : ""));
+  var matrix = html("table", {class: "matrix", id: "matrix"}, panel), cells = [];
+  for (var i = 0; i < 3; i++) {
+    var tr = html("tr", {}, matrix);
+    for (var j = 0; j < 3; j++) cells.push(html("td", {id: "m" + i + j}, tr));
+  }
+  function exactLine(caption, ids) {
+    var p = html("p", {}, panel, caption + " (");
+    var spans = ids.map(function (id, k) {
+      if (k > 0) p.appendChild(document.createTextNode(", "));
+      return html("span", {id: id, class: "exact"}, p);
+    });
+    p.appendChild(document.createTextNode(")"));
+    return {p: p, spans: spans};
+  }
+  var quaternion = exactLine("Quaternion q = (w, x, y, z) =", ["q-w", "q-x", "q-y", "q-z"]).spans;
+  var axisLine = exactLine("Axis", ["axis-0", "axis-1", "axis-2"]);
+  axisLine.p.appendChild(document.createTextNode(", angle "));
+  var angle = html("span", {id: "angle", class: "exact"}, axisLine.p);
+  var canonical = html("p", {id: "canonical"}, panel);
+  html("h2", {}, panel, "Other combinations of this grid with the same orientation");
+  var others = html("p", {id: "others"}, panel);
+
+  function update() {
+    var v = sliders.map(function (e) { return Number(e.value); });
+    v.forEach(function (value, k) { outputs[k].textContent = String(value); });
+    var index = v.map(function (value) { return (((value % 360) + 360) % 360) / step; });
+    var r = data.grid[(index[0] * n + index[1]) * n + index[2]], row = rows[r];
+    current.textContent = "Combination " + names.map(function (name, k) { return name + " " + v[k]; }).join(", ");
+    for (var k = 0; k < 9; k++) cells[k].textContent = strings[row[ROW.matrix + k]];
+    for (k = 0; k < 4; k++) quaternion[k].textContent = strings[row[ROW.quaternion + k]];
+    for (k = 0; k < 3; k++) axisLine.spans[k].textContent = strings[row[ROW.axis + k]];
+    angle.textContent = row[ROW.angle] >= 0 ? row[ROW.angle] + "\u00b0" : "arccos(" + strings[row[ROW.cos]] + ")";
+    canonical.textContent = "Canonical angles (orientation " + row[ROW.index] + " of " + rows.length + "): " +
+      names.map(function (name, k) { return name + " " + row[ROW.angles + k]; }).join(", ");
+    var mine = index.map(function (i) { return i * step; }).join(",");
+    var rest = combinations[r].filter(function (c) { return c.join(",") !== mine; });
+    others.textContent = rest.length === 0 ? "none" : rest.map(function (c) { return "(" + c.join(", ") + ")"; }).join(" ");
+    if (row[ROW.singular] === 1) {
+      flag.hidden = false;
+      flag.textContent = "SINGULAR (gimbal lock): the " + names[0] + " and " + names[2] + " axes coincide; only " +
+        data.families[String(row[ROW.angles + 1])] + " counts";
+    } else {
+      flag.hidden = true;
+      flag.textContent = "";
+    }
+    draw(r);
+  }
+  sliders.forEach(function (e) { e.addEventListener("input", update); });
+  update();
+})();
+)JS";
+}
+
+}  // namespace rotproof::handout
