@@ -9,8 +9,8 @@ const char* handout_page_style() {
 h1{font-size:1.4em;margin-bottom:.3em}
 .note{font-size:.85em;color:#333}
 .page{display:flex;flex-wrap:wrap;gap:1.5em;align-items:flex-start}
-.left{flex:0 0 auto}.right{flex:1 1 24em;font-size:.9em}
-#sliders label{display:grid;grid-template-columns:13em 1fr 3.5em;align-items:center;gap:.5em;margin:.3em 0}
+.left{flex:0 0 430px;max-width:430px}.right{flex:1 1 24em;font-size:.9em}
+#sliders label{display:grid;grid-template-columns:11em 1fr 3em;align-items:center;gap:.5em;margin:.3em 0}
 #sliders input{width:100%}
 #sliders output{font-variant-numeric:tabular-nums;text-align:right}
 #picture{border:1px solid #999;background:#fff;display:block}

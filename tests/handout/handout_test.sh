@@ -5,6 +5,7 @@
 set -uo pipefail
 bin=$1
 case_name=$2
+here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -24,7 +25,7 @@ case "$case_name" in
   cli)
     run 0 --help; has "$tmp/out" "handout"
     run 0 handout --help
-    has "$tmp/out" "{pdf,svg,tex,html}"; has "$tmp/out" "--convention"; has "$tmp/out" "--step"; has "$tmp/out" "Exit status"
+    has "$tmp/out" "{pdf,svg,tex,html,page}"; has "$tmp/out" "steps 90, 45, 30 and 15 only"; has "$tmp/out" "--convention"; has "$tmp/out" "--step"; has "$tmp/out" "Exit status"
     run 2 handout --step 7; has "$tmp/err" "7"
     run 2 handout --convention no-such-convention; has "$tmp/err" "no-such-convention"
     run 2 handout --format png; has "$tmp/err" "png"
@@ -37,7 +38,7 @@ case "$case_name" in
     run 3 handout -o "$tmp/no-such-dir/h.pdf"
     ;;
   reproducible)
-    for format in pdf svg tex html; do
+    for format in pdf svg tex html page; do
       run 0 handout --format "$format" -o "$tmp/a.$format"
       run 0 handout --format "$format" -o "$tmp/b.$format"
       cmp "$tmp/a.$format" "$tmp/b.$format" || fail "$format differs between two runs"
@@ -85,6 +86,44 @@ p = P(); p.feed(open(sys.argv[1], encoding="utf-8").read())
 assert p.svgs == 31, p.svgs
 assert p.cells == 24, p.cells
 PY
+    ;;
+  page)
+    # Each step a page draws: one self-contained file (nothing fetched), its data for that step.
+    for step in 90 45 30 15; do
+      run 0 handout --format page --step "$step" -o "$tmp/p$step.html"
+      python3 "$here/check_page_file.py" "$tmp/p$step.html" "$step" || fail "the step-$step page is not what it should be"
+    done
+    # Negative controls: a page that fetches something, or holds another step's grid, is refused.
+    sed 's|</body>|<img src="a.png" alt=""></body>|' "$tmp/p90.html" >"$tmp/p-fetch.html"
+    ! python3 "$here/check_page_file.py" "$tmp/p-fetch.html" 90 2>/dev/null || fail "a page that fetches was accepted"
+    ! python3 "$here/check_page_file.py" "$tmp/p45.html" 90 2>/dev/null || fail "the step-45 page passed as step 90"
+    rm "$tmp/p-fetch.html"
+    run 0 table --step 45 --format json -o "$tmp/t45.json"
+    python3 - "$tmp/p45.html" "$tmp/t45.json" <<'PY' || fail "the step-45 page's orientations differ from the table's"
+import json, re, sys
+data = json.loads(re.search(r'id="rotproof-data">(.*?)</script>', open(sys.argv[1]).read(), re.S).group(1))
+table = json.load(open(sys.argv[2]))
+s = data["strings"]
+assert len(data["orientations"]) == table["distinct"]
+for row, o in zip(data["orientations"], table["orientations"]):
+    assert row[0] == o["index"] and row[1:4] == list(o["angles"].values()), (row[:4], o["index"])
+    assert [s[i] for i in row[5:14]] == [e for r in o["matrix"] for e in r], o["index"]
+    assert [s[i] for i in row[14:18]] == list(o["quaternion"].values()), o["index"]
+PY
+    for step in 60 120 180 360; do
+      run 2 handout --format page --step "$step"; has "$tmp/err" "steps 90, 45, 30 and 15, not $step"
+      [ ! -s "$tmp/out" ] || fail "a refused step wrote to stdout"
+    done
+    # -o is atomic: a refused run leaves the old file as it was, a failed write leaves no file.
+    echo "before" >"$tmp/keep.html"
+    run 2 handout --format page --step 60 -o "$tmp/keep.html"
+    [ "$(cat "$tmp/keep.html")" = "before" ] || fail "a refused run changed the -o file"
+    run 0 handout --format page -o "$tmp/keep.html"
+    run 0 handout --format page
+    cmp -s "$tmp/out" "$tmp/keep.html" || fail "the page on stdout differs from the one written with -o"
+    run 3 handout --format page -o "$tmp/no-such-dir/p.html"
+    [ -z "$(ls -A "$tmp" | grep -v -e '^p[0-9]*\.html$' -e '^t45.json$' -e '^keep.html$' -e '^out$' -e '^err$')" ] ||
+      fail "left files behind: $(ls -A "$tmp")"
     ;;
   *) fail "unknown case" ;;
 esac
