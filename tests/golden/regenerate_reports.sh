@@ -19,3 +19,6 @@ done
 for format in pdf svg; do
   "$rotproof" handout --format "$format" -o "$out/handout.$format"
 done
+# The interactive page of the default convention at step 15 (about 0.9 MB, nearly all of it the
+# exact values of the 6,384 orientations and the orientation of each of the 13,824 combinations).
+"$rotproof" handout --format page --step 15 -o "$out/handout-page.html"
