@@ -197,7 +197,8 @@ const char* handout_page_script() {
        (data.passive ? ", passive" : ", active") + ")");
   for (var s = 0; s < 3; s++) {
     var row = html("label", {}, form);
-    html("span", {}, row, (s + 1) + ". " + names[s] + " (about " + "xyz".charAt(data.axes[s]) + ")");
+    var about = data.frame === "intrinsic" ? "the body " + "xyz".charAt(data.axes[s]) : "the world " + "XYZ".charAt(data.axes[s]);
+    html("span", {}, row, (s + 1) + ". " + names[s] + " (about " + about + ")");
     sliders.push(html("input", {type: "range", id: "angle-" + s, min: -180, max: 180, step: step, value: 0,
                                 "aria-label": names[s]}, row));
     outputs.push(html("output", {id: "angle-" + s + "-value", for: "angle-" + s}, row, "0"));

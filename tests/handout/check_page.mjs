@@ -9,7 +9,7 @@ import { execFileSync } from "node:child_process";
 import { existsSync, mkdtempSync, renameSync, rmSync, writeFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
-import { join } from "node:path";
+import { join, resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 
 const [rotproof, playwrightDir, outDir, mode] = process.argv.slice(2);
@@ -17,7 +17,7 @@ if (!rotproof || !playwrightDir || !outDir || (mode !== undefined && mode !== "-
   console.error("usage: node check_page.mjs ROTPROOF PLAYWRIGHT_DIR OUT_DIR [--self-test]");
   process.exit(2);
 }
-const { chromium } = createRequire(join(playwrightDir, "node_modules", "/"))("playwright-core");
+const { chromium } = createRequire(join(resolve(playwrightDir), "node_modules", "/"))("playwright-core");
 const work = mkdtempSync(join(tmpdir(), "rotproof-page-"));
 const started = Date.now();
 
@@ -67,7 +67,10 @@ async function readState(page) {
     const flag = document.getElementById("singular");
     return { box: svg.viewBox.baseVal.width + " " + svg.viewBox.baseVal.height, lines, polygons, shown,
              singular: flag.hidden ? null : flag.textContent,
-             sliders: [0, 1, 2].map((k) => Number(document.getElementById("angle-" + k).value)) };
+             sliders: [0, 1, 2].map((k) => Number(document.getElementById("angle-" + k).value)),
+             ranges: [0, 1, 2].map((k) => ["min", "max", "step"].map((a) => document.getElementById("angle-" + k)[a]).join(" ")),
+             labels: [...document.querySelectorAll("#sliders label span")].map((e) => e.textContent),
+             order: document.querySelector("#sliders p").textContent };
   });
 }
 
@@ -88,6 +91,21 @@ function checkState(state, c, combo, table) {
   if (state.sliders.join(",") !== combo.join(",")) say(`sliders at ${state.sliders}, expected ${combo}`);
   const o = table.byCombination.get(combo.map(mod360).join(","));
   if (!o) return [`${c.label}: the table has no orientation for (${combo})`];
+
+  // The sliders: one per angle, in the order the rotations apply, over the grid.
+  const seq = [...table.convention.sequence].map((l) => "XYZ".indexOf(l));
+  const names = table.convention.angles;
+  names.forEach((name, k) => {
+    const about = table.convention.frame === "intrinsic" ? `the body ${"xyz"[seq[k]]}` : `the world ${"XYZ"[seq[k]]}`;
+    const label = `${k + 1}. ${name} (about ${about})`;
+    if (state.labels[k] !== label) say(`slider ${k} is labelled '${state.labels[k]}', expected '${label}'`);
+    if (state.ranges[k] !== `-180 180 ${table.step}`) say(`slider ${k} runs over '${state.ranges[k]}', not the grid`);
+  });
+  // Intrinsic rotations multiply on the right, extrinsic ones on the left.
+  const factors = names.map((n, k) => `R${"xyz"[seq[k]]}(${n})`);
+  const ordered = (table.convention.frame === "intrinsic" ? factors : factors.reverse()).join(" ");
+  const product = `R = ${c.passive ? `(${ordered})^T` : ordered}`;
+  if (!state.order.startsWith(product)) say(`the rotation order reads '${state.order}', expected it to start with '${product}'`);
 
   // Drawn tips: center + scale * P(R e_k), R the active rotation (the transpose when passive).
   const exactRows = o.matrix.map((row) => row.map(numeric));
@@ -119,7 +137,6 @@ function checkState(state, c, combo, table) {
   o.axis.forEach((a, k) => { if (state.shown["axis-" + k] !== a) say(`axis[${k}] shows '${state.shown["axis-" + k]}', table has '${a}'`); });
   const angle = o.angle === null ? `arccos(${o.angle_cos})` : `${o.angle}\u00b0`;
   if (state.shown.angle !== angle) say(`angle shows '${state.shown.angle}', table has '${angle}'`);
-  const names = table.convention.angles;
   const canonical = names.map((n) => `${n} ${o.angles[n]}`).join(", ");
   if (!state.shown.canonical.endsWith(canonical) || !state.shown.canonical.includes(`orientation ${o.index} of ${table.distinct}`))
     say(`canonical angles shown as '${state.shown.canonical}', table has orientation ${o.index}: ${canonical}`);
@@ -140,7 +157,6 @@ function checkState(state, c, combo, table) {
       if (moved !== o) say(`'${family[0]}', but (${combo[0] + s}, ${combo[1]}, ${combo[2] + sign * s}) is another orientation`);
     }
     // The two coinciding axes: the first rotation's (intrinsic: the world's) and the third's.
-    const seq = [...table.convention.sequence].map((l) => "XYZ".indexOf(l));
     const intrinsic = table.convention.frame === "intrinsic";
     const first = intrinsic ? unit(seq[0]) : column(r, seq[0]);
     const a = state.lines["coinciding-axis-first"], b = state.lines["coinciding-axis-third"];
@@ -225,6 +241,8 @@ function controls() {
     ["a page that is never singular", only([[15, 90, 30]]), { tamper: (h) => h.replace("row[ROW.singular] === 1", "false") }],
     ["a page that draws a passive matrix as active", { ...cases[1], combinations: [[45, 90, -45]] },
      { tamper: (h) => h.replace("if (data.passive) m[j][i]", "if (false) m[j][i]") }],
+    ["a page with its sliders in the wrong order", only([[0, 0, 0]]),
+     { tamper: (h) => h.replace('"names":["heading","attitude","bank"]', '"names":["bank","attitude","heading"]') }],
     ["a page with a console error", only([[0, 0, 0]]), { tamper: (h) => h.replace("update();\n})();", "update();\nconsole.error('tampered');\n})();") }],
     ["a page that loads an image from the network", only([[0, 0, 0]]),
      { tamper: (h) => h.replace("</body>", '<img src="https://example.invalid/a.png" alt=""></body>') }],
