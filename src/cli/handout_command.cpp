@@ -6,6 +6,7 @@
 #include "output.hpp"
 #include "report/handout_cairo.hpp"
 #include "report/handout_html.hpp"
+#include "report/handout_text_extents.hpp"
 #include "report/handout_tikz.hpp"
 #include "rotproof/table_builder.hpp"
 
@@ -31,7 +32,7 @@ int run_handout(const handout_options& options) {
   use_threads(options.threads);
   const convention conv = options.convention.resolve();
   const orientation_table table = build_orientation_table(conv, options.step);
-  const handout::handout_content content = handout::build_handout(table, conv);
+  const handout::handout_content content = handout::build_handout(table, conv, handout::cairo_text_measurer());
   std::string bytes;
   if (options.format == "svg") bytes = handout::handout_to_svg(content);
   else if (options.format == "tex") bytes = handout::handout_to_latex(content);

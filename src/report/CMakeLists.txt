@@ -6,9 +6,12 @@ add_library(rotproof_report
   certificate_text.cpp
   coq_script.cpp
   handout_cairo.cpp
+  handout_cairo_font.cpp
   handout_content.cpp
   handout_geometry.cpp
   handout_html.cpp
+  handout_labels.cpp
+  handout_text_extents.cpp
   handout_tikz.cpp
   maxima_script.cpp
   table_csv.cpp

@@ -2,6 +2,8 @@
 /// cairo renderer of the handout pages (PDF and SVG), painting layout_pages() as it is.
 #include "report/handout_cairo.hpp"
 
+#include "report/handout_cairo_font.hpp"
+
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -15,8 +17,6 @@
 namespace rotproof::handout {
 namespace {
 
-const char* const font_family = "DejaVu Sans";  // fonts-dejavu-core: the same glyphs everywhere
-
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
@@ -25,18 +25,6 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 void check(cairo_status_t status, const char* where) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string(where) + "(): cairo: " + cairo_status_to_string(status));
-}
-
-void set_font(cairo_t* cr, double size, bool bold, bool italic) {
-  cairo_select_font_face(cr, font_family, italic ? CAIRO_FONT_SLANT_ITALIC : CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-double advance(cairo_t* cr, const std::string& text) {
-  cairo_text_extents_t extents;
-  cairo_text_extents(cr, text.c_str(), &extents);
-  return extents.x_advance;
 }
 
 void set_stroke(cairo_t* cr, const paint& look) {
@@ -93,16 +81,16 @@ void draw_figure(cairo_t* cr, const figure& fig) {
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   for (const label& l : fig.labels) {
-    set_font(cr, l.size, false, l.italic);
-    const double w = advance(cr, l.text);
-    cairo_move_to(cr, l.at.x - w / 2, l.at.y + 0.35 * l.size);
+    select_handout_font(cr, l.size, false, l.italic);
+    const double w = text_advance(cr, l.text);
+    cairo_move_to(cr, l.at.x - w / 2, l.at.y + label_baseline_drop * l.size);
     cairo_show_text(cr, l.text.c_str());
   }
 }
 
 // Greedy word wrap with the font's real advances.
 void draw_paragraph(cairo_t* cr, const paragraph& par) {
-  set_font(cr, par.size, par.bold, false);
+  select_handout_font(cr, par.size, par.bold, false);
   cairo_set_source_rgb(cr, 0, 0, 0);
   std::istringstream words(par.text);
   std::string word;
@@ -117,7 +105,7 @@ void draw_paragraph(cairo_t* cr, const paragraph& par) {
   };
   while (words >> word) {
     const std::string longer = line.empty() ? word : line + " " + word;
-    if (!line.empty() && advance(cr, longer) > par.box.w) {
+    if (!line.empty() && text_advance(cr, longer) > par.box.w) {
       flush();
       line = word;
     } else {
@@ -152,10 +140,10 @@ void draw_page(cairo_t* cr, const page& p) {
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   for (const text_run& t : p.texts) {
-    set_font(cr, t.size, t.bold, false);
+    select_handout_font(cr, t.size, t.bold, false);
     double x = t.at.x;
     if (t.anchor != align::left) {
-      const double w = advance(cr, t.text);
+      const double w = text_advance(cr, t.text);
       x -= t.anchor == align::center ? w / 2 : w;
     }
     cairo_move_to(cr, x, t.at.y);

@@ -206,7 +206,8 @@ std::string display_tuple(const std::vector<const exact*>& values) {
   return out + ")";
 }
 
-handout_content build_handout(const orientation_table& table, const convention& conv) {
+handout_content build_handout(const orientation_table& table, const convention& conv, const text_measurer& measure,
+                              label_spots spots) {
   handout_content content;
   content.convention_name = table.convention_name;
   content.angle_names = table.angle_names;
@@ -367,6 +368,13 @@ handout_content build_handout(const orientation_table& table, const convention& 
                                  {true, true, 0.32});
     c.source = o;
     content.cells.push_back(std::move(c));
+  }
+
+  if (spots == label_spots::placed) {
+    place_labels(intro.body_axes.picture, measure);
+    for (captioned_figure& f : intro.step_figures) place_labels(f.picture, measure);
+    for (captioned_figure& f : intro.singular_figures) place_labels(f.picture, measure);
+    for (cell& c : content.cells) place_labels(c.picture, measure);
   }
   return content;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "report/handout_geometry.hpp"
+#include "report/handout_labels.hpp"
 #include "rotproof/convention.hpp"
 #include "rotproof/exact.hpp"
 #include "rotproof/orientation_table.hpp"
@@ -108,10 +109,16 @@ inline constexpr double cell_picture_height = 100;
 /// (a passive matrix maps world to body coordinates; the body moves by its transpose).
 mat3 active_rotation(const orientation& o, bool passive);
 
+/// Where the figures' labels end up: moved by place_labels() to free spots, or left at their
+/// preferred spots (the drawings as they were before placement, for tests that show its need).
+enum class label_spots { placed, preferred };
+
 /// The handout for a table of the given convention. Precondition: table was built from conv.
 /// Pictures always show the active rotation, so the drawn nose is R x for an active table and
-/// R^T x (the first row of R) for a passive one.
-handout_content build_handout(const orientation_table& table, const convention& conv);
+/// R^T x (the first row of R) for a passive one. Labels are placed with measure's text sizes
+/// (cairo_text_measurer() for the renderers' font; unused with label_spots::preferred).
+handout_content build_handout(const orientation_table& table, const convention& conv, const text_measurer& measure,
+                              label_spots spots = label_spots::placed);
 
 /// Text placed on a page: `at` is the baseline point at the text's left, centre or right.
 enum class align { left, center, right };

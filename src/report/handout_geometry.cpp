@@ -21,6 +21,23 @@ point place(const point& center, double scale, const vec3& world) {
   return {center.x + scale * p.u, center.y - scale * p.v};
 }
 
+// The square of half-side r around p.
+rect around(const point& p, double r) { return {p.x - r, p.y - r, 2 * r, 2 * r}; }
+
+// What a label must keep clear of at the tip it names: the arrow head's bounding box, grown by
+// `margin`, or a square around the bare tip when there is no head (an axis seen end-on).
+rect tip_zone(const point& tip, const polygon& head, double margin) {
+  if (head.points.empty()) return around(tip, margin);
+  double left = tip.x, top = tip.y, right = tip.x, bottom = tip.y;
+  for (const point& q : head.points) {
+    left = std::min(left, q.x);
+    top = std::min(top, q.y);
+    right = std::max(right, q.x);
+    bottom = std::max(bottom, q.y);
+  }
+  return {left - margin, top - margin, right - left + 2 * margin, bottom - top + 2 * margin};
+}
+
 }  // namespace
 
 projected project(const vec3& w) {
@@ -148,7 +165,7 @@ figure aeroplane_figure(const mat3& r, const rect& box, const figure_options& op
       fig.segments.push_back(axis);
       fig.polygons.push_back(arrow_head(axis.from, axis.to, 3.5, dark_grey));
       const point beyond = place(fig.center, (body_axis_length + 0.16) * fig.scale, world);
-      fig.labels.push_back({beyond, names[k], 6.5, true});
+      fig.labels.push_back({beyond, names[k], 6.5, true, role::body_axis, axis.to, tip_zone(axis.to, fig.polygons.back(), 0.5)});
     }
   }
   if (options.world_axes) {
@@ -166,7 +183,8 @@ figure aeroplane_figure(const mat3& r, const rect& box, const figure_options& op
       axis.look = {false, {}, mid_grey, 0.6, dash::solid};
       fig.segments.push_back(axis);
       fig.polygons.push_back(arrow_head(axis.from, axis.to, 2.5, mid_grey));
-      fig.labels.push_back({place(origin, length + 4.5, e), names[k], 5.5, false});
+      fig.labels.push_back({place(origin, length + 4.5, e), names[k], 5.5, false, role::world_axis, axis.to,
+                            tip_zone(axis.to, fig.polygons.back(), 0.4)});
     }
   }
   return fig;
@@ -183,7 +201,10 @@ void add_rotation_axis(figure& fig, int index, const vec3& axis, dash style, con
   line.look = {false, {}, black, style == dash::dotted ? 1.6 : 0.9, style};
   fig.segments.push_back(line);
   const double end = at_positive_end ? reach + 0.22 * fig.scale : -(reach + 0.22 * fig.scale);
-  fig.labels.push_back({place(fig.center, end, axis), text, 6.5, false});
+  const point tip = at_positive_end ? line.to : line.from;
+  // No arrow head: the zone is the line's round end and a little room.
+  fig.labels.push_back({place(fig.center, end, axis), text, 6.5, false, role::rotation_axis, tip,
+                        around(tip, line.look.width / 2 + 0.75)});
 }
 
 figure translated(const figure& fig, double dx, double dy) {
@@ -201,7 +222,12 @@ figure translated(const figure& fig, double dx, double dy) {
     move(s.from);
     move(s.to);
   }
-  for (label& l : out.labels) move(l.at);
+  for (label& l : out.labels) {
+    move(l.at);
+    move(l.tip);
+    l.tip_zone.x += dx;
+    l.tip_zone.y += dy;
+  }
   return out;
 }
 

@@ -97,11 +97,21 @@ struct segment {
   paint look;
 };
 
+/// How far below a label's `at` point its baseline lies, in units of the font size: `at` is
+/// the horizontal centre of the text's advance and about the middle height of a capital letter,
+/// and every renderer draws the text so.
+inline constexpr double label_baseline_drop = 0.35;
+
+/// The text naming an axis. `at` is where it is drawn; it starts at the preferred spot (beyond
+/// the tip, along the axis) and place_labels() (handout_labels.hpp) moves it if that is taken.
 struct label {
-  point at;  ///< centre of the text
+  point at;
   std::string text;
   double size = 6;
   bool italic = false;
+  role part = role::body_axis;  ///< what it names: a body, world or rotation axis
+  point tip;                    ///< the end of the axis it names
+  rect tip_zone;                ///< the tip and its arrow head: no other label may cover it
 };
 
 /// One drawing: polygons in painting order (far to near), then segments, then labels.

@@ -88,7 +88,7 @@ std::string figure_to_svg(const figure& fig) {
            two_decimals(s.to.x - box.x) + "\" y2=\"" + two_decimals(s.to.y - box.y) + "\"" + stroke_attributes(s.look) + "/>";
   }
   for (const label& l : fig.labels) {
-    out += "<text x=\"" + two_decimals(l.at.x - box.x) + "\" y=\"" + two_decimals(l.at.y - box.y + 0.35 * l.size) +
+    out += "<text x=\"" + two_decimals(l.at.x - box.x) + "\" y=\"" + two_decimals(l.at.y - box.y + label_baseline_drop * l.size) +
            "\" font-size=\"" + two_decimals(l.size) + "\" text-anchor=\"middle\"" + (l.italic ? " font-style=\"italic\"" : "") +
            ">" + escape(l.text) + "</text>";
   }

@@ -66,9 +66,12 @@ std::string figure_to_tikz(const figure& fig, bool dashed_frame) {
   }
   for (const segment& s : fig.segments)
     out += "\\draw[" + stroke_options(s.look) + "] " + coordinate(s.from, box) + " -- " + coordinate(s.to, box) + ";\n";
+  // Anchored at the baseline, as cairo and the inline SVG draw it: the same `at` gives the same
+  // spot whatever the text's height and depth.
   for (const label& l : fig.labels)
-    out += "\\node[inner sep=0pt,font=\\fontsize{" + two_decimals(l.size) + "}{" + two_decimals(l.size * 1.2) + "}\\selectfont" +
-           (l.italic ? "\\itshape" : "") + "] at " + coordinate(l.at, box) + " {" + text(l.text) + "};\n";
+    out += "\\node[anchor=base,inner sep=0pt,font=\\fontsize{" + two_decimals(l.size) + "}{" + two_decimals(l.size * 1.2) +
+           "}\\selectfont" + (l.italic ? "\\itshape" : "") + "] at " +
+           coordinate({l.at.x, l.at.y + label_baseline_drop * l.size}, box) + " {" + text(l.text) + "};\n";
   out += "\\end{tikzpicture}";
   return out;
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "report/handout_content.hpp"
+#include "report/handout_text_extents.hpp"
 #include "rotproof/table_builder.hpp"
 
 #include <array>
@@ -16,8 +17,15 @@ inline const orientation_table& hab_table() {
   return table;
 }
 
+/// The renderers' text measurer, shared by the tests (it caches what it measured).
+inline const handout::text_measurer& label_measurer() {
+  static const handout::text_measurer measure = handout::cairo_text_measurer();
+  return measure;
+}
+
 inline const handout::handout_content& hab_handout() {
-  static const handout::handout_content content = handout::build_handout(hab_table(), heading_attitude_bank());
+  static const handout::handout_content content =
+      handout::build_handout(hab_table(), heading_attitude_bank(), label_measurer());
   return content;
 }
 

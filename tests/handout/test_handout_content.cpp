@@ -96,7 +96,7 @@ TEST_CASE("a non-singular table would have said so: the singular test is data-dr
   table.orientations.erase(std::remove_if(table.orientations.begin(), table.orientations.end(),
                                           [](const orientation& o) { return o.singular; }),
                            table.orientations.end());
-  const handout_content content = build_handout(table, heading_attitude_bank());
+  const handout_content content = build_handout(table, heading_attitude_bank(), test::label_measurer());
   CHECK(content.intro.singular_figures.empty());
   CHECK(content.intro.singular_text == "No orientation of this grid is singular.");
 }
@@ -178,7 +178,7 @@ TEST_CASE("every convention gets a handout: proper Euler and extrinsic sequences
   for (const std::string name : {"ZXZ", "xyz"}) {
     const convention conv = find_convention(name);
     const orientation_table table = build_orientation_table(conv);
-    const handout_content content = build_handout(table, conv);
+    const handout_content content = build_handout(table, conv, test::label_measurer());
     INFO(name);
     CHECK(content.cells.size() == 24);
     CHECK(content.intro.steps.size() == 3);
@@ -193,7 +193,7 @@ TEST_CASE("every convention gets a handout: proper Euler and extrinsic sequences
       CHECK(std::fabs(cross) < 1e-6);
     }
   }
-  CHECK(build_handout(build_orientation_table(find_convention("xyz")), find_convention("xyz"))
+  CHECK(build_handout(build_orientation_table(find_convention("xyz")), find_convention("xyz"), test::label_measurer())
             .intro.steps[0]
             .find("the fixed world X axis") != std::string::npos);
 }
@@ -212,7 +212,7 @@ TEST_CASE("finer grids: the axis keeps its root, an off-lattice angle its arccos
           "[handout][layout]") {
   const convention& conv = heading_attitude_bank();
   const orientation_table table = build_orientation_table(conv, 45);
-  const handout_content content = build_handout(table, conv);
+  const handout_content content = build_handout(table, conv, test::label_measurer());
   bool saw_root = false;
   bool saw_arccos = false;
   for (std::size_t n = 0; n < content.cells.size(); ++n) {

@@ -145,7 +145,7 @@ TEST_CASE("each cell draws nose, top and right wing at R x, R y, R z of its exac
 TEST_CASE("a passive convention's aeroplane moves by the transpose", "[handout][geometry]") {
   const convention conv = find_convention("heading-attitude-bank", true);
   const orientation_table table = build_orientation_table(conv);
-  const handout_content content = build_handout(table, conv);
+  const handout_content content = build_handout(table, conv, test::label_measurer());
   REQUIRE(content.passive);
   std::size_t non_symmetric = 0;
   for (std::size_t n = 0; n < content.cells.size(); ++n) {
@@ -167,7 +167,7 @@ TEST_CASE("an aeroplane is the same picture wherever it is placed", "[handout][g
 
 TEST_CASE("a finer grid: step 45 gives more cells and pages, each drawn at its exact matrix", "[handout][geometry]") {
   const orientation_table table = build_orientation_table(heading_attitude_bank(), 45);
-  const handout_content content = build_handout(table, heading_attitude_bank());
+  const handout_content content = build_handout(table, heading_attitude_bank(), test::label_measurer());
   REQUIRE(content.cells.size() == table.orientations.size());
   REQUIRE(content.cells.size() > 24);
   for (std::size_t n = 0; n < content.cells.size(); ++n)

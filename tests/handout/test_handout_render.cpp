@@ -230,7 +230,7 @@ TEST_CASE("TeX: TikZ draws the same figures, matrices exact", "[handout][tex]") 
 TEST_CASE("TeX on a finer grid: axes keep their root, off-lattice angles their arccos", "[handout][tex]") {
   const convention& conv = heading_attitude_bank();
   const orientation_table table = build_orientation_table(conv, 45);
-  const std::string tex = handout_to_latex(build_handout(table, conv));
+  const std::string tex = handout_to_latex(build_handout(table, conv, test::label_measurer()));
   std::size_t roots = 0;
   std::size_t arccos = 0;
   for (const orientation& o : table.orientations) {
