@@ -103,21 +103,17 @@ int priority(role part) {
 }
 
 // How far from the tip, along unit direction (ex, ey), to put the centre of a box with half
-// sides hw and hh so that its nearest point is `gap` from the tip.
+// sides hw and hh so that the whole box lies `gap` or more beyond the tip in that direction.
+// Measured along the direction, not as the nearest distance: a label moved off the axis's
+// end then stacks above or below the text already there instead of sitting beside it on one
+// line, where the two would read as one phrase ("x heading axis").
 double reach(double ex, double ey, double hw, double hh, double gap) {
-  const double a = std::fabs(ex);
-  const double b = std::fabs(ey);
-  // Nearest across a vertical side (the tip level with the box) or a horizontal one ...
-  if (a > 1e-12 && (gap + hw) / a * b <= hh) return (gap + hw) / a;
-  if (b > 1e-12 && (gap + hh) / b * a <= hw) return (gap + hh) / b;
-  // ... or to a corner: (t a - hw)^2 + (t b - hh)^2 = gap^2, the larger root.
-  const double p = a * hw + b * hh;
-  return p + std::sqrt(std::max(0.0, p * p - (hw * hw + hh * hh - gap * gap)));
+  return gap + hw * std::fabs(ex) + hh * std::fabs(ey);
 }
 
-// The `at` points to try for l after its preferred spot: for each distance, the text's box
-// (measured as m around `at`) with its nearest point that far from the tip, in directions
-// around the tip starting with the preferred one.
+// The `at` points to try for l after its preferred spot: for each gap, the text's box
+// (measured as m around `at`) that far beyond the tip, in directions around the tip starting
+// with the preferred one.
 std::vector<point> ring_spots(const label& l, const rect& m) {
   static const auto unit = directions();
   static const auto order = direction_order();

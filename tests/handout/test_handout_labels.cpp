@@ -203,10 +203,11 @@ TEST_CASE("a label whose spot is taken moves to the next free one near its tip",
   CHECK(fig.labels[0].at.y == 44);
   CHECK(label_faults(fig).empty());
   const rect moved = meter().box(fig.labels[1]);
-  // Still beside its tip: the box's nearest point is a few points from it.
+  // Still near its tip, and beyond the text already there (stacked, not beside it on one line).
   const double dx = std::max({moved.x - 50, 0.0, 50 - moved.right()});
   const double dy = std::max({moved.y - 50, 0.0, 50 - moved.bottom()});
-  CHECK(std::hypot(dx, dy) < 8);
+  CHECK(std::hypot(dx, dy) < 16);
+  CHECK(moved.bottom() <= meter().box(fig.labels[0]).y);
   CHECK(moved.x >= 0);
   CHECK(moved.right() <= 100);
 
