@@ -111,7 +111,7 @@ struct label {
   bool italic = false;
   role part = role::body_axis;  ///< what it names: a body, world or rotation axis
   point tip;                    ///< the end of the axis it names
-  rect tip_zone;                ///< the tip and its arrow head: no other label may cover it
+  rect tip_zone;                ///< the tip and its arrow head: no label may cover it, its own neither
 };
 
 /// One drawing: polygons in painting order (far to near), then segments, then labels.
