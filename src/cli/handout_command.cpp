@@ -7,6 +7,7 @@
 #include "report/handout_cairo.hpp"
 #include "report/handout_html.hpp"
 #include "report/handout_page.hpp"
+#include "report/handout_text_extents.hpp"
 #include "report/handout_tikz.hpp"
 #include "rotproof/table_builder.hpp"
 
@@ -39,7 +40,7 @@ int run_handout(const handout_options& options) {
     emit(options.output, handout::handout_to_page(table, conv));
     return exit_ok;
   }
-  const handout::handout_content content = handout::build_handout(table, conv);
+  const handout::handout_content content = handout::build_handout(table, conv, handout::cairo_text_measurer());
   std::string bytes;
   if (options.format == "svg") bytes = handout::handout_to_svg(content);
   else if (options.format == "tex") bytes = handout::handout_to_latex(content);
