@@ -1,5 +1,5 @@
 /// @file
-/// The interactive page's script: builds the sliders, looks the exact values up, draws the SVG.
+/// The interactive page's script: builds the sliders, looks the exact values up, draws the SVG, places its labels.
 #include "report/handout_page.hpp"
 
 namespace rotproof::handout {
@@ -114,19 +114,118 @@ const char* handout_page_script() {
   }
   function withStroke(a, s) { for (var k in s) a[k] = s[k]; return a; }
   function pointsText(points) { return points.map(function (p) { return p[0] + "," + p[1]; }).join(" "); }
+  // Returns the head's corners, or none for an axis seen end-on (it has no direction on the page).
   function arrowHead(parent, from, to, length, colour) {
     var dx = to[0] - from[0], dy = to[1] - from[1], norm = Math.hypot(dx, dy);
-    if (norm < 1e-9) return;  // an axis seen end-on has no direction on the page
+    if (norm < 1e-9) return [];
     var ux = dx / norm, uy = dy / norm, half = 0.35 * length;
-    element("polygon", {points: pointsText([to, [to[0] - length * ux - half * uy, to[1] - length * uy + half * ux],
-                                            [to[0] - length * ux + half * uy, to[1] - length * uy - half * ux]]),
-                        fill: colour, stroke: "none"}, parent);
+    var corners = [to, [to[0] - length * ux - half * uy, to[1] - length * uy + half * ux],
+                   [to[0] - length * ux + half * uy, to[1] - length * uy - half * ux]];
+    element("polygon", {points: pointsText(corners), fill: colour, stroke: "none", "data-role": "arrow-head"}, parent);
+    return corners;
   }
-  function label(parent, at, text, size, italic, attributes) {
-    var a = {x: at[0], y: at[1] + 0.35 * size, "font-size": size, "text-anchor": "middle"};
-    if (italic) a["font-style"] = "italic";
-    for (var k in attributes || {}) a[k] = attributes[k];
-    element("text", a, parent).textContent = text;
+  // `at` is the middle of the text's advance, 0.35 em above its baseline (as on the handout).
+  function moveText(e, at, size) { e.setAttribute("x", String(at[0])); e.setAttribute("y", String(at[1] + 0.35 * size)); }
+  function label(parent, l) {
+    var a = {"font-size": l.size, "text-anchor": "middle", "data-role": l.role};
+    if (l.italic) a["font-style"] = "italic";
+    l.element = element("text", a, parent);
+    l.element.textContent = l.text;
+    moveText(l.element, l.at, l.size);
+  }
+  // The box around a tip and the points given, grown by margin: what no label may cover.
+  function zoneAround(tip, points, margin) {
+    var xs = [tip[0]].concat(points.map(function (p) { return p[0]; }));
+    var ys = [tip[1]].concat(points.map(function (p) { return p[1]; }));
+    var x = Math.min.apply(null, xs) - margin, y = Math.min.apply(null, ys) - margin;
+    return {x: x, y: y, w: Math.max.apply(null, xs) + margin - x, h: Math.max.apply(null, ys) + margin - y};
+  }
+
+  // ---- label placement ------------------------------------------------------------------------
+  // The rules of the printed handout (src/report/handout_labels.cpp), in the SVG's user units and
+  // with the browser's getBBox as the measure: the tripod's labels are placed first, then the
+  // body axes', then the rotation axes'. A spot is free when its box keeps CLEARANCE from the
+  // texts placed before and from every label's tip zone (its own too). A label keeps its
+  // preferred spot when that is free; else it takes the first free spot among spots at growing
+  // gaps beyond its tip, the directions nearest the preferred one first, spots inside the
+  // picture and off the drawing winning over the others.
+  var CLEARANCE = 1, GAPS = [1, 2.5, 4.5, 7, 10, 14, 19, 25], TURNS = [0];
+  for (var t = 1; t < 24; t++) TURNS.push(t % 2 === 1 ? (t + 1) / 2 : -t / 2);  // 15-degree steps: 0, 1, -1, ..., -11, 12
+  var RANK = {"world-axis": 0, "body-axis": 1, "rotation-axis": 2};
+
+  function overlaps(a, b, room) {
+    return a.x < b.x + b.w + room && b.x < a.x + a.w + room && a.y < b.y + b.h + room && b.y < a.y + a.h + room;
+  }
+  function within(a, b) { return a.x >= b.x && a.y >= b.y && a.x + a.w <= b.x + b.w && a.y + a.h <= b.y + b.h; }
+  // Whether the segment from p to q passes through box r: the part of the segment's parameter
+  // range [0, 1] inside each of the box's four half-planes must not be empty.
+  function segmentMeets(p, q, r) {
+    var lo = 0, hi = 1;
+    var sides = [[p[0] - q[0], p[0] - r.x], [q[0] - p[0], r.x + r.w - p[0]],
+                 [p[1] - q[1], p[1] - r.y], [q[1] - p[1], r.y + r.h - p[1]]];
+    for (var i = 0; i < 4; i++) {
+      var rate = sides[i][0], room = sides[i][1];
+      if (rate === 0) { if (room < 0) return false; continue; }
+      if (rate < 0) lo = Math.max(lo, room / rate); else hi = Math.min(hi, room / rate);
+      if (lo > hi) return false;
+    }
+    return true;
+  }
+  // A closed polygon meets box r when one of its edges does or r lies inside it (then r's centre
+  // does: even-odd count of the edges crossing the horizontal ray to its right).
+  function polygonMeets(points, r) {
+    var cx = r.x + r.w / 2, cy = r.y + r.h / 2, crossings = 0;
+    for (var i = 0; i < points.length; i++) {
+      var a = points[i], b = points[(i + 1) % points.length];
+      if (segmentMeets(a, b, r)) return true;
+      if ((a[1] > cy) !== (b[1] > cy) && cx < a[0] + (cy - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) crossings++;
+    }
+    return crossings % 2 === 1;
+  }
+  function coversDrawing(drawing, r) {
+    return drawing.polygons.some(function (points) { return points.length > 0 && polygonMeets(points, r); }) ||
+           drawing.segments.some(function (s) { return segmentMeets(s[0], s[1], r); });
+  }
+  // The `at` points to try after the preferred one, for a text whose box is m relative to `at`.
+  function spotsAround(l, m) {
+    var hw = m.w / 2, hh = m.h / 2, cx = m.x + hw, cy = m.y + hh;  // the box's centre relative to `at`
+    var px = l.at[0] + cx - l.tip[0], py = l.at[1] + cy - l.tip[1], norm = Math.hypot(px, py);
+    if (norm < 1e-6) { px = 0; py = -1; } else { px /= norm; py /= norm; }  // a spot on the tip: up
+    var spots = [];
+    GAPS.forEach(function (gap) {
+      TURNS.forEach(function (turn) {
+        var c = Math.cos(15 * turn * rad), s = Math.sin(15 * turn * rad), ex = px * c - py * s, ey = px * s + py * c;
+        // Measured along the direction, so a moved label stacks beyond the text already there.
+        var along = gap + hw * Math.abs(ex) + hh * Math.abs(ey);
+        spots.push([l.tip[0] + along * ex - cx, l.tip[1] + along * ey - cy]);
+      });
+    });
+    return spots;
+  }
+  function placeLabels(labels, drawing, picture) {
+    var placed = [];
+    function free(r) {
+      return placed.every(function (o) { return !overlaps(r, o, CLEARANCE); }) &&
+             labels.every(function (o) { return !overlaps(r, o.zone, CLEARANCE); });
+    }
+    var ordered = labels.slice().sort(function (a, b) { return RANK[a.role] - RANK[b.role]; });  // stable
+    ordered.forEach(function (l) {
+      var b = l.element.getBBox(), m = {x: b.x - l.at[0], y: b.y - l.at[1], w: b.width, h: b.height};
+      var boxAt = function (at) { return {x: at[0] + m.x, y: at[1] + m.y, w: m.w, h: m.h}; };
+      if (!free(boxAt(l.at))) {
+        // Kinds: 0 inside the picture and off the drawing, 1 inside, 2 outside but off it, 3 neither.
+        var best = null, bestKind = 4;
+        spotsAround(l, m).some(function (at) {
+          var r = boxAt(at);
+          if (!free(r)) return false;
+          var kind = (within(r, picture) ? 0 : 2) + (coversDrawing(drawing, r) ? 1 : 0);
+          if (kind < bestKind) { best = at; bestKind = kind; }
+          return kind === 0;
+        });
+        if (best) { l.at = best; moveText(l.element, best, l.size); }  // none free: it stays where preferred
+      }
+      placed.push(boxAt(l.at));
+    });
   }
 
   var svg = document.getElementById("picture");
@@ -140,6 +239,7 @@ const char* handout_page_script() {
   function draw(r) {
     while (svg.firstChild) svg.removeChild(svg.firstChild);
     var m = activeMatrix(r), dark = "#595959", grey = "#8c8c8c";
+    var drawing = {polygons: [], segments: []}, labels = [];
     var parts = data.model.map(function (part) {
       var depth = 0, points = part.points.map(function (p) {
         var world = times(m, p);
@@ -150,24 +250,30 @@ const char* handout_page_script() {
     });
     parts.sort(function (a, b) { return a.depth - b.depth; });  // far to near; stable for ties
     parts.forEach(function (d) {
+      drawing.polygons.push(d.points);
       element("polygon", withStroke({points: pointsText(d.points), fill: d.part.fill, "data-part": d.part.part},
                                     strokeOf(d.part.stroke, d.part.width, d.part.dash)), svg);
     });
     var lines = [], axisNames = ["x", "y", "z"], worldNames = ["X", "Y", "Z"];
     for (var k = 0; k < 3; k++) {
       var world = times(m, unit(k)), tip = place(center, data.axis_length * scale, world);
-      arrowHead(svg, center, tip, 3.5, dark);
+      var head = arrowHead(svg, center, tip, 3.5, dark);
+      drawing.polygons.push(head);
+      labels.push({at: place(center, (data.axis_length + 0.16) * scale, world), text: axisNames[k], size: 6.5,
+                   italic: true, role: "body-axis", tip: tip, zone: zoneAround(tip, head, 0.5)});
       lines.push([{x1: center[0], y1: center[1], x2: tip[0], y2: tip[1], id: "body-axis-" + axisNames[k],
                    "data-role": "body-axis"}, strokeOf(dark, 0.5, "dashed")]);
     }
     var tripod = Math.min(14, 0.12 * Math.min(box.width, box.height)), origin = [tripod * 0.9, box.height - tripod * 0.6];
     for (k = 0; k < 3; k++) {
-      var end = place(origin, tripod, unit(k));
-      arrowHead(svg, origin, end, 2.5, grey);
+      var end = place(origin, tripod, unit(k)), tripodHead = arrowHead(svg, origin, end, 2.5, grey);
+      drawing.polygons.push(tripodHead);
+      labels.push({at: place(origin, tripod + 4.5, unit(k)), text: worldNames[k], size: 5.5, italic: false,
+                   role: "world-axis", tip: end, zone: zoneAround(end, tripodHead, 0.4)});
       lines.push([{x1: origin[0], y1: origin[1], x2: end[0], y2: end[1], id: "world-axis-" + worldNames[k],
                    "data-role": "world-axis"}, strokeOf(grey, 0.6, "solid")]);
     }
-    var row = rows[r], singular = row[ROW.singular] === 1, texts = [];
+    var row = rows[r], singular = row[ROW.singular] === 1;
     if (singular) {
       // The first rotation's axis and the third's lie on one line (as on the handout's page 1):
       // intrinsic, the first is the world's and the third the body's; extrinsic, the reverse.
@@ -181,14 +287,17 @@ const char* handout_page_script() {
           var a = place(center, -reach, c[0]), b = place(center, reach, c[0]);
           lines.push([{x1: a[0], y1: a[1], x2: b[0], y2: b[1], id: "coinciding-axis-" + c[5], "data-role": "rotation-axis"},
                       strokeOf("#000000", c[2], c[1])]);
-          texts.push([place(center, c[4] ? beyond : -beyond, c[0]), c[3] + " axis", 6.5, false]);
+          var labelled = c[4] ? b : a;  // no arrow head: the zone is the line's round end and a little room
+          labels.push({at: place(center, c[4] ? beyond : -beyond, c[0]), text: c[3] + " axis", size: 6.5, italic: false,
+                       role: "rotation-axis", tip: labelled, zone: zoneAround(labelled, [], c[2] / 2 + 0.75)});
         });
     }
-    lines.forEach(function (l) { element("line", withStroke(l[0], l[1]), svg); });
-    for (k = 0; k < 3; k++)
-      label(svg, place(center, (data.axis_length + 0.16) * scale, times(m, unit(k))), axisNames[k], 6.5, true);
-    for (k = 0; k < 3; k++) label(svg, place(origin, tripod + 4.5, unit(k)), worldNames[k], 5.5, false);
-    texts.forEach(function (t) { label(svg, t[0], t[1], t[2], t[3]); });
+    lines.forEach(function (l) {
+      drawing.segments.push([[l[0].x1, l[0].y1], [l[0].x2, l[0].y2]]);
+      element("line", withStroke(l[0], l[1]), svg);
+    });
+    labels.forEach(function (l) { label(svg, l); });
+    placeLabels(labels, drawing, {x: 0, y: 0, w: box.width, h: box.height});
   }
 
   // ---- the controls and the values beside the picture ----------------------------------------
