@@ -1,5 +1,6 @@
 // The interactive handout page (`rotproof handout --format page`) in headless chromium: drawn
-// tips against the exact matrices of `rotproof table`, the shown strings against the table's.
+// tips against the exact matrices of `rotproof table`, the shown strings against the table's,
+// and the drawn labels kept off one another and off the arrow tips.
 // Usage: node check_page.mjs ROTPROOF PLAYWRIGHT_DIR OUT_DIR [--self-test]
 //   Without --self-test: loads pages from file:// for three conventions, moves the sliders
 //   (once with the keyboard), and checks every state; a screenshot of a singular state goes to
@@ -61,11 +62,24 @@ async function readState(page) {
       part: p.dataset.part,
       points: p.getAttribute("points").trim().split(/\s+/).map((xy) => xy.split(",").map(Number)),
     }));
+    // The drawn labels' boxes in the SVG's user units: getBBox is in the text's own user space,
+    // so its corners go through the text's screen matrix and back through the SVG's.
+    const toSvg = svg.getScreenCTM().inverse();
+    const texts = [...svg.querySelectorAll("text")].map((t) => {
+      const b = t.getBBox(), m = toSvg.multiply(t.getScreenCTM());
+      const corners = [[b.x, b.y], [b.x + b.width, b.y], [b.x, b.y + b.height], [b.x + b.width, b.y + b.height]]
+        .map(([x, y]) => new DOMPoint(x, y).matrixTransform(m));
+      const xs = corners.map((q) => q.x), ys = corners.map((q) => q.y);
+      return { text: t.textContent, box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)] };
+    });
+    // Every polygon that is not a part of the aeroplane is an arrow head.
+    const heads = [...svg.querySelectorAll("polygon:not([data-part])")].map((p) =>
+      p.getAttribute("points").trim().split(/\s+/).map((xy) => xy.split(",").map(Number)));
     const ids = ["m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22", "q-w", "q-x", "q-y", "q-z",
                  "axis-0", "axis-1", "axis-2", "angle", "canonical", "others", "combination"];
     const shown = Object.fromEntries(ids.map((id) => [id, text(id)]));
     const flag = document.getElementById("singular");
-    return { box: svg.viewBox.baseVal.width + " " + svg.viewBox.baseVal.height, lines, polygons, shown,
+    return { box: svg.viewBox.baseVal.width + " " + svg.viewBox.baseVal.height, lines, polygons, texts, heads, shown,
              singular: flag.hidden ? null : flag.textContent,
              sliders: [0, 1, 2].map((k) => Number(document.getElementById("angle-" + k).value)),
              ranges: [0, 1, 2].map((k) => ["min", "max", "step"].map((a) => document.getElementById("angle-" + k)[a]).join(" ")),
@@ -83,6 +97,38 @@ async function setSlider(page, k, value) {
 }
 
 function near(a, b) { return Math.abs(a - b) <= 1e-6; }
+
+// The labels of one state: no two boxes overlap, none covers an arrow tip (an arrow head's
+// bounding box, or a coinciding rotation axis's end, which has no head: 0.8 around it; both
+// ends of those lines are labelled). Touching is allowed; `singular` says whether two more
+// labels (the coinciding axes') belong to the state.
+function labelFaults(state, singular) {
+  const faults = [];
+  const expected = singular ? 8 : 6;
+  if (state.texts.length !== expected) faults.push(`${state.texts.length} labels drawn, expected ${expected}`);
+  // Six axes have heads; at most one axis is seen end-on and drawn without.
+  if (state.heads.length < 5) faults.push(`only ${state.heads.length} arrow heads found`);
+  const overlap = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+  const tips = state.heads.map((points) => {
+    const xs = points.map((q) => q[0]), ys = points.map((q) => q[1]);
+    return { name: `the arrow head at (${points[0].map((v) => v.toFixed(1))})`,
+             box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)] };
+  });
+  const ends = [];
+  for (const id of ["coinciding-axis-first", "coinciding-axis-third"]) {
+    const l = state.lines[id];
+    if (l) ends.push([l[0], l[1]], [l[2], l[3]]);
+  }
+  ends.forEach(([x, y], i) => {
+    if (ends.slice(0, i).some((e) => near(e[0], x) && near(e[1], y))) return;  // the two lines share their ends
+    tips.push({ name: `the rotation axes' end at (${x.toFixed(1)},${y.toFixed(1)})`, box: [x - 0.8, y - 0.8, x + 0.8, y + 0.8] });
+  });
+  state.texts.forEach((a, i) => {
+    state.texts.slice(i + 1).forEach((b) => { if (overlap(a.box, b.box)) faults.push(`labels '${a.text}' and '${b.text}' overlap`); });
+    for (const t of tips) if (overlap(a.box, t.box)) faults.push(`label '${a.text}' covers ${t.name}`);
+  });
+  return faults;
+}
 
 // The failures of one state: the combination `combo` (slider values) of the case `c`.
 function checkState(state, c, combo, table) {
@@ -171,6 +217,7 @@ function checkState(state, c, combo, table) {
   } else if (state.lines["coinciding-axis-first"] || state.lines["coinciding-axis-third"]) {
     say("rotation axes drawn at a regular orientation");
   }
+  for (const fault of labelFaults(state, o.singular)) say(fault);
   return failures;
 }
 
@@ -238,6 +285,9 @@ function controls() {
     ["a page with an exact string spelt differently", only([[0, 0, 60]]), { tamper: (h) => h.replace('"1/2",', '"2/4",') }],
     ["a page whose family says minus", only([[15, 90, 30]]),
      { tamper: (h) => h.replace('"90":"heading + bank"', '"90":"heading - bank"') }],
+    // Placement switched off: every label stays at its preferred spot, where "heading axis" lies on "x".
+    ["a page that keeps every label at its preferred spot", only([[15, 90, 30]]),
+     { tamper: (h) => h.replace("function placeLabels(labels, drawing, picture) {", "$& return;") }],
     ["a page that is never singular", only([[15, 90, 30]]), { tamper: (h) => h.replace("row[ROW.singular] === 1", "false") }],
     ["a page that draws a passive matrix as active", { ...cases[1], combinations: [[45, 90, -45]] },
      { tamper: (h) => h.replace("if (data.passive) m[j][i]", "if (false) m[j][i]") }],
