@@ -167,8 +167,11 @@ void place_labels(figure& fig, const text_measurer& measure) {
         if (overlaps(box, any.tip_zone, label_clearance)) return false;
       return true;
     };
-    // The preferred spot is kept whenever it is free: the figure chose it.
-    if (!is_free(text_box(l, measure))) {
+    // The preferred spot is kept whenever it is free and inside the picture: the figure chose
+    // it. (In the small cells of fine grids a spot beyond the tip can fall outside the cell.)
+    const rect preferred = text_box(l, measure);
+    const bool preferred_free = is_free(preferred);
+    if (!preferred_free || !inside(preferred, fig.box)) {
       // Else the first free spot of the best kind: 0 inside the box and off the drawing,
       // 1 inside the box, 2 outside it but off the drawing, 3 outside it and on the drawing.
       std::optional<point> best;
@@ -183,7 +186,8 @@ void place_labels(figure& fig, const text_measurer& measure) {
         }
         if (kind == 0) break;
       }
-      if (best) l.at = *best;
+      // A spot outside the picture is no better than the preferred one when that is free.
+      if (best && !(preferred_free && best_kind >= 2)) l.at = *best;
     }
     placed.push_back(text_box(l, measure));
   }

@@ -28,9 +28,9 @@ inline constexpr double label_clearance = 1.0;
 /// Places the labels of fig one by one: the world tripod's first (the same in every picture),
 /// then the body axes', then the rotation axes'. A spot is free when its box keeps
 /// label_clearance from the texts placed before it and from every label's tip zone (its own
-/// too). A label keeps its preferred spot when that is free; else it takes the first free spot
-/// among spots at growing distances around its tip, the directions nearest the preferred one
-/// first, preferring spots inside fig.box, then spots off the drawing (aeroplane, arrow heads,
+/// too). A label keeps its preferred spot when that is free and inside fig.box; else it takes
+/// the first free spot among spots at growing distances around its tip, the directions nearest
+/// the preferred one first, preferring spots inside fig.box, then spots off the drawing (aeroplane, arrow heads,
 /// lines). When no spot is free at all it keeps the preferred one (the tests then report it).
 void place_labels(figure& fig, const text_measurer& measure);
 

@@ -35,7 +35,7 @@ std::string script_safe(const std::string& json_text) {
 }  // namespace
 
 std::string handout_to_page(const orientation_table& table, const convention& conv) {
-  const std::string title = "Euler angles: " + table.convention_name + (table.passive ? " (passive)" : "") +
+  const std::string title = "Euler angles: " + table.convention_name +  // the name says ", passive" already
                             ", step " + std::to_string(table.step) + " degrees";
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                     "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +

@@ -146,7 +146,7 @@ const char* handout_page_script() {
   // with the browser's getBBox as the measure: the tripod's labels are placed first, then the
   // body axes', then the rotation axes'. A spot is free when its box keeps CLEARANCE from the
   // texts placed before and from every label's tip zone (its own too). A label keeps its
-  // preferred spot when that is free; else it takes the first free spot among spots at growing
+  // preferred spot when that is free and inside the picture; else it takes the first free spot among spots at growing
   // gaps beyond its tip, the directions nearest the preferred one first, spots inside the
   // picture and off the drawing winning over the others.
   var CLEARANCE = 1, GAPS = [1, 2.5, 4.5, 7, 10, 14, 19, 25], TURNS = [0];
@@ -212,7 +212,8 @@ const char* handout_page_script() {
     ordered.forEach(function (l) {
       var b = l.element.getBBox(), m = {x: b.x - l.at[0], y: b.y - l.at[1], w: b.width, h: b.height};
       var boxAt = function (at) { return {x: at[0] + m.x, y: at[1] + m.y, w: m.w, h: m.h}; };
-      if (!free(boxAt(l.at))) {
+      var preferredFree = free(boxAt(l.at));
+      if (!preferredFree || !within(boxAt(l.at), picture)) {
         // Kinds: 0 inside the picture and off the drawing, 1 inside, 2 outside but off it, 3 neither.
         var best = null, bestKind = 4;
         spotsAround(l, m).some(function (at) {
@@ -222,7 +223,8 @@ const char* handout_page_script() {
           if (kind < bestKind) { best = at; bestKind = kind; }
           return kind === 0;
         });
-        if (best) { l.at = best; moveText(l.element, best, l.size); }  // none free: it stays where preferred
+        // None free, or only spots outside the picture while the preferred one is free: it stays.
+        if (best && !(preferredFree && bestKind >= 2)) { l.at = best; moveText(l.element, best, l.size); }
       }
       placed.push(boxAt(l.at));
     });
@@ -302,8 +304,11 @@ const char* handout_page_script() {
 
   // ---- the controls and the values beside the picture ----------------------------------------
   var form = document.getElementById("sliders"), sliders = [], outputs = [];
-  html("p", {}, form, data.product + "  (rotations applied in this order, " + data.frame +
-       (data.passive ? ", passive" : ", active") + ")");
+  // Extrinsic products are applied right to left; say so, since the sliders go 1, 2, 3.
+  html("p", {}, form, data.product + (data.frame === "intrinsic"
+       ? "  (intrinsic: the sliders' order 1, 2, 3, each turn about the body's axes as the turns before left them"
+       : "  (extrinsic: the sliders' order 1, 2, 3, right to left in the product, each turn about the fixed world axes") +
+       (data.passive ? "; passive)" : "; active)"));
   for (var s = 0; s < 3; s++) {
     var row = html("label", {}, form);
     var about = data.frame === "intrinsic" ? "the body " + "xyz".charAt(data.axes[s]) : "the world " + "XYZ".charAt(data.axes[s]);
@@ -340,7 +345,7 @@ const char* handout_page_script() {
   axisLine.p.appendChild(document.createTextNode(", angle "));
   var angle = html("span", {id: "angle", class: "exact"}, axisLine.p);
   var canonical = html("p", {id: "canonical"}, panel);
-  html("h2", {}, panel, "Other combinations of this grid with the same orientation");
+  html("h2", {}, panel, "Other combinations of this grid with the same orientation (" + names.join(", ") + ")");
   var others = html("p", {id: "others"}, panel);
 
   function update() {
@@ -357,7 +362,9 @@ const char* handout_page_script() {
       names.map(function (name, k) { return name + " " + row[ROW.angles + k]; }).join(", ");
     var mine = index.map(function (i) { return i * step; }).join(",");
     var rest = combinations[r].filter(function (c) { return c.join(",") !== mine; });
-    others.textContent = rest.length === 0 ? "none" : rest.map(function (c) { return "(" + c.join(", ") + ")"; }).join(" ");
+    // Shown in the sliders' range, -180 to 180, so that each can be set.
+    var signed = function (a) { return a > 180 ? a - 360 : a; };
+    others.textContent = rest.length === 0 ? "none" : rest.map(function (c) { return "(" + c.map(signed).join(", ") + ")"; }).join(" ");
     if (row[ROW.singular] === 1) {
       flag.hidden = false;
       flag.textContent = "SINGULAR (gimbal lock): the " + names[0] + " and " + names[2] + " axes coincide; only " +

@@ -188,7 +188,7 @@ function checkState(state, c, combo, table) {
     say(`canonical angles shown as '${state.shown.canonical}', table has orientation ${o.index}: ${canonical}`);
   const others = o.combinations.map((t) => t.join(",")).filter((t) => t !== combo.map(mod360).join(",")).sort();
   const shownOthers = state.shown.others === "none" ? [] :
-    [...state.shown.others.matchAll(/\((-?\d+), (-?\d+), (-?\d+)\)/g)].map((m) => m.slice(1).join(",")).sort();
+    [...state.shown.others.matchAll(/\((-?\d+), (-?\d+), (-?\d+)\)/g)].map((m) => m.slice(1).map(Number).map(mod360).join(",")).sort();
   if (others.join(" ") !== shownOthers.join(" ")) say(`other combinations shown '${state.shown.others}', table has ${others.join(" ")}`);
 
   // SINGULAR and the family; "only a + c counts" means (a + s, b, c - s) is the same orientation.

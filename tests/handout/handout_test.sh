@@ -110,6 +110,10 @@ for row, o in zip(data["orientations"], table["orientations"]):
     assert [s[i] for i in row[5:14]] == [e for r in o["matrix"] for e in r], o["index"]
     assert [s[i] for i in row[14:18]] == list(o["quaternion"].values()), o["index"]
 PY
+    # The title names the convention and its frame once.
+    run 0 handout --format page --convention ZXZ --passive --step 90
+    has "$tmp/out" "<title>Euler angles: intrinsic-ZXZ, passive, step 90 degrees</title>"
+    ! grep -q "(passive)" "$tmp/out" || fail "the page's title says passive twice"
     for step in 60 120 180 360; do
       run 2 handout --format page --step "$step"; has "$tmp/err" "steps 90, 45, 30 and 15, not $step"
       [ ! -s "$tmp/out" ] || fail "a refused step wrote to stdout"

@@ -114,6 +114,11 @@ std::vector<std::string> label_faults(const figure& fig) {
   for (const auto& [zone, owner] : arrow_tips(fig))
     for (std::size_t i = 0; i < boxes.size(); ++i)
       if (boxes_overlap(boxes[i], zone)) faults.push_back(label_name(fig.labels[i]) + " covers the arrow tip of " + owner);
+  // A text outside its picture runs into the caption or the next cell.
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (boxes[i].x < fig.box.x || boxes[i].y < fig.box.y || boxes[i].right() > fig.box.right() ||
+        boxes[i].bottom() > fig.box.bottom())
+      faults.push_back(label_name(fig.labels[i]) + " lies outside its picture");
   return faults;
 }
 
@@ -180,7 +185,7 @@ label loose_label(const std::string& text, point at, point tip, role part = role
 
 }  // namespace
 
-TEST_CASE("the label check finds overlapping texts and texts on arrow tips", "[handout][labels]") {
+TEST_CASE("the label check finds overlapping texts, texts on arrow tips and texts outside the picture", "[handout][labels]") {
   const figure apart = labels_only({loose_label("heading axis", {50, 20}, {50, 30}), loose_label("x", {50, 80}, {50, 70})});
   CHECK(label_faults(apart).empty());
   const figure on_top =
@@ -193,6 +198,10 @@ TEST_CASE("the label check finds overlapping texts and texts on arrow tips", "[h
   const auto faults = label_faults(arrow);
   CHECK(std::find(faults.begin(), faults.end(), "\"bank axis\" (body axis) covers the arrow tip of \"x\" (body axis)") !=
         faults.end());
+
+  // A text past the picture's right edge.
+  const figure outside = labels_only({loose_label("heading axis", {99, 50}, {90, 50})});
+  CHECK(label_faults(outside) == std::vector<std::string>{"\"heading axis\" (body axis) lies outside its picture"});
 }
 
 TEST_CASE("a label whose spot is taken moves to the next free one near its tip", "[handout][labels]") {
