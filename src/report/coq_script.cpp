@@ -3,6 +3,8 @@
 /// a fixed tactic script that only checks rotproof's certificate (no tactic searches).
 #include "report/coq_script.hpp"
 
+#include "report/coq_text.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <stdexcept>
@@ -10,10 +12,8 @@
 namespace rotproof {
 namespace {
 
-const char* const entry_names[3][3] = {{"m11", "m12", "m13"}, {"m21", "m22", "m23"}, {"m31", "m32", "m33"}};
-const char* const projections = "m11 m12 m13 m21 m22 m23 m31 m32 m33";
-// The polynomial variables: cosine and sine of the angles in application order.
-const char* const variables = "c1 s1 c2 s2 c3 s3";
+using namespace coq_text;
+
 const char* const unit_hypotheses =
     "  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->\n";
 // The three hypotheses of a polynomial lemma, instantiated at angles t1, t2, t3.
@@ -28,30 +28,6 @@ void check_input(const coq_input& in) {
   if (in.step != 90 || in.table.step != 90)
     throw std::invalid_argument("coq_script(): step " + std::to_string(in.step) +
                                 ": the Coq script is written for the step-90 grid only");
-}
-
-// Degrees as a Coq real literal, parenthesised when negative: "90", "(-90)".
-std::string degrees_literal(int d) { return d < 0 ? "(" + std::to_string(d) + ")" : std::to_string(d); }
-// ... and as part of a name: "90", "m90".
-std::string degrees_name(int d) { return d < 0 ? "m" + std::to_string(-d) : std::to_string(d); }
-
-std::string coq_matrix(const exact_matrix& m) {
-  std::string out = "Mat";
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out += " (" + m[i][j].to_string() + ")";
-  return out;
-}
-
-// Orientation index, zero-padded so that names sort in table order: "o07".
-std::string orientation_name(int index) { return std::string("o") + (index < 10 ? "0" : "") + std::to_string(index); }
-
-std::string axis_letter(axis a) {
-  switch (a) {
-    case axis::x: return "x";
-    case axis::y: return "y";
-    case axis::z: break;
-  }
-  return "z";
 }
 
 // Definitions every section uses: 3x3 matrices as records, the elementary rotations over a
@@ -120,16 +96,7 @@ std::string by_entry_lemmas(const std::string& prefix) {
 
 std::string closed_form_section(const coq_input& in) {
   const convention& conv = in.conv;
-  std::array<std::string, 3> factor;
-  for (int i = 0; i < 3; ++i) {
-    const std::string k = std::to_string(i + 1);
-    factor[i] = "(e" + axis_letter(conv.sequence[i]) + " c" + k + " s" + k + ")";
-  }
-  // Intrinsic rotations compose on the right (about the rotated axes), extrinsic ones on the left.
-  if (conv.kind == frame::extrinsic) std::swap(factor[0], factor[2]);
-  std::string product = "mmul (mmul " + factor[0] + " " + factor[1] + ") " + factor[2];
-  // A passive convention rotates the frame: the transposed matrix.
-  if (conv.passive) product = "mtr (" + product + ")";
+  const std::string product = product_term(conv, "e", "mmul", "mtr");
   std::string out = "(* The convention: " + conv.frame_string() + " " + conv.sequence_string() +
                     (conv.passive ? ", passive" : "") + ", R = " + conv.product_string() +
                     "; angles t1, t2, t3 in application order (" + conv.angle_names[0] + ", " +
@@ -244,48 +211,12 @@ std::vector<int> trig_degrees(const coq_input& in) {
   return positive;
 }
 
-std::string rewrite_values(const std::array<int, 3>& d) {
-  std::vector<int> seen;
-  std::string out;
-  for (const int v : d) {
-    if (std::find(seen.begin(), seen.end(), v) != seen.end()) continue;
-    seen.push_back(v);
-    out += std::string(out.empty() ? "" : ", ") + "cos_deg_" + degrees_name(v) + ", sin_deg_" + degrees_name(v);
-  }
-  return out;
-}
-
-std::string grid_name(const std::array<int, 3>& d) {
-  return "grid_" + degrees_name(d[0]) + "_" + degrees_name(d[1]) + "_" + degrees_name(d[2]);
-}
-
-// Each grid combination, in grid order, with the orientation it reaches.
-struct combination {
-  std::array<int, 3> degrees;
-  const orientation* reaches;
-};
-
-std::vector<combination> combinations(const coq_input& in) {
-  std::vector<combination> out;
-  for (const orientation& o : in.table.orientations)
-    for (const auto& d : o.combinations) out.push_back({d, &o});
-  std::sort(out.begin(), out.end(), [](const combination& a, const combination& b) { return a.degrees < b.degrees; });
-  return out;
-}
-
 // Integer matrices, for the step-90 grid and the group: their entries are integers, so each
 // product is computed in Z by the kernel (eq_refl) and carried to R by to_r_mul, instead of
 // nine ring calls per matrix.
 std::string integer_section(const coq_input& in) {
   const convention& conv = in.conv;
-  std::array<std::string, 3> factor;
-  for (int i = 0; i < 3; ++i) {
-    const std::string k = std::to_string(i + 1);
-    factor[i] = "(ze" + axis_letter(conv.sequence[i]) + " c" + k + " s" + k + ")";
-  }
-  if (conv.kind == frame::extrinsic) std::swap(factor[0], factor[2]);
-  std::string product = "zmul (zmul " + factor[0] + " " + factor[1] + ") " + factor[2];
-  if (conv.passive) product = "ztr (" + product + ")";
+  const std::string product = product_term(conv, "ze", "zmul", "ztr");
   std::string out = "(* Integer matrices: products computed by the kernel, carried to R by to_r. *)\n";
   out += R"(Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
 Definition zmul (a b : zmat) : zmat := ZMat
@@ -352,9 +283,9 @@ std::string grid_section(const coq_input& in) {
 std::string twenty_four_section(const coq_input& in) {
   const std::vector<orientation>& os = in.table.orientations;
   std::string out = "(* twenty-four: the distinct orientations of the table. *)\n";
-  for (const orientation& o : os) out += "Definition " + orientation_name(o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
+  for (const orientation& o : os) out += "Definition " + orientation_name(in, o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
   out += "Definition orientations : list mat := [";
-  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + orientation_name(os[k].index);
+  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + orientation_name(in, os[k].index);
   out += "].\nDefinition grid_angles : list R := [";
   for (int d = 0; d < 360; d += in.step) out += (d > 0 ? "; " : "") + std::to_string(d);
   out += "].\n";
@@ -362,7 +293,7 @@ std::string twenty_four_section(const coq_input& in) {
   for (std::size_t k = 0; k < os.size(); ++k) {
     std::string path = "or_introl eq_refl";
     for (std::size_t r = 0; r < k; ++r) path = "or_intror (" + path + ")";
-    out += "Lemma in_" + orientation_name(os[k].index) + " : In " + orientation_name(os[k].index) +
+    out += "Lemma in_" + orientation_name(in, os[k].index) + " : In " + orientation_name(in, os[k].index) +
            " orientations.\nProof. exact (" + path + "). Qed.\n";
   }
   out += "Theorem orientations_count : length orientations = " + std::to_string(os.size()) + "%nat.\n"
@@ -383,7 +314,7 @@ std::string twenty_four_section(const coq_input& in) {
   }();
   out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + "; destruct Hc as " + pattern + ".\n";
   for (const combination& c : combinations(in)) {
-    out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(c.reaches->index) + " " +
+    out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(in, c.reaches->index) + " " +
            grid_name(c.degrees) + ").\n";
   }
   out += "Qed.\n";
@@ -395,9 +326,9 @@ std::string twenty_four_section(const coq_input& in) {
       for (int r = 0; r < 3 && entry.empty(); ++r)
         for (int k = 0; k < 3 && entry.empty(); ++k)
           if (!(os[i].matrix[r][k] == os[j].matrix[r][k])) entry = entry_names[r][k];
-      if (entry.empty()) throw std::logic_error("coq_script(): orientations " + orientation_name(os[i].index) + " and " +
-                                                orientation_name(os[j].index) + " are equal");
-      const std::string a = orientation_name(os[i].index), b = orientation_name(os[j].index);
+      if (entry.empty()) throw std::logic_error("coq_script(): orientations " + orientation_name(in, os[i].index) + " and " +
+                                                orientation_name(in, os[j].index) + " are equal");
+      const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[j].index);
       out += "Lemma distinct_" + a + "_" + b + " : " + a + " <> " + b + ".\nProof. intro H. apply (f_equal " + entry +
              ") in H. cbv [" + a + " " + b + " " + entry + "] in H. lra. Qed.\n";
     }
@@ -407,8 +338,8 @@ std::string twenty_four_section(const coq_input& in) {
   for (std::size_t i = 0; i < os.size(); ++i) {
     out += "  apply NoDup_cons.\n  { intro H. cbv [In] in H.";
     for (std::size_t j = i + 1; j < os.size(); ++j)
-      out += "\n    destruct H as [H | H]; [exact (distinct_" + orientation_name(os[i].index) + "_" +
-             orientation_name(os[j].index) + " (eq_sym H)) |].";
+      out += "\n    destruct H as [H | H]; [exact (distinct_" + orientation_name(in, os[i].index) + "_" +
+             orientation_name(in, os[j].index) + " (eq_sym H)) |].";
     out += "\n    destruct H. }\n";
   }
   out += "  apply NoDup_nil.\nQed.\n\n";
@@ -451,7 +382,7 @@ std::string encodings_section(const coq_input& in) {
   std::string out = radical_prelude;
   for (std::size_t k = 0; k < in.encodings.size(); ++k) {
     const coq_encoding& e = in.encodings[k];
-    const std::string o = orientation_name(in.table.orientations[k].index);
+    const std::string o = orientation_name(in, in.table.orientations[k].index);
     out += "Lemma quaternion_" + o + " : qmat (" + e.quaternion[0] + ") (" + e.quaternion[1] + ") (" + e.quaternion[2] +
            ") (" + e.quaternion[3] + ") = " + o + ".\nProof.\n  apply mat_eq; cbv [qmat " + o + " " + projections +
            "].\n" + radical_steps(e.quaternion_certificate) + "Qed.\n";
@@ -489,15 +420,15 @@ std::string group_section(const coq_input& in) {
   // The quarter-turn matrices are integer: each product is computed in Z by the kernel
   // (eq_refl, see integer_section) and carried to R by to_r_mul.
   for (const orientation& o : os) {
-    out += "Definition z" + orientation_name(o.index) + " : zmat := ZMat";
+    out += "Definition z" + orientation_name(in, o.index) + " : zmat := ZMat";
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) out += " (" + o.matrix[r][k].to_string() + ")";
     out += ".\n";
   }
   for (std::size_t i = 0; i < os.size(); ++i) {
     for (std::size_t j = 0; j < os.size(); ++j) {
-      const std::string a = orientation_name(os[i].index), b = orientation_name(os[j].index);
-      const std::string p = orientation_name(in.table.composition[i][j]);
+      const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[j].index);
+      const std::string p = orientation_name(in, in.table.composition[i][j]);
       out += "Lemma product_" + a + "_" + b + " : mmul " + a + " " + b + " = " + p + ".\nProof. exact (product_by_z z" +
              a + " z" + b + " z" + p + " eq_refl). Qed.\n";
     }
@@ -506,8 +437,8 @@ std::string group_section(const coq_input& in) {
   for (std::size_t i = 0; i < os.size(); ++i) {
     std::size_t k = 0;
     while (k < os.size() && !is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
-    if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(os[i].index) + " has no inverse");
-    const std::string a = orientation_name(os[i].index), b = orientation_name(os[k].index);
+    if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(in, os[i].index) + " has no inverse");
+    const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[k].index);
     out += "Lemma inverse_" + a + " : mmul " + a + " " + b + " = ident /\\ mmul " + b + " " + a + " = ident.\n" +
            "Proof. exact (conj (product_by_z z" + a + " z" + b + " zid eq_refl) (product_by_z z" + b + " z" + a +
            " zid eq_refl)). Qed.\n";
@@ -538,7 +469,7 @@ Proof.
 Qed.
 )";
   out += "Definition zorientations : list zmat := [";
-  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + std::string("z") + orientation_name(os[k].index);
+  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + std::string("z") + orientation_name(in, os[k].index);
   out += R"(].
 Lemma orientations_z : orientations = map to_r zorientations.
 Proof. reflexivity. Qed.
@@ -566,8 +497,8 @@ Qed.
   for (std::size_t i = 0; i < os.size(); ++i) {
     std::size_t k = 0;
     while (!is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
-    out += "  - exact (ex_intro _ " + orientation_name(os[k].index) + " (conj in_" + orientation_name(os[k].index) +
-           " inverse_" + orientation_name(os[i].index) + ")).\n";
+    out += "  - exact (ex_intro _ " + orientation_name(in, os[k].index) + " (conj in_" + orientation_name(in, os[k].index) +
+           " inverse_" + orientation_name(in, os[i].index) + ")).\n";
   }
   out += "Qed.\n\n";
   return out;
@@ -597,8 +528,8 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
     for (const int p : in.poles) out.push_back("gimbal_lock_at_" + degrees_name(p));
   if (selected(in, "encodings")) {
     for (const orientation& o : in.table.orientations) {
-      out.push_back("quaternion_" + orientation_name(o.index));
-      out.push_back("axis_angle_" + orientation_name(o.index));
+      out.push_back("quaternion_" + orientation_name(in, o.index));
+      out.push_back("axis_angle_" + orientation_name(in, o.index));
     }
   }
   if (selected(in, "group")) {
