@@ -166,7 +166,9 @@ coq_input make_coq_input(const proof_input& in, const std::vector<std::string>& 
   }
   out.determinant_certificate = certify(closed.determinant(), 1, sym, "det R = 1");
 
-  for (const orientation& o : in.table.orientations) out.encodings.push_back(encode(o));
+  // The encodings are stated on the step-90 grid only (coq_script.hpp says why).
+  if (in.step == 90)
+    for (const orientation& o : in.table.orientations) out.encodings.push_back(encode(o));
 
   out.poles = in.conv.is_proper_euler() ? std::array<int, 2>{0, 180} : std::array<int, 2>{90, -90};
   for (int k = 0; k < 2; ++k) {

@@ -99,9 +99,16 @@ int run_prove(const prove_options& options) {
     return end_process(prove_every_convention(options, chosen));
   }
   if (options.emit == "coq") {
-    if (options.step != 90)
-      throw usage_error("--emit coq writes the proofs of the step-90 grid only (not --step " +
+    if (options.step != 90 && options.step != 45)
+      throw usage_error("--emit coq writes the proofs of the step-90 and step-45 grids only (not --step " +
                         std::to_string(options.step) + ")");
+    if (options.step == 45 && (options.theorem == "encodings" || options.theorem == "group"))
+      throw usage_error("--emit coq --step 45 does not state the " + options.theorem +
+                        " theorem (" +
+                        (options.theorem == "group" ? std::string("it is about the step-90 grid: use --step 90")
+                                                    : std::string("its nested radicals are not certified yet; "
+                                                                  "--step 90 states it")) +
+                        ")");
     const auto& supported = coq_supported_theorems();
     if (!options.theorem.empty() && std::find(supported.begin(), supported.end(), options.theorem) == supported.end())
       throw usage_error("--emit coq does not state the " + options.theorem + " theorem (it states " +

@@ -3,6 +3,7 @@
 /// a fixed tactic script that only checks rotproof's certificate (no tactic searches).
 #include "report/coq_script.hpp"
 
+#include "report/coq_sqrt2.hpp"
 #include "report/coq_text.hpp"
 
 #include <algorithm>
@@ -21,13 +22,15 @@ const char* const at_angles = "(cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin
                               "(unit_circle t1) (unit_circle t2) (unit_circle t3)";
 
 bool selected(const coq_input& in, const std::string& theorem) {
+  // Off the step-90 grid the encodings and the group are not stated (see coq_script.hpp).
+  if (in.step != 90 && (theorem == "encodings" || theorem == "group")) return false;
   return in.theorems.empty() || std::find(in.theorems.begin(), in.theorems.end(), theorem) != in.theorems.end();
 }
 
 void check_input(const coq_input& in) {
-  if (in.step != 90 || in.table.step != 90)
+  if ((in.step != 90 && in.step != 45) || in.table.step != in.step)
     throw std::invalid_argument("coq_script(): step " + std::to_string(in.step) +
-                                ": the Coq script is written for the step-90 grid only");
+                                ": the Coq script is written for the step-90 and step-45 grids only");
 }
 
 // Definitions every section uses: 3x3 matrices as records, the elementary rotations over a
@@ -153,6 +156,11 @@ std::string determinant_section(const coq_input& in) {
 // the addition formulas (d = (d - 90) + 90) and, below 0, evenness and oddness.
 std::string trig_value_lemmas(const std::vector<int>& degrees) {
   std::string out = "(* Coq's own cosine and sine at the angles used below. *)\n";
+  if (std::find(degrees.begin(), degrees.end(), 45) != degrees.end())
+    out += "Lemma inv_sqrt2 : 1 / sqrt 2 = " + cos_degrees(45).to_string() + ".\n"
+           "Proof.\n  assert (H : sqrt 2 * sqrt 2 = 2) by (apply sqrt_sqrt; lra).\n"
+           "  assert (N : sqrt 2 <> 0) by (intro E; rewrite E in H; lra).\n"
+           "  replace (1 / sqrt 2) with (sqrt 2 / (sqrt 2 * sqrt 2)) by (field; exact N). rewrite H. reflexivity.\nQed.\n";
   for (const int d : degrees) {
     const std::string n = degrees_name(d), lit = degrees_literal(d);
     const exact c = cos_degrees(d), s = sin_degrees(d);
@@ -166,6 +174,10 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
         const std::string angle = d == 30 ? "PI6" : "PI3";
         out += "Proof. unfold deg. replace (" + std::to_string(d) + " * PI / 180) with (PI / " + (d == 30 ? "6" : "3") +
                ") by lra. rewrite " + f + "_" + angle + ". field. Qed.\n";
+      } else if (d == 45) {
+        // Coq's cos_PI4 and sin_PI4 are 1 / sqrt 2.
+        out += "Proof. unfold deg. replace (45 * PI / 180) with (PI / 4) by lra. rewrite " + f +
+               "_PI4. exact inv_sqrt2. Qed.\n";
       } else if (d == 90) {
         out += "Proof. unfold deg. replace (90 * PI / 180) with (PI / 2) by lra. rewrite " + f +
                "_PI2. reflexivity. Qed.\n";
@@ -188,15 +200,15 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
 // which each derivation's predecessors come first.
 std::vector<int> trig_degrees(const coq_input& in) {
   std::vector<int> wanted;
-  for (int d = 0; d < 360; d += 90) wanted.push_back(d);
+  for (int d = 0; d < 360; d += in.step) wanted.push_back(d);
   for (const int p : in.poles) wanted.push_back(p);
   if (selected(in, "encodings"))
     for (const coq_encoding& e : in.encodings) wanted.push_back(e.angle_degrees);
-  // Each value with the chain it is derived from: d - 90, d - 180, ... down to 0, 30, 60 or
-  // 90 (negative values from their opposites).
+  // Each value with the chain it is derived from: d - 90, d - 180, ... down to 0, 30, 45, 60
+  // or 90 (negative values from their opposites).
   std::vector<int> positive, negative;
   for (const int w : wanted) {
-    if (w % 30 != 0) throw std::invalid_argument("coq_script(): no derivation of cos and sin at " + std::to_string(w));
+    if (w % 30 != 0 && w % 45 != 0) throw std::invalid_argument("coq_script(): no derivation of cos and sin at " + std::to_string(w));
     if (w < 0) negative.push_back(w);
     for (int d = w < 0 ? -w : w; d >= 0; d -= 90) {
       positive.push_back(d);
@@ -289,13 +301,13 @@ std::string twenty_four_section(const coq_input& in) {
   out += "].\nDefinition grid_angles : list R := [";
   for (int d = 0; d < 360; d += in.step) out += (d > 0 ? "; " : "") + std::to_string(d);
   out += "].\n";
-  // Membership of each, as the proof term of its place in the list (In unfolds to nested ors).
-  for (std::size_t k = 0; k < os.size(); ++k) {
-    std::string path = "or_introl eq_refl";
-    for (std::size_t r = 0; r < k; ++r) path = "or_intror (" + path + ")";
+  // Membership of each, as the member at its place in the list: the kernel computes nth (a
+  // proof term of nested ors costs time cubic in the length: 14 s for the 208 of step 45).
+  out += "Lemma in_at : forall k : nat, Nat.ltb k (length orientations) = true -> In (nth k orientations ident) "
+         "orientations.\nProof. intros k H. apply nth_In. apply Nat.ltb_lt. exact H. Qed.\n";
+  for (std::size_t k = 0; k < os.size(); ++k)
     out += "Lemma in_" + orientation_name(in, os[k].index) + " : In " + orientation_name(in, os[k].index) +
-           " orientations.\nProof. exact (" + path + "). Qed.\n";
-  }
+           " orientations.\nProof. exact (in_at " + std::to_string(k) + " eq_refl). Qed.\n";
   out += "Theorem orientations_count : length orientations = " + std::to_string(os.size()) + "%nat.\n"
          "Proof. reflexivity. Qed.\n";
 
@@ -319,6 +331,9 @@ std::string twenty_four_section(const coq_input& in) {
   }
   out += "Qed.\n";
 
+  // Off the step-90 grid the kernel decides it on the matrices over Q(sqrt 2): 21,528 pairs
+  // at step 45 would be as many lemmas here.
+  if (in.step != 90) return out + coq_sqrt2::distinct(in);
   // Pairwise different: for each pair, one entry (the first that differs) tells them apart.
   for (std::size_t i = 0; i < os.size(); ++i) {
     for (std::size_t j = i + 1; j < os.size(); ++j) {
@@ -547,25 +562,53 @@ std::string coq_script(const coq_input& in) {
                     ".\n   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (" +
                     std::to_string(main.size()) + " of them).\n   Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);\n"
          "   the tactics only check it (ring, field, lra, and the kernel computing in Z), none searches\n"
-         "   for a proof. *)\n";
-  out += prelude;
+         "   for a proof." +
+         (in.step == 90 ? std::string()
+                        : "\n   At step " + std::to_string(in.step) +
+                              " the grid values lie in Q(sqrt 2): the kernel computes on pairs of rationals\n"
+                              "   (a, b) for a + b sqrt 2. Not stated at this step: the encodings (the quaternions and\n"
+                              "   axis-angle pairs of these orientations need nested radicals such as sqrt(2 + sqrt(2))\n"
+                              "   and angles such as acos((2 sqrt(2) - 1)/4), which these certificates do not cover)\n"
+                              "   and the group (a theorem about the 24 orientations of the step-90 grid, proven in\n"
+                              "   the step-90 file).") +
+         " *)\n";
+  const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
+  if (in.step == 90 || !grid) {
+    out += prelude;
+  } else {
+    // Q and its embedding into R (Q2R) for the values in Q(sqrt 2).
+    std::string p = prelude;
+    const std::string first = "Require Import ZArith Reals Lra List.";
+    p.replace(p.find(first), first.size(), "Require Import ZArith Reals Lra List QArith Qreals.");
+    out += p;
+  }
   out += closed_form_section(in);
   if (selected(in, "orthogonality")) out += orthogonality_section(in);
   if (selected(in, "unit-determinant")) out += determinant_section(in);
-  const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
   const bool orientations = grid || selected(in, "encodings");
   if (orientations || selected(in, "gimbal-lock")) out += trig_value_lemmas(trig_degrees(in));
-  if (grid) out += integer_section(in);
-  if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
-  if (selected(in, "twenty-four") || selected(in, "group") || selected(in, "encodings")) {
-    // The orientation definitions live in the twenty-four section; the group and the encodings
-    // need them.
-    std::string section = twenty_four_section(in);
-    if (!selected(in, "twenty-four")) {
-      // Only the definitions, not the grid claims.
-      section = section.substr(0, section.find("Theorem orientations_count"));
+  if (in.step != 90) {
+    if (grid) {
+      // The orientations are defined first: the grid lemmas name them.
+      out += coq_sqrt2::library(in);
+      const std::string section = twenty_four_section(in);
+      const std::size_t claims = section.find("Theorem orientations_count");
+      out += section.substr(0, claims) + coq_sqrt2::grid(in);
+      if (selected(in, "twenty-four")) out += section.substr(claims);
     }
-    out += section;
+  } else {
+    if (grid) out += integer_section(in);
+    if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
+    if (selected(in, "twenty-four") || selected(in, "group") || selected(in, "encodings")) {
+      // The orientation definitions live in the twenty-four section; the group and the encodings
+      // need them.
+      std::string section = twenty_four_section(in);
+      if (!selected(in, "twenty-four")) {
+        // Only the definitions, not the grid claims.
+        section = section.substr(0, section.find("Theorem orientations_count"));
+      }
+      out += section;
+    }
   }
   if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
   if (selected(in, "encodings")) out += encodings_section(in);
