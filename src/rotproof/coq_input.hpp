@@ -42,7 +42,7 @@ struct coq_encoding {
 /// The data of `rotproof prove --emit coq`.
 struct coq_input {
   convention conv;
-  int step = 90;  ///< the grid step (the emitter supports 90)
+  int step = 90;  ///< the grid step (the emitter supports 90 and 45)
   /// The stated closed form, each entry a polynomial in c1, s1, c2, s2, c3, s3 (cosine and sine
   /// of the angles in application order), in Coq syntax, e.g. "-c1*s2*c3 + s1*s3".
   std::array<std::array<std::string, 3>, 3> closed_form;
@@ -58,7 +58,7 @@ struct coq_input {
   std::array<int, 2> poles{};
   std::array<int, 2> pole_signs{};
   orientation_table table;  ///< the step's table: orientations, their grid combinations, the group
-  std::vector<coq_encoding> encodings;  ///< one per orientation of the table, in table order
+  std::vector<coq_encoding> encodings;  ///< one per orientation of the table, in table order; step 90 only
   std::vector<std::string> theorems;  ///< state only these theorems' claims; empty: all
 };
 

@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
-# One Coq proof checked: check_coq.sh ROTPROOF COQC CONVENTION active|passive [assumptions].
+# One Coq proof checked: check_coq.sh ROTPROOF COQC CONVENTION active|passive STEP [assumptions].
 # Emits `rotproof prove --emit coq`, refuses a file that admits anything or declares its own
 # axioms, and runs coqc on it. With "assumptions", Print Assumptions of the orthogonality
 # theorem and of all_claims (every main theorem) is appended first, and must name only the
 # standard library's real-number axioms (about 1.5 s each, so asked for in a few runs only).
 # Prints the coqc time.
 set -euo pipefail
-rotproof=$1 coqc=$2 convention=$3 mode=$4 assumptions=${5:-}
+rotproof=$1 coqc=$2 convention=$3 mode=$4 step=$5 assumptions=${6:-}
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 passive=()
 [ "$mode" = passive ] && passive=(--passive)
-"$rotproof" prove --emit coq --convention "$convention" "${passive[@]}" -o "$tmp/proofs.v"
+"$rotproof" prove --emit coq --convention "$convention" "${passive[@]}" --step "$step" -o "$tmp/proofs.v"
 # Nothing assumed in the file itself.
 if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture)\b' "$tmp/proofs.v"; then
   echo "FAIL: the emitted file assumes something (lines above)"; exit 1
@@ -22,7 +22,7 @@ if [ "$assumptions" = assumptions ]; then
 fi
 start=$(date +%s%N)
 if ! (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
-  cat "$tmp/coqc.out"; echo "FAIL: coqc rejected the proof of $convention ($mode)"; exit 1
+  cat "$tmp/coqc.out"; echo "FAIL: coqc rejected the proof of $convention ($mode, step $step)"; exit 1
 fi
 end=$(date +%s%N)
 if [ "$assumptions" = assumptions ]; then
@@ -30,4 +30,4 @@ if [ "$assumptions" = assumptions ]; then
   cat "$tmp/coqc.out"
 fi
 ms=$(( (end - start) / 1000000 ))
-echo "coqc accepted $convention ($mode) in $((ms / 1000)).$(printf %03d $((ms % 1000))) s"
+echo "coqc accepted $convention ($mode, step $step) in $((ms / 1000)).$(printf %03d $((ms % 1000))) s"

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Refutation: refute.sh ROTPROOF COQC KIND. Emits the heading-attitude-bank proof, corrupts one
-# claim of the kind given (sed on the emitted text), and expects coqc to reject the file at the
-# lemma that claim lives in (coqc stops at the first error; its line is inside that lemma).
+# Refutation: refute.sh ROTPROOF COQC KIND. Emits the heading-attitude-bank proof (step 45 for the
+# step45- kinds, else 90), corrupts one claim of the kind given (sed on the emitted text), and
+# expects coqc to reject the file at the lemma that claim lives in (coqc stops at the first
+# error; its line is inside that lemma).
 set -euo pipefail
 rotproof=$1 coqc=$2 kind=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$rotproof" prove --emit coq -o "$tmp/proofs.v"
+step=90
+case $kind in step45-*) step=45 ;; esac
+"$rotproof" prove --emit coq --step $step -o "$tmp/proofs.v"
 f=$tmp/proofs.v
 case $kind in
   closed-form-sign)  # a sign in the stated closed form: entry (2, 2) is cos(t2) cos(t3), not its negative
@@ -27,9 +30,18 @@ case $kind in
   composition)  # one entry of the composition table: o02 o03 said to be o02 o03's neighbour
     lemma=product_o02_o03
     perl -pi -e 'if (/^Lemma product_o02_o03 : mmul o02 o03 = o(\d\d)\./) { my $k = sprintf("%02d", $1 % 24 + 1); s/= o\d\d\./= o$k./; s/(cbv \[mmul o02 o03 )o\d\d/$1o$k/ }' "$f" ;;
+  step45-grid)  # step 45: one grid combination said to reach the next orientation of the table
+    lemma=grid_45_0_90
+    perl -pi -e 'if (/^Lemma grid_45_0_90 : .* = o(\d+)\./) { $k = sprintf("%03d", $1 + 1); s/= o\d+\./= o$k./ }
+                 if ($k && /^Proof\. unfold rot\./) { s/<- o\d+_q/<- o${k}_q/; s/ zo\d+\)/ zo$k)/; $k = "" }' "$f" ;;
+  step45-distinct)  # step 45: the first orientation listed twice (and the count raised to match)
+    lemma=orientations_distinct
+    perl -pi -e 's/^(Definition orientations : list mat := \[o001; .*)\]\./$1; o001]./;
+                 s/^(Definition zorientations : list qmat := \[zo001; .*)\]\./$1; zo001]./;
+                 s/^(Theorem orientations_count : length orientations = )(\d+)%nat/$1 . ($2 + 1) . "%nat"/e' "$f" ;;
   *) echo "refute.sh: unknown kind $kind"; exit 2 ;;
 esac
-if cmp -s "$f" <("$rotproof" prove --emit coq); then
+if cmp -s "$f" <("$rotproof" prove --emit coq --step $step); then
   echo "FAIL: the corruption $kind changed nothing"; exit 1
 fi
 if (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
