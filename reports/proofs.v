@@ -554,54 +554,56 @@ Definition o23 : mat := Mat (-1) (0) (0) (0) (0) (1) (0) (1) (0).
 Definition o24 : mat := Mat (0) (1) (0) (0) (0) (1) (1) (0) (0).
 Definition orientations : list mat := [o01; o02; o03; o04; o05; o06; o07; o08; o09; o10; o11; o12; o13; o14; o15; o16; o17; o18; o19; o20; o21; o22; o23; o24].
 Definition grid_angles : list R := [0; 90; 180; 270].
+Lemma in_at : forall k : nat, Nat.ltb k (length orientations) = true -> In (nth k orientations ident) orientations.
+Proof. intros k H. apply nth_In. apply Nat.ltb_lt. exact H. Qed.
 Lemma in_o01 : In o01 orientations.
-Proof. exact (or_introl eq_refl). Qed.
+Proof. exact (in_at 0 eq_refl). Qed.
 Lemma in_o02 : In o02 orientations.
-Proof. exact (or_intror (or_introl eq_refl)). Qed.
+Proof. exact (in_at 1 eq_refl). Qed.
 Lemma in_o03 : In o03 orientations.
-Proof. exact (or_intror (or_intror (or_introl eq_refl))). Qed.
+Proof. exact (in_at 2 eq_refl). Qed.
 Lemma in_o04 : In o04 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_introl eq_refl)))). Qed.
+Proof. exact (in_at 3 eq_refl). Qed.
 Lemma in_o05 : In o05 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))). Qed.
+Proof. exact (in_at 4 eq_refl). Qed.
 Lemma in_o06 : In o06 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))). Qed.
+Proof. exact (in_at 5 eq_refl). Qed.
 Lemma in_o07 : In o07 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))). Qed.
+Proof. exact (in_at 6 eq_refl). Qed.
 Lemma in_o08 : In o08 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))). Qed.
+Proof. exact (in_at 7 eq_refl). Qed.
 Lemma in_o09 : In o09 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))). Qed.
+Proof. exact (in_at 8 eq_refl). Qed.
 Lemma in_o10 : In o10 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))). Qed.
+Proof. exact (in_at 9 eq_refl). Qed.
 Lemma in_o11 : In o11 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))))). Qed.
+Proof. exact (in_at 10 eq_refl). Qed.
 Lemma in_o12 : In o12 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))))). Qed.
+Proof. exact (in_at 11 eq_refl). Qed.
 Lemma in_o13 : In o13 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))))))). Qed.
+Proof. exact (in_at 12 eq_refl). Qed.
 Lemma in_o14 : In o14 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))))))). Qed.
+Proof. exact (in_at 13 eq_refl). Qed.
 Lemma in_o15 : In o15 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))))))))). Qed.
+Proof. exact (in_at 14 eq_refl). Qed.
 Lemma in_o16 : In o16 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))))))))). Qed.
+Proof. exact (in_at 15 eq_refl). Qed.
 Lemma in_o17 : In o17 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))))))))))). Qed.
+Proof. exact (in_at 16 eq_refl). Qed.
 Lemma in_o18 : In o18 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))))))))))). Qed.
+Proof. exact (in_at 17 eq_refl). Qed.
 Lemma in_o19 : In o19 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))))))))))))). Qed.
+Proof. exact (in_at 18 eq_refl). Qed.
 Lemma in_o20 : In o20 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))))))))))))). Qed.
+Proof. exact (in_at 19 eq_refl). Qed.
 Lemma in_o21 : In o21 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))))))))))))))). Qed.
+Proof. exact (in_at 20 eq_refl). Qed.
 Lemma in_o22 : In o22 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))))))))))))))). Qed.
+Proof. exact (in_at 21 eq_refl). Qed.
 Lemma in_o23 : In o23 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl))))))))))))))))))))))). Qed.
+Proof. exact (in_at 22 eq_refl). Qed.
 Lemma in_o24 : In o24 orientations.
-Proof. exact (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_intror (or_introl eq_refl)))))))))))))))))))))))). Qed.
+Proof. exact (in_at 23 eq_refl). Qed.
 Theorem orientations_count : length orientations = 24%nat.
 Proof. reflexivity. Qed.
 Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->
