@@ -140,6 +140,47 @@ coq_encoding encode(const orientation& o) {
   return e;
 }
 
+// The singularities theorem's polynomials and certificates, from the closed form C.
+coq_singularities singularity_data(const GiNaC::matrix& closed, const angle_symbols& sym, bool proper) {
+  coq_singularities out;
+  out.sine = proper;
+  std::array<GiNaC::matrix, 3> column{GiNaC::matrix(3, 3), GiNaC::matrix(3, 3), GiNaC::matrix(3, 3)};
+  for (unsigned k = 0; k < 3; ++k) {
+    const GiNaC::ex& c = sym.cos[k];
+    const GiNaC::ex& s = sym.sin[k];
+    for (unsigned i = 0; i < 3; ++i) {
+      for (unsigned j = 0; j < 3; ++j) {
+        const GiNaC::ex entry = closed(i, j).expand();
+        const GiNaC::ex a = entry.coeff(c, 1), b = entry.coeff(s, 1), e = entry.subs(GiNaC::lst{c == 0, s == 0});
+        if (a.has(c) || a.has(s) || b.has(c) || b.has(s) || !(entry - (a * c + b * s + e)).expand().is_zero())
+          throw std::logic_error("make_coq_input(): closed-form entry (" + std::to_string(i + 1) + ", " +
+                                 std::to_string(j + 1) + ") is not linear in the cosine and sine of angle " +
+                                 std::to_string(k + 1));
+        out.linear[k][i][j] = {canonical_string(a, sym), canonical_string(b, sym), canonical_string(e, sym)};
+        // dc/dt = -s, ds/dt = c.
+        column[k](i, j) = (entry.diff(GiNaC::ex_to<GiNaC::symbol>(c)) * (-s) +
+                           entry.diff(GiNaC::ex_to<GiNaC::symbol>(s)) * c).expand();
+        out.derivative[k][i][j] = canonical_string(column[k](i, j), sym);
+      }
+    }
+  }
+  GiNaC::matrix gram(3, 3);
+  for (unsigned k = 0; k < 3; ++k) {
+    for (unsigned l = 0; l < 3; ++l) {
+      GiNaC::ex dot = 0;
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j) dot += column[k](i, j) * column[l](i, j);
+      gram(k, l) = reduce_trig(dot.expand(), sym);
+      out.gram[k][l] = canonical_string(gram(k, l), sym);
+      out.gram_certificate[k][l] = certify(dot, gram(k, l), sym,
+                                           "Gram entry (" + std::to_string(k + 1) + ", " + std::to_string(l + 1) + ")");
+    }
+  }
+  const GiNaC::ex& t = proper ? sym.sin[1] : sym.cos[1];
+  out.determinant_certificate = certify(gram.determinant(), 8 * GiNaC::pow(t, 2), sym, "det(J^T J) = 8 t2^2");
+  return out;
+}
+
 }  // namespace
 
 coq_input make_coq_input(const proof_input& in, const std::vector<std::string>& theorems) {
@@ -165,6 +206,7 @@ coq_input make_coq_input(const proof_input& in, const std::vector<std::string>& 
     }
   }
   out.determinant_certificate = certify(closed.determinant(), 1, sym, "det R = 1");
+  out.singularities = singularity_data(closed, sym, in.conv.is_proper_euler());
 
   // The encodings are stated on the step-90 grid only (coq_script.hpp says why).
   if (in.step == 90)

@@ -1,5 +1,5 @@
 (* rotproof: a Coq proof of what `rotproof prove` certifies for heading-attitude-bank (intrinsic-YZX, R = Ry(heading) Rz(attitude) Rx(bank)), step 90.
-   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (58 of them).
+   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (63 of them).
    Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);
    the tactics only check it (ring, field, lra, and the kernel computing in Z), none searches
    for a proof. *)
@@ -1580,6 +1580,582 @@ Proof.
   { intro H. cbv [In] in H.
     destruct H. }
   apply NoDup_nil.
+Qed.
+
+(* singularities: column k of the Jacobian J of (t1, t2, t3) -> R is the derivative of R in t_k
+   (proven with derivable_pt_lim from the derivatives of cos and sin); det(J^T J) = 8 cos(t2)^2,
+   so J loses rank exactly where cos t2 = 0. *)
+Lemma deriv_trig : forall A B E t : R,
+  derivable_pt_lim (fun x => A * cos x + B * sin x + E) t (B * cos t - A * sin t).
+Proof.
+  intros A B E t.
+  replace (B * cos t - A * sin t) with (A * - sin t + B * cos t + 0) by ring.
+  apply (derivable_pt_lim_ext (fun x => ((mult_real_fct A cos + mult_real_fct B sin) + fct_cte E)%F x)).
+  - intro z. reflexivity.
+  - apply derivable_pt_lim_plus; [apply derivable_pt_lim_plus | apply derivable_pt_lim_const].
+    + apply derivable_pt_lim_scal, derivable_pt_lim_cos.
+    + apply derivable_pt_lim_scal, derivable_pt_lim_sin.
+Qed.
+Definition jac1 (c1 s1 c2 s2 c3 s3 : R) : mat := Mat
+  (-s1*c2)
+  (s1*s2*c3 + c1*s3)
+  (-s1*s2*s3 + c1*c3)
+  (0)
+  (0)
+  (0)
+  (-c1*c2)
+  (c1*s2*c3 - s1*s3)
+  (-c1*s2*s3 - s1*c3).
+Definition jac2 (c1 s1 c2 s2 c3 s3 : R) : mat := Mat
+  (-c1*s2)
+  (-c1*c2*c3)
+  (c1*c2*s3)
+  (c2)
+  (-s2*c3)
+  (s2*s3)
+  (s1*s2)
+  (s1*c2*c3)
+  (-s1*c2*s3).
+Definition jac3 (c1 s1 c2 s2 c3 s3 : R) : mat := Mat
+  (0)
+  (c1*s2*s3 + s1*c3)
+  (c1*s2*c3 - s1*s3)
+  (0)
+  (-c2*s3)
+  (-c2*c3)
+  (0)
+  (-s1*s2*s3 + c1*c3)
+  (-s1*s2*c3 - c1*s3).
+Lemma jacobian_1_11 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m11 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m11 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (c2) * cos x + (0) * sin x + (0))).
+  - intro z. cbv [closed m11]. ring.
+  - replace (m11 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((0) * cos t - (c2) * sin t) by (cbv [jac1 m11]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_12 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m12 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m12 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (-s2*c3) * cos x + (s3) * sin x + (0))).
+  - intro z. cbv [closed m12]. ring.
+  - replace (m12 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((s3) * cos t - (-s2*c3) * sin t) by (cbv [jac1 m12]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_13 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m13 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m13 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (s2*s3) * cos x + (c3) * sin x + (0))).
+  - intro z. cbv [closed m13]. ring.
+  - replace (m13 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((c3) * cos t - (s2*s3) * sin t) by (cbv [jac1 m13]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_21 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m21 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m21 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (0) * sin x + (s2))).
+  - intro z. cbv [closed m21]. ring.
+  - replace (m21 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((0) * cos t - (0) * sin t) by (cbv [jac1 m21]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_22 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m22 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m22 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (0) * sin x + (c2*c3))).
+  - intro z. cbv [closed m22]. ring.
+  - replace (m22 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((0) * cos t - (0) * sin t) by (cbv [jac1 m22]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_23 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m23 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m23 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (0) * sin x + (-c2*s3))).
+  - intro z. cbv [closed m23]. ring.
+  - replace (m23 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((0) * cos t - (0) * sin t) by (cbv [jac1 m23]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_31 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m31 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m31 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (-c2) * sin x + (0))).
+  - intro z. cbv [closed m31]. ring.
+  - replace (m31 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((-c2) * cos t - (0) * sin t) by (cbv [jac1 m31]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_32 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m32 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m32 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (s3) * cos x + (s2*c3) * sin x + (0))).
+  - intro z. cbv [closed m32]. ring.
+  - replace (m32 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((s2*c3) * cos t - (s3) * sin t) by (cbv [jac1 m32]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_1_33 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m33 (closed (cos x) (sin x) c2 s2 c3 s3)) t (m33 (jac1 (cos t) (sin t) c2 s2 c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (c3) * cos x + (-s2*s3) * sin x + (0))).
+  - intro z. cbv [closed m33]. ring.
+  - replace (m33 (jac1 (cos t) (sin t) c2 s2 c3 s3)) with ((-s2*s3) * cos t - (c3) * sin t) by (cbv [jac1 m33]; ring).
+    apply deriv_trig.
+Qed.
+Theorem jacobian_1 : forall t1 t2 t3 : R,
+  derivable_pt_lim (fun x => m11 (rot x t2 t3)) t1 (m11 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m12 (rot x t2 t3)) t1 (m12 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m13 (rot x t2 t3)) t1 (m13 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m21 (rot x t2 t3)) t1 (m21 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m22 (rot x t2 t3)) t1 (m22 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m23 (rot x t2 t3)) t1 (m23 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m31 (rot x t2 t3)) t1 (m31 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m32 (rot x t2 t3)) t1 (m32 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m33 (rot x t2 t3)) t1 (m33 (jac1 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))).
+Proof.
+  intros t1 t2 t3. repeat split.
+  - apply (derivable_pt_lim_ext (fun x => m11 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_11 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m12 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_12 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m13 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_13 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m21 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_21 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m22 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_22 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m23 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_23 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m31 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_31 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m32 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_32 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+  - apply (derivable_pt_lim_ext (fun x => m33 (closed (cos x) (sin x) (cos t2) (sin t2) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_1_33 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t1).
+Qed.
+Lemma jacobian_2_11 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m11 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m11 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (c1) * cos x + (0) * sin x + (0))).
+  - intro z. cbv [closed m11]. ring.
+  - replace (m11 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((0) * cos t - (c1) * sin t) by (cbv [jac2 m11]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_12 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m12 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m12 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (-c1*c3) * sin x + (s1*s3))).
+  - intro z. cbv [closed m12]. ring.
+  - replace (m12 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((-c1*c3) * cos t - (0) * sin t) by (cbv [jac2 m12]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_13 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m13 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m13 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (c1*s3) * sin x + (s1*c3))).
+  - intro z. cbv [closed m13]. ring.
+  - replace (m13 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((c1*s3) * cos t - (0) * sin t) by (cbv [jac2 m13]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_21 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m21 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m21 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (1) * sin x + (0))).
+  - intro z. cbv [closed m21]. ring.
+  - replace (m21 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((1) * cos t - (0) * sin t) by (cbv [jac2 m21]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_22 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m22 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m22 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (c3) * cos x + (0) * sin x + (0))).
+  - intro z. cbv [closed m22]. ring.
+  - replace (m22 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((0) * cos t - (c3) * sin t) by (cbv [jac2 m22]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_23 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m23 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m23 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (-s3) * cos x + (0) * sin x + (0))).
+  - intro z. cbv [closed m23]. ring.
+  - replace (m23 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((0) * cos t - (-s3) * sin t) by (cbv [jac2 m23]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_31 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m31 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m31 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (-s1) * cos x + (0) * sin x + (0))).
+  - intro z. cbv [closed m31]. ring.
+  - replace (m31 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((0) * cos t - (-s1) * sin t) by (cbv [jac2 m31]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_32 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m32 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m32 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (s1*c3) * sin x + (c1*s3))).
+  - intro z. cbv [closed m32]. ring.
+  - replace (m32 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((s1*c3) * cos t - (0) * sin t) by (cbv [jac2 m32]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_2_33 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m33 (closed c1 s1 (cos x) (sin x) c3 s3)) t (m33 (jac2 c1 s1 (cos t) (sin t) c3 s3)).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (-s1*s3) * sin x + (c1*c3))).
+  - intro z. cbv [closed m33]. ring.
+  - replace (m33 (jac2 c1 s1 (cos t) (sin t) c3 s3)) with ((-s1*s3) * cos t - (0) * sin t) by (cbv [jac2 m33]; ring).
+    apply deriv_trig.
+Qed.
+Theorem jacobian_2 : forall t1 t2 t3 : R,
+  derivable_pt_lim (fun x => m11 (rot t1 x t3)) t2 (m11 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m12 (rot t1 x t3)) t2 (m12 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m13 (rot t1 x t3)) t2 (m13 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m21 (rot t1 x t3)) t2 (m21 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m22 (rot t1 x t3)) t2 (m22 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m23 (rot t1 x t3)) t2 (m23 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m31 (rot t1 x t3)) t2 (m31 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m32 (rot t1 x t3)) t2 (m32 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m33 (rot t1 x t3)) t2 (m33 (jac2 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))).
+Proof.
+  intros t1 t2 t3. repeat split.
+  - apply (derivable_pt_lim_ext (fun x => m11 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_11 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m12 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_12 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m13 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_13 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m21 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_21 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m22 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_22 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m23 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_23 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m31 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_31 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m32 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_32 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+  - apply (derivable_pt_lim_ext (fun x => m33 (closed (cos t1) (sin t1) (cos x) (sin x) (cos t3) (sin t3)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_2_33 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t2).
+Qed.
+Lemma jacobian_3_11 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m11 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m11 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (0) * sin x + (c1*c2))).
+  - intro z. cbv [closed m11]. ring.
+  - replace (m11 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((0) * cos t - (0) * sin t) by (cbv [jac3 m11]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_12 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m12 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m12 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (-c1*s2) * cos x + (s1) * sin x + (0))).
+  - intro z. cbv [closed m12]. ring.
+  - replace (m12 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((s1) * cos t - (-c1*s2) * sin t) by (cbv [jac3 m12]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_13 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m13 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m13 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (s1) * cos x + (c1*s2) * sin x + (0))).
+  - intro z. cbv [closed m13]. ring.
+  - replace (m13 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((c1*s2) * cos t - (s1) * sin t) by (cbv [jac3 m13]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_21 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m21 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m21 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (0) * sin x + (s2))).
+  - intro z. cbv [closed m21]. ring.
+  - replace (m21 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((0) * cos t - (0) * sin t) by (cbv [jac3 m21]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_22 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m22 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m22 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (c2) * cos x + (0) * sin x + (0))).
+  - intro z. cbv [closed m22]. ring.
+  - replace (m22 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((0) * cos t - (c2) * sin t) by (cbv [jac3 m22]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_23 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m23 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m23 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (-c2) * sin x + (0))).
+  - intro z. cbv [closed m23]. ring.
+  - replace (m23 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((-c2) * cos t - (0) * sin t) by (cbv [jac3 m23]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_31 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m31 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m31 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (0) * cos x + (0) * sin x + (-s1*c2))).
+  - intro z. cbv [closed m31]. ring.
+  - replace (m31 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((0) * cos t - (0) * sin t) by (cbv [jac3 m31]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_32 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m32 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m32 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (s1*s2) * cos x + (c1) * sin x + (0))).
+  - intro z. cbv [closed m32]. ring.
+  - replace (m32 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((c1) * cos t - (s1*s2) * sin t) by (cbv [jac3 m32]; ring).
+    apply deriv_trig.
+Qed.
+Lemma jacobian_3_33 : forall c1 s1 c2 s2 c3 s3 t : R,
+  derivable_pt_lim (fun x => m33 (closed c1 s1 c2 s2 (cos x) (sin x))) t (m33 (jac3 c1 s1 c2 s2 (cos t) (sin t))).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 t.
+  apply (derivable_pt_lim_ext (fun x => (c1) * cos x + (-s1*s2) * sin x + (0))).
+  - intro z. cbv [closed m33]. ring.
+  - replace (m33 (jac3 c1 s1 c2 s2 (cos t) (sin t))) with ((-s1*s2) * cos t - (c1) * sin t) by (cbv [jac3 m33]; ring).
+    apply deriv_trig.
+Qed.
+Theorem jacobian_3 : forall t1 t2 t3 : R,
+  derivable_pt_lim (fun x => m11 (rot t1 t2 x)) t3 (m11 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m12 (rot t1 t2 x)) t3 (m12 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m13 (rot t1 t2 x)) t3 (m13 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m21 (rot t1 t2 x)) t3 (m21 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m22 (rot t1 t2 x)) t3 (m22 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m23 (rot t1 t2 x)) t3 (m23 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m31 (rot t1 t2 x)) t3 (m31 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m32 (rot t1 t2 x)) t3 (m32 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))) /\
+  derivable_pt_lim (fun x => m33 (rot t1 t2 x)) t3 (m33 (jac3 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3))).
+Proof.
+  intros t1 t2 t3. repeat split.
+  - apply (derivable_pt_lim_ext (fun x => m11 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_11 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m12 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_12 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m13 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_13 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m21 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_21 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m22 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_22 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m23 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_23 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m31 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_31 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m32 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_32 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+  - apply (derivable_pt_lim_ext (fun x => m33 (closed (cos t1) (sin t1) (cos t2) (sin t2) (cos x) (sin x)))).
+    + intro z. cbv beta. rewrite closed_form. reflexivity.
+    + exact (jacobian_3_33 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) t3).
+Qed.
+(* The Gram matrix J^T J of the three columns, and its normal form modulo s^2 + c^2 = 1. *)
+Definition dot (a b : mat) : R :=
+  m11 a * m11 b + m12 a * m12 b + m13 a * m13 b + m21 a * m21 b + m22 a * m22 b + m23 a * m23 b
+  + m31 a * m31 b + m32 a * m32 b + m33 a * m33 b.
+Definition gram (c1 s1 c2 s2 c3 s3 : R) : mat := Mat
+  (dot (jac1 c1 s1 c2 s2 c3 s3) (jac1 c1 s1 c2 s2 c3 s3))
+  (dot (jac1 c1 s1 c2 s2 c3 s3) (jac2 c1 s1 c2 s2 c3 s3))
+  (dot (jac1 c1 s1 c2 s2 c3 s3) (jac3 c1 s1 c2 s2 c3 s3))
+  (dot (jac2 c1 s1 c2 s2 c3 s3) (jac1 c1 s1 c2 s2 c3 s3))
+  (dot (jac2 c1 s1 c2 s2 c3 s3) (jac2 c1 s1 c2 s2 c3 s3))
+  (dot (jac2 c1 s1 c2 s2 c3 s3) (jac3 c1 s1 c2 s2 c3 s3))
+  (dot (jac3 c1 s1 c2 s2 c3 s3) (jac1 c1 s1 c2 s2 c3 s3))
+  (dot (jac3 c1 s1 c2 s2 c3 s3) (jac2 c1 s1 c2 s2 c3 s3))
+  (dot (jac3 c1 s1 c2 s2 c3 s3) (jac3 c1 s1 c2 s2 c3 s3)).
+Definition gram_normal (c1 s1 c2 s2 c3 s3 : R) : mat := Mat
+  (2)
+  (0)
+  (2*s2)
+  (0)
+  (2)
+  (0)
+  (2*s2)
+  (0)
+  (2).
+Lemma gram_11 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m11 (gram c1 s1 c2 s2 c3 s3) = m11 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (s2^2*c3^2 + s2^2*s3^2 + c2^2 + c3^2 + s3^2)
+    (c3^2 + s3^2)
+    (-c2^2 + 2)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_12 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m12 (gram c1 s1 c2 s2 c3 s3) = m12 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (0)
+    (0)
+    (0)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_13 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m13 (gram c1 s1 c2 s2 c3 s3) = m13 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (2*s2*c3^2 + 2*s2*s3^2)
+    (0)
+    (2*s2)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_21 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m21 (gram c1 s1 c2 s2 c3 s3) = m21 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (0)
+    (0)
+    (0)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_22 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m22 (gram c1 s1 c2 s2 c3 s3) = m22 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (c2^2*c3^2 + c2^2*s3^2 + s2^2)
+    (c3^2 + s3^2 + 1)
+    (1)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_23 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m23 (gram c1 s1 c2 s2 c3 s3) = m23 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (0)
+    (0)
+    (0)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_31 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m31 (gram c1 s1 c2 s2 c3 s3) = m31 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (2*s2*c3^2 + 2*s2*s3^2)
+    (0)
+    (2*s2)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_32 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m32 (gram c1 s1 c2 s2 c3 s3) = m32 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (0)
+    (0)
+    (0)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_33 : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  m33 (gram c1 s1 c2 s2 c3 s3) = m33 (gram_normal c1 s1 c2 s2 c3 s3).
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (s2^2*c3^2 + s2^2*s3^2 + c3^2 + s3^2)
+    (c3^2 + s3^2)
+    (2)
+    H1 H2 H3).
+  cbv [gram gram_normal dot jac1 jac2 jac3 m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Lemma gram_det : forall c1 s1 c2 s2 c3 s3 : R,
+  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->
+  mdet (gram_normal c1 s1 c2 s2 c3 s3) = 8 * c2 ^ 2.
+Proof.
+  intros c1 s1 c2 s2 c3 s3 H1 H2 H3.
+  apply (by_certificate c1 s1 c2 s2 c3 s3 _ _
+    (0)
+    (-8)
+    (0)
+    H1 H2 H3).
+  cbv [gram_normal mdet m11 m12 m13 m21 m22 m23 m31 m32 m33]. ring.
+Qed.
+Theorem gram_determinant : forall t1 t2 t3 : R,
+  mdet (gram (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3)) = 8 * cos t2 ^ 2.
+Proof.
+  intros t1 t2 t3.
+  replace (gram (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3)) with (gram_normal (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3)).
+  - exact (gram_det (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+  - symmetry. apply mat_eq.
+    + exact (gram_11 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_12 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_13 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_21 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_22 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_23 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_31 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_32 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+    + exact (gram_33 (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) (unit_circle t1) (unit_circle t2) (unit_circle t3)).
+Qed.
+Theorem singular_exactly : forall t1 t2 t3 : R,
+  mdet (gram (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3)) = 0 <-> cos t2 = 0.
+Proof.
+  intros t1 t2 t3. rewrite gram_determinant. split; intro H.
+  - apply Rsqr_0_uniq. unfold Rsqr. simpl in H. lra.
+  - rewrite H. ring.
 Qed.
 
 (* gimbal-lock: at each pole of the middle angle only t1 + t3 or t1 - t3 matters. *)
@@ -3533,4 +4109,4 @@ Proof.
 Qed.
 
 (* The main theorems together: append Print Assumptions all_claims. to see their axioms. *)
-Definition all_claims := (closed_form, orthogonality, unit_determinant, orientations_count, grid_orientations, orientations_distinct, gimbal_lock_at_90, gimbal_lock_at_m90, quaternion_o01, axis_angle_o01, quaternion_o02, axis_angle_o02, quaternion_o03, axis_angle_o03, quaternion_o04, axis_angle_o04, quaternion_o05, axis_angle_o05, quaternion_o06, axis_angle_o06, quaternion_o07, axis_angle_o07, quaternion_o08, axis_angle_o08, quaternion_o09, axis_angle_o09, quaternion_o10, axis_angle_o10, quaternion_o11, axis_angle_o11, quaternion_o12, axis_angle_o12, quaternion_o13, axis_angle_o13, quaternion_o14, axis_angle_o14, quaternion_o15, axis_angle_o15, quaternion_o16, axis_angle_o16, quaternion_o17, axis_angle_o17, quaternion_o18, axis_angle_o18, quaternion_o19, axis_angle_o19, quaternion_o20, axis_angle_o20, quaternion_o21, axis_angle_o21, quaternion_o22, axis_angle_o22, quaternion_o23, axis_angle_o23, quaternion_o24, axis_angle_o24, group_closed, group_inverses).
+Definition all_claims := (closed_form, orthogonality, unit_determinant, orientations_count, grid_orientations, orientations_distinct, jacobian_1, jacobian_2, jacobian_3, gram_determinant, singular_exactly, gimbal_lock_at_90, gimbal_lock_at_m90, quaternion_o01, axis_angle_o01, quaternion_o02, axis_angle_o02, quaternion_o03, axis_angle_o03, quaternion_o04, axis_angle_o04, quaternion_o05, axis_angle_o05, quaternion_o06, axis_angle_o06, quaternion_o07, axis_angle_o07, quaternion_o08, axis_angle_o08, quaternion_o09, axis_angle_o09, quaternion_o10, axis_angle_o10, quaternion_o11, axis_angle_o11, quaternion_o12, axis_angle_o12, quaternion_o13, axis_angle_o13, quaternion_o14, axis_angle_o14, quaternion_o15, axis_angle_o15, quaternion_o16, axis_angle_o16, quaternion_o17, axis_angle_o17, quaternion_o18, axis_angle_o18, quaternion_o19, axis_angle_o19, quaternion_o20, axis_angle_o20, quaternion_o21, axis_angle_o21, quaternion_o22, axis_angle_o22, quaternion_o23, axis_angle_o23, quaternion_o24, axis_angle_o24, group_closed, group_inverses).

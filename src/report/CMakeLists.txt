@@ -5,6 +5,7 @@ add_library(rotproof_report
   certificate_json.cpp
   certificate_text.cpp
   coq_script.cpp
+  coq_singularities.cpp
   coq_sqrt2.cpp
   handout_cairo.cpp
   handout_content.cpp

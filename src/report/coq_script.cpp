@@ -3,6 +3,7 @@
 /// a fixed tactic script that only checks rotproof's certificate (no tactic searches).
 #include "report/coq_script.hpp"
 
+#include "report/coq_singularities.hpp"
 #include "report/coq_sqrt2.hpp"
 #include "report/coq_text.hpp"
 
@@ -14,12 +15,6 @@ namespace rotproof {
 namespace {
 
 using namespace coq_text;
-
-const char* const unit_hypotheses =
-    "  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->\n";
-// The three hypotheses of a polynomial lemma, instantiated at angles t1, t2, t3.
-const char* const at_angles = "(cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) "
-                              "(unit_circle t1) (unit_circle t2) (unit_circle t3)";
 
 bool selected(const coq_input& in, const std::string& theorem) {
   // Off the step-90 grid the encodings and the group are not stated (see coq_script.hpp).
@@ -76,17 +71,6 @@ Proof. intros c1 s1 c2 s2 c3 s3 p d q1 q2 q3 H1 H2 H3 H. rewrite H1, H2, H3 in H
 Definition deg (d : R) : R := d * PI / 180.
 )";
 
-// A lemma over the polynomial variables: lhs = rhs given the unit circle for each angle,
-// proven by the certificate and ring.
-std::string certified_lemma(const std::string& name, const std::string& lhs, const std::string& rhs,
-                            const coq_cofactors& q, const std::string& unfold) {
-  std::string out = "Lemma " + name + " : forall " + variables + " : R,\n" + unit_hypotheses + "  " + lhs + " = " +
-                    rhs + ".\nProof.\n  intros " + variables + " H1 H2 H3.\n";
-  out += "  apply (by_certificate " + std::string(variables) + " _ _\n    (" + q.q[0] + ")\n    (" + q.q[1] +
-         ")\n    (" + q.q[2] + ")\n    H1 H2 H3).\n";
-  out += "  cbv [" + unfold + "]. ring.\nQed.\n";
-  return out;
-}
 
 // mat_eq's nine goals, each closed by the entry lemma name_ij at the angles t1, t2, t3.
 std::string by_entry_lemmas(const std::string& prefix) {
@@ -523,7 +507,7 @@ Qed.
 
 const std::vector<std::string>& coq_supported_theorems() {
   static const std::vector<std::string> names{"closed-form", "orthogonality", "unit-determinant", "grid",
-                                              "twenty-four", "gimbal-lock", "encodings", "group"};
+                                              "twenty-four", "singularities", "gimbal-lock", "encodings", "group"};
   return names;
 }
 
@@ -539,6 +523,8 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
     out.push_back("grid_orientations");
     out.push_back("orientations_distinct");
   }
+  if (selected(in, "singularities"))
+    for (const std::string& name : coq_singularities_text::theorem_names()) out.push_back(name);
   if (selected(in, "gimbal-lock"))
     for (const int p : in.poles) out.push_back("gimbal_lock_at_" + degrees_name(p));
   if (selected(in, "encodings")) {
@@ -610,6 +596,7 @@ std::string coq_script(const coq_input& in) {
       out += section;
     }
   }
+  if (selected(in, "singularities")) out += coq_singularities_text::section(in);
   if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
   if (selected(in, "encodings")) out += encodings_section(in);
   if (selected(in, "group")) out += group_section(in);

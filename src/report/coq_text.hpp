@@ -15,6 +15,24 @@ inline const char* const entry_names[3][3] = {{"m11", "m12", "m13"}, {"m21", "m2
 inline const char* const projections = "m11 m12 m13 m21 m22 m23 m31 m32 m33";
 // The polynomial variables: cosine and sine of the angles in application order.
 inline const char* const variables = "c1 s1 c2 s2 c3 s3";
+// The unit circle for each angle: the hypotheses of every polynomial lemma.
+inline const char* const unit_hypotheses =
+    "  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->\n";
+// The three hypotheses of a polynomial lemma, instantiated at angles t1, t2, t3.
+inline const char* const at_angles = "(cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) "
+                                     "(unit_circle t1) (unit_circle t2) (unit_circle t3)";
+
+// A lemma over the polynomial variables: lhs = rhs given the unit circle for each angle,
+// proven by the certificate and ring.
+inline std::string certified_lemma(const std::string& name, const std::string& lhs, const std::string& rhs,
+                                   const coq_cofactors& q, const std::string& unfold) {
+  std::string out = "Lemma " + name + " : forall " + variables + " : R,\n" + unit_hypotheses + "  " + lhs + " = " +
+                    rhs + ".\nProof.\n  intros " + variables + " H1 H2 H3.\n";
+  out += "  apply (by_certificate " + std::string(variables) + " _ _\n    (" + q.q[0] + ")\n    (" + q.q[1] +
+         ")\n    (" + q.q[2] + ")\n    H1 H2 H3).\n";
+  out += "  cbv [" + unfold + "]. ring.\nQed.\n";
+  return out;
+}
 
 // Degrees as a Coq real literal, parenthesised when negative: "90", "(-90)".
 inline std::string degrees_literal(int d) { return d < 0 ? "(" + std::to_string(d) + ")" : std::to_string(d); }

@@ -39,6 +39,23 @@ struct coq_encoding {
   std::array<std::array<coq_radical_cofactors, 3>, 3> axis_angle_certificate;
 };
 
+/// The singularities theorem as Coq states it (polynomials in c1, s1, ..., s3, Coq syntax).
+/// Each entry of the closed form is A cos t_k + B sin t_k + E in each angle t_k (the entries are
+/// linear in each elementary rotation), with A, B, E free of t_k, so that its derivative in t_k
+/// is B c_k - A s_k: Coq proves that from the derivatives of cos and sin, and the Gram matrix
+/// J^T J of these columns reduces (certificates) to a normal form whose determinant is
+/// 8 c2^2 (Tait-Bryan) or 8 s2^2 (proper Euler), t2 the middle angle.
+struct coq_singularities {
+  /// [k][i][j]: A, B and E of entry (i, j) in angle k.
+  std::array<std::array<std::array<std::array<std::string, 3>, 3>, 3>, 3> linear;
+  /// [k][i][j]: the derivative of entry (i, j) in angle k (column k of the Jacobian).
+  std::array<std::array<std::array<std::string, 3>, 3>, 3> derivative;
+  std::array<std::array<std::string, 3>, 3> gram;  ///< J^T J in normal form
+  std::array<std::array<coq_cofactors, 3>, 3> gram_certificate;  ///< (J^T J)(k, l) = gram(k, l)
+  coq_cofactors determinant_certificate;                          ///< det(gram) = 8 t^2
+  bool sine = false;  ///< t = s2 (proper Euler), else c2
+};
+
 /// The data of `rotproof prove --emit coq`.
 struct coq_input {
   convention conv;
@@ -58,6 +75,7 @@ struct coq_input {
   std::array<int, 2> poles{};
   std::array<int, 2> pole_signs{};
   orientation_table table;  ///< the step's table: orientations, their grid combinations, the group
+  coq_singularities singularities;
   std::vector<coq_encoding> encodings;  ///< one per orientation of the table, in table order; step 90 only
   std::vector<std::string> theorems;  ///< state only these theorems' claims; empty: all
 };

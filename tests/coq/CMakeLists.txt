@@ -38,7 +38,8 @@ endforeach()
 # the longest single run (about 9 s), in every build.
 add_test(NAME coq:intrinsic-YZX:active:step45
          COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} intrinsic-YZX active 45 assumptions)
-foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composition step45-grid step45-distinct)
+foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composition singularities-derivative
+             singularities-determinant step45-grid step45-distinct)
   add_test(NAME coq:refute:${kind} COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${kind})
 endforeach()
 # A self-test of the assumption check: an axiom of our own must be caught.

@@ -15,7 +15,6 @@ expect_refusal() {
 expect_refusal "step-90 and step-45 grids only" prove --emit coq --step 30
 expect_refusal "does not state the encodings theorem" prove encodings --emit coq --step 45
 expect_refusal "does not state the group theorem" prove group --emit coq --step 45
-expect_refusal "does not state the singularities theorem" prove singularities --emit coq
 expect_refusal "one convention" prove --emit coq --convention all
 expect_refusal "excludes" prove --emit coq --format json
 "$rotproof" prove --help | grep -q "coq: a Coq proof" || { echo "FAIL: prove --help does not describe --emit coq"; status=1; }

@@ -30,6 +30,12 @@ case $kind in
   composition)  # one entry of the composition table: o02 o03 said to be o02 o03's neighbour
     lemma=product_o02_o03
     perl -pi -e 'if (/^Lemma product_o02_o03 : mmul o02 o03 = o(\d\d)\./) { my $k = sprintf("%02d", $1 % 24 + 1); s/= o\d\d\./= o$k./; s/(cbv \[mmul o02 o03 )o\d\d/$1o$k/ }' "$f" ;;
+  singularities-derivative)  # one Jacobian entry: the derivative of entry (1, 1) in the first angle, plus 1
+    lemma=jacobian_1_11
+    perl -0pi -e 's/(Definition jac1 \(c1 s1 c2 s2 c3 s3 : R\) : mat := Mat\n  \()/$1 1 + /' "$f" ;;
+  singularities-determinant)  # the Gram determinant said to be 4 t^2 instead of 8 t^2
+    lemma=gram_det
+    perl -0pi -e 's/(Lemma gram_det : .*?\n.*?\n  mdet \(gram_normal c1 s1 c2 s2 c3 s3\) = )8/${1}4/' "$f" ;;
   step45-grid)  # step 45: one grid combination said to reach the next orientation of the table
     lemma=grid_45_0_90
     perl -pi -e 'if (/^Lemma grid_45_0_90 : .* = o(\d+)\./) { $k = sprintf("%03d", $1 + 1); s/= o\d+\./= o$k./ }
