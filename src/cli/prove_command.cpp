@@ -36,11 +36,11 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
                   "script that re-derives every claim on its own and prints PASS or FAIL per claim;\n"
                   "run it with maxima -q -r 'batchload(\"FILE\")$' </dev/null. coq: a Coq proof of\n"
                   "the closed form, orthogonality, determinant, grid, distinct orientations,\n"
-                  "gimbal lock, encodings (quaternion, axis-angle) and group theorems, each step\n"
-                  "carrying rotproof's certificate; check it with coqc FILE. Step 90 or 45; at\n"
-                  "step 45 without the encodings (nested radicals such as sqrt(2 + sqrt(2)) are not\n"
-                  "certified yet) and the group (a theorem of the step-90 grid). Not the\n"
-                  "singularities theorem. Not with --format")
+                  "singularities (Jacobian and Gram determinant), gimbal lock, encodings\n"
+                  "(quaternion, axis-angle) and group theorems, each step carrying rotproof's\n"
+                  "certificate; check it with coqc FILE. Step 90 or 45; at step 45 without the\n"
+                  "encodings (nested radicals such as sqrt(2 + sqrt(2)) are not certified yet) and\n"
+                  "the group (a theorem of the step-90 grid). Not with --format")
       ->check(CLI::IsMember({"maxima", "coq"}))
       ->excludes(format);
   add_convention_options(sub, options.convention, true);
