@@ -40,8 +40,11 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
                   "(quaternion, axis-angle) and group theorems, each step carrying rotproof's\n"
                   "certificate; check it with coqc FILE. Step 90 or 45; at step 45 without the\n"
                   "encodings (nested radicals such as sqrt(2 + sqrt(2)) are not certified yet) and\n"
-                  "the group (a theorem of the step-90 grid). Not with --format")
-      ->check(CLI::IsMember({"maxima", "coq"}))
+                  "the group (a theorem of the step-90 grid). At step 90 the file requires\n"
+                  "RotproofCube.vo in its folder: coq-library writes RotproofCube.v (the 24\n"
+                  "orientations, their encodings and group, the same for every convention; compile\n"
+                  "it with coqc RotproofCube.v; no theorem name, --step 90 only). Not with --format")
+      ->check(CLI::IsMember({"maxima", "coq", "coq-library"}))
       ->excludes(format);
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
@@ -100,6 +103,10 @@ int run_prove(const prove_options& options) {
       throw usage_error("--emit " + options.emit + " writes the script of one convention: name it with --convention");
     return end_process(prove_every_convention(options, chosen));
   }
+  if (options.emit == "coq-library") {
+    if (!options.theorem.empty() || options.step != 90)
+      throw usage_error("--emit coq-library writes the whole step-90 library: no theorem name, no --step other than 90");
+  }
   if (options.emit == "coq") {
     if (options.step != 90 && options.step != 45)
       throw usage_error("--emit coq writes the proofs of the step-90 and step-45 grids only (not --step " +
@@ -128,6 +135,9 @@ int run_prove(const prove_options& options) {
   } else if (options.emit == "coq") {
     // The Coq proof of the theorems just run, with certificates from the same input.
     emit(options.output, coq_script(make_coq_input(input, options.theorem.empty() ? std::vector<std::string>{} : ran)));
+  } else if (options.emit == "coq-library") {
+    // The convention-free part of the step-90 proofs (the same bytes from every convention).
+    emit(options.output, coq_library(make_coq_input(input, {})));
   } else if (options.format == "json") {
     emit(options.output, certificates_to_json(certificates));
   } else {

@@ -182,12 +182,7 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
 
 // Every angle value the grid, the lock and the lemmas need, each derived once, in an order in
 // which each derivation's predecessors come first.
-std::vector<int> trig_degrees(const coq_input& in) {
-  std::vector<int> wanted;
-  for (int d = 0; d < 360; d += in.step) wanted.push_back(d);
-  for (const int p : in.poles) wanted.push_back(p);
-  if (selected(in, "encodings"))
-    for (const coq_encoding& e : in.encodings) wanted.push_back(e.angle_degrees);
+std::vector<int> trig_chain(const std::vector<int>& wanted) {
   // Each value with the chain it is derived from: d - 90, d - 180, ... down to 0, 30, 45, 60
   // or 90 (negative values from their opposites).
   std::vector<int> positive, negative;
@@ -207,14 +202,27 @@ std::vector<int> trig_degrees(const coq_input& in) {
   return positive;
 }
 
-// Integer matrices, for the step-90 grid and the group: their entries are integers, so each
-// product is computed in Z by the kernel (eq_refl) and carried to R by to_r_mul, instead of
-// nine ring calls per matrix.
-std::string integer_section(const coq_input& in) {
-  const convention& conv = in.conv;
-  const std::string product = product_term(conv, "ze", "zmul", "ztr");
-  std::string out = "(* Integer matrices: products computed by the kernel, carried to R by to_r. *)\n";
-  out += R"(Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
+std::vector<int> trig_degrees(const coq_input& in) {
+  std::vector<int> wanted;
+  for (int d = 0; d < 360; d += in.step) wanted.push_back(d);
+  for (const int p : in.poles) wanted.push_back(p);
+  if (selected(in, "encodings"))
+    for (const coq_encoding& e : in.encodings) wanted.push_back(e.angle_degrees);
+  return trig_chain(wanted);
+}
+
+// The angles whose values the shared library derives: every step-90 grid value, both poles of
+// either kind of sequence, and the cube's rotation angles (0, 90, 120, 180).
+std::vector<int> library_degrees(const coq_input& cube) {
+  std::vector<int> wanted{0, 90, 180, 270, -90};
+  for (const coq_encoding& e : cube.encodings) wanted.push_back(e.angle_degrees);
+  return trig_chain(wanted);
+}
+
+// Integer matrices: their entries are integers, so each product is computed in Z by the
+// kernel (eq_refl) and carried to R by to_r_mul, instead of nine ring calls per matrix.
+const char* const integer_common = R"((* Integer matrices: products computed by the kernel, carried to R by to_r. *)
+Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
 Definition zmul (a b : zmat) : zmat := ZMat
   (z11 a * z11 b + z12 a * z21 b + z13 a * z31 b) (z11 a * z12 b + z12 a * z22 b + z13 a * z32 b)
   (z11 a * z13 b + z12 a * z23 b + z13 a * z33 b)
@@ -245,6 +253,13 @@ Proof. intros c s. cbv [ey to_r zey z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrit
 Lemma ez_z : forall c s : Z, ez (IZR c) (IZR s) = to_r (zez c s).
 Proof. intros c s. cbv [ez to_r zez z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
 )";
+
+// The convention's product in Z, for the step-90 grid (after the common part, here or in the
+// shared library).
+std::string integer_section(const coq_input& in, bool shared) {
+  const convention& conv = in.conv;
+  const std::string product = product_term(conv, "ze", "zmul", "ztr");
+  std::string out = shared ? std::string() : integer_common;
   out += "Definition zproduct (" + std::string(variables) + " : Z) : zmat := " + product + ".\n";
   out += "Lemma product_z : forall " + std::string(variables) +
          " : Z,\n  product (IZR c1) (IZR s1) (IZR c2) (IZR s2) (IZR c3) (IZR s3) = to_r (zproduct " + variables +
@@ -255,7 +270,6 @@ Proof. intros c s. cbv [ez to_r zez z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrit
          "Proof. intros " + variables + " m H. rewrite product_z, H. reflexivity. Qed.\n\n";
   return out;
 }
-
 std::string grid_section(const coq_input& in) {
   std::string out = "(* grid: each combination of multiples of " + std::to_string(in.step) +
                     " degrees gives the exact matrix of the table, from Coq's values of cos and sin. *)\n";
@@ -276,7 +290,51 @@ std::string grid_section(const coq_input& in) {
   return out + "\n";
 }
 
-std::string twenty_four_section(const coq_input& in) {
+// The shared library's order of the 24 step-90 orientations: by their matrices' printed
+// entries, the same for every convention. ranks[k] is the library index of the table's k-th.
+std::vector<int> cube_ranks(const coq_input& in) {
+  const auto& os = in.table.orientations;
+  auto key = [](const orientation& o) {
+    std::vector<std::string> k;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) k.push_back(o.matrix[r][c].to_string());
+    return k;
+  };
+  std::vector<std::size_t> order(os.size());
+  for (std::size_t k = 0; k < os.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(os[a]) < key(os[b]); });
+  std::vector<int> ranks(os.size());
+  for (std::size_t r = 0; r < order.size(); ++r) ranks[order[r]] = static_cast<int>(r + 1);
+  return ranks;
+}
+
+// The table in the library's order: orientations renumbered, composition and encodings moved.
+coq_input cube_input(const coq_input& in) {
+  const std::vector<int> ranks = cube_ranks(in);
+  coq_input cube = in;
+  const std::size_t n = in.table.orientations.size();
+  if (in.table.composition.size() != n || in.encodings.size() != n)
+    throw std::invalid_argument("coq_library(): the table has no composition table or no encodings");
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t r = static_cast<std::size_t>(ranks[k] - 1);
+    cube.table.orientations[r] = in.table.orientations[k];
+    cube.table.orientations[r].index = ranks[k];
+    cube.encodings[r] = in.encodings[k];
+    for (std::size_t j = 0; j < n; ++j)
+      cube.table.composition[r][static_cast<std::size_t>(ranks[j] - 1)] =
+          ranks[static_cast<std::size_t>(in.table.composition[k][j] - 1)];
+  }
+  return cube;
+}
+
+// The library's name of the orientation at table position k.
+std::string cube_name(const coq_input& in, const std::vector<int>& ranks, std::size_t k) {
+  return "Cube." + orientation_name(in, ranks[k]);
+}
+
+// ranks: prove from the shared library (its Cube module) instead of here. grid_claims: state
+// the count and grid_orientations (the library has no grid).
+std::string twenty_four_section(const coq_input& in, const std::vector<int>* ranks, bool grid_claims) {
   const std::vector<orientation>& os = in.table.orientations;
   std::string out = "(* twenty-four: the distinct orientations of the table. *)\n";
   for (const orientation& o : os) out += "Definition " + orientation_name(in, o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
@@ -292,6 +350,7 @@ std::string twenty_four_section(const coq_input& in) {
   for (std::size_t k = 0; k < os.size(); ++k)
     out += "Lemma in_" + orientation_name(in, os[k].index) + " : In " + orientation_name(in, os[k].index) +
            " orientations.\nProof. exact (in_at " + std::to_string(k) + " eq_refl). Qed.\n";
+  if (grid_claims) {
   out += "Theorem orientations_count : length orientations = " + std::to_string(os.size()) + "%nat.\n"
          "Proof. reflexivity. Qed.\n";
 
@@ -314,6 +373,7 @@ std::string twenty_four_section(const coq_input& in) {
            grid_name(c.degrees) + ").\n";
   }
   out += "Qed.\n";
+  }
 
   // Off the step-90 grid the kernel decides it on the matrices over Q(sqrt 2): 21,528 pairs
   // at step 45 would be as many lemmas here.
@@ -328,8 +388,17 @@ std::string twenty_four_section(const coq_input& in) {
       if (entry.empty()) throw std::logic_error("coq_script(): orientations " + orientation_name(in, os[i].index) + " and " +
                                                 orientation_name(in, os[j].index) + " are equal");
       const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[j].index);
-      out += "Lemma distinct_" + a + "_" + b + " : " + a + " <> " + b + ".\nProof. intro H. apply (f_equal " + entry +
-             ") in H. cbv [" + a + " " + b + " " + entry + "] in H. lra. Qed.\n";
+      out += "Lemma distinct_" + a + "_" + b + " : " + a + " <> " + b + ".\nProof. ";
+      if (ranks == nullptr) {
+        out += "intro H. apply (f_equal " + entry + ") in H. cbv [" + a + " " + b + " " + entry + "] in H. lra. Qed.\n";
+      } else {
+        // The library's lemma for the pair in its order (a and b unfold to its matrices).
+        const int ra = (*ranks)[i], rb = (*ranks)[j];
+        const std::string ca = cube_name(in, *ranks, i), cb = cube_name(in, *ranks, j);
+        out += ra < rb ? "exact Cube.distinct_" + orientation_name(in, ra) + "_" + orientation_name(in, rb) + ". Qed.\n"
+                       : "exact (fun H => Cube.distinct_" + orientation_name(in, rb) + "_" + orientation_name(in, ra) +
+                             " (eq_sym H)). Qed.\n";
+      }
     }
   }
   // NoDup, element by element: a later member equal to this one contradicts their lemma.
@@ -377,20 +446,31 @@ std::string radical_steps(const std::array<std::array<coq_radical_cofactors, 3>,
   return out;
 }
 
-std::string encodings_section(const coq_input& in) {
-  std::string out = radical_prelude;
+// with_radicals: the radical facts and the encodings' definitions first (in the shared library they
+// come before its Cube module). ranks: each lemma from the library's.
+std::string encodings_section(const coq_input& in, bool with_radicals, const std::vector<int>* ranks) {
+  std::string out = with_radicals ? radical_prelude : "(* encodings: each orientation's quaternion and axis-angle pair. *)\n";
   for (std::size_t k = 0; k < in.encodings.size(); ++k) {
     const coq_encoding& e = in.encodings[k];
     const std::string o = orientation_name(in, in.table.orientations[k].index);
     out += "Lemma quaternion_" + o + " : qmat (" + e.quaternion[0] + ") (" + e.quaternion[1] + ") (" + e.quaternion[2] +
-           ") (" + e.quaternion[3] + ") = " + o + ".\nProof.\n  apply mat_eq; cbv [qmat " + o + " " + projections +
-           "].\n" + radical_steps(e.quaternion_certificate) + "Qed.\n";
+           ") (" + e.quaternion[3] + ") = " + o + ".\nProof.";
+    if (ranks != nullptr) {
+      out += " exact Cube.quaternion_" + orientation_name(in, (*ranks)[k]) + ". Qed.\n";
+    } else {
+      out += "\n  apply mat_eq; cbv [qmat " + o + " " + projections + "].\n" + radical_steps(e.quaternion_certificate) +
+             "Qed.\n";
+    }
     const std::string t = degrees_name(e.angle_degrees);
     out += "Lemma axis_angle_" + o + " : rodrigues (" + e.axis[0] + ") (" + e.axis[1] + ") (" + e.axis[2] +
            ") (cos (deg " + degrees_literal(e.angle_degrees) + ")) (sin (deg " + degrees_literal(e.angle_degrees) +
-           ")) = " + o + ".\nProof.\n  rewrite cos_deg_" + t + ", sin_deg_" + t +
-           ". apply mat_eq; cbv [rodrigues madd mscale cross mmul ident " + o + " " + projections + "].\n" +
-           radical_steps(e.axis_angle_certificate) + "Qed.\n";
+           ")) = " + o + ".\nProof.";
+    if (ranks != nullptr) {
+      out += " exact Cube.axis_angle_" + orientation_name(in, (*ranks)[k]) + ". Qed.\n";
+    } else {
+      out += "\n  rewrite cos_deg_" + t + ", sin_deg_" + t + ". apply mat_eq; cbv [rodrigues madd mscale cross mmul ident " +
+             o + " " + projections + "].\n" + radical_steps(e.axis_angle_certificate) + "Qed.\n";
+    }
   }
   return out + "\n";
 }
@@ -503,6 +583,57 @@ Qed.
   return out;
 }
 
+// The group from the shared library: each product and inverse is the library's lemma for the
+// same matrices, and closure and inverses carry over because the two lists have the same members.
+std::string group_from_library(const coq_input& in, const std::vector<int>& ranks) {
+  const std::vector<orientation>& os = in.table.orientations;
+  if (in.table.composition.size() != os.size())
+    throw std::invalid_argument("coq_script(): the table has no composition table");
+  std::string out = "(* group: the composition table (each product of two orientations is the tabulated one),\n"
+                    "   and every inverse (the transpose, by orthogonality) is among them; from the library. *)\n";
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    for (std::size_t j = 0; j < os.size(); ++j) {
+      const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[j].index);
+      const std::string p = orientation_name(in, in.table.composition[i][j]);
+      out += "Lemma product_" + a + "_" + b + " : mmul " + a + " " + b + " = " + p + ".\nProof. exact Cube.product_" +
+             orientation_name(in, ranks[i]) + "_" + orientation_name(in, ranks[j]) + ". Qed.\n";
+    }
+  }
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    std::size_t k = 0;
+    while (k < os.size() && !is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
+    if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(in, os[i].index) + " has no inverse");
+    const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[k].index);
+    out += "Lemma inverse_" + a + " : mmul " + a + " " + b + " = ident /\\ mmul " + b + " " + a + " = ident.\n" +
+           "Proof. exact Cube.inverse_" + orientation_name(in, ranks[i]) + ". Qed.\n";
+  }
+  const std::string pattern = [&] {
+    std::string p = "[";
+    for (std::size_t k = 0; k < os.size(); ++k) p += "<- | [";
+    p += "]";
+    return p + std::string(os.size(), ']');
+  }();
+  std::vector<std::size_t> at_rank(os.size());
+  for (std::size_t k = 0; k < os.size(); ++k) at_rank[static_cast<std::size_t>(ranks[k] - 1)] = k;
+  out += "Lemma in_cube : forall m : mat, In m orientations -> In m Cube.orientations.\n"
+         "Proof.\n  intros m H. cbv [orientations In] in H.\n  destruct H as " + pattern + ".\n";
+  for (std::size_t k = 0; k < os.size(); ++k) out += "  - exact " + cube_name(in, ranks, k).insert(5, "in_") + ".\n";
+  out += "Qed.\nLemma from_cube : forall m : mat, In m Cube.orientations -> In m orientations.\n"
+         "Proof.\n  intros m H. cbv [Cube.orientations In] in H.\n  destruct H as " + pattern + ".\n";
+  for (std::size_t r = 0; r < os.size(); ++r) out += "  - exact in_" + orientation_name(in, os[at_rank[r]].index) + ".\n";
+  out += R"(Qed.
+Theorem group_closed : forall a b : mat, In a orientations -> In b orientations -> In (mmul a b) orientations.
+Proof. intros a b Ha Hb. apply from_cube. apply Cube.group_closed; apply in_cube; assumption. Qed.
+Theorem group_inverses : forall a : mat, In a orientations -> exists b : mat, In b orientations /\ mmul a b = ident /\ mmul b a = ident.
+Proof.
+  intros a Ha. destruct (Cube.group_inverses a (in_cube a Ha)) as [b [Hb E]].
+  exists b. split; [apply from_cube; exact Hb | exact E].
+Qed.
+
+)";
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& coq_supported_theorems() {
@@ -540,12 +671,31 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
   return out;
 }
 
+namespace {
+
+// The shared library's module name (the file RotproofCube.v, compiled to RotproofCube.vo).
+const char* const library_module = "RotproofCube";
+
+// Whether the script rests on the shared library: at step 90, for the claims about the 24
+// orientations (their encodings and group are the same for every convention).
+bool uses_library(const coq_input& in) {
+  return in.step == 90 && (selected(in, "twenty-four") || selected(in, "encodings") || selected(in, "group"));
+}
+
+}  // namespace
+
 std::string coq_script(const coq_input& in) {
   const std::vector<std::string> main = coq_theorem_names(in);
   const convention& conv = in.conv;
+  const bool shared = uses_library(in);
   std::string out = "(* rotproof: a Coq proof of what `rotproof prove` certifies for " + conv.name + " (" +
                     conv.full_id() + ", R = " + conv.product_string() + "), step " + std::to_string(in.step) +
-                    ".\n   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (" +
+                    ".\n   Check it: " +
+                    (shared ? std::string("coqc FILE, with ") + library_module + ".vo in the same folder (rotproof prove --emit\n"
+                              "   coq-library -o " + library_module + ".v; coqc " + library_module +
+                              ".v: the 24 orientations' encodings and group,\n   the same for every convention)"
+                            : std::string("coqc FILE")) +
+                    ". The main theorems are gathered in all_claims at the end (" +
                     std::to_string(main.size()) + " of them).\n   Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);\n"
          "   the tactics only check it (ring, field, lra, and the kernel computing in Z), none searches\n"
          "   for a proof." +
@@ -559,7 +709,10 @@ std::string coq_script(const coq_input& in) {
                               "   the step-90 file).") +
          " *)\n";
   const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
-  if (in.step == 90 || !grid) {
+  if (shared) {
+    // The library exports ZArith, Reals, Lra and List, and holds the definitions of the prelude.
+    out += std::string("Require Import ") + library_module + ".\nImport ListNotations.\nOpen Scope R_scope.\n";
+  } else if (in.step == 90 || !grid) {
     out += prelude;
   } else {
     // Q and its embedding into R (Q2R) for the values in Q(sqrt 2).
@@ -572,23 +725,26 @@ std::string coq_script(const coq_input& in) {
   if (selected(in, "orthogonality")) out += orthogonality_section(in);
   if (selected(in, "unit-determinant")) out += determinant_section(in);
   const bool orientations = grid || selected(in, "encodings");
-  if (orientations || selected(in, "gimbal-lock")) out += trig_value_lemmas(trig_degrees(in));
+  // The library derives every value a step-90 script needs.
+  if (!shared && (orientations || selected(in, "gimbal-lock"))) out += trig_value_lemmas(trig_degrees(in));
+  const std::vector<int> ranks = shared ? cube_ranks(in) : std::vector<int>{};
+  const std::vector<int>* from = shared ? &ranks : nullptr;
   if (in.step != 90) {
     if (grid) {
       // The orientations are defined first: the grid lemmas name them.
       out += coq_sqrt2::library(in);
-      const std::string section = twenty_four_section(in);
+      const std::string section = twenty_four_section(in, nullptr, true);
       const std::size_t claims = section.find("Theorem orientations_count");
       out += section.substr(0, claims) + coq_sqrt2::grid(in);
       if (selected(in, "twenty-four")) out += section.substr(claims);
     }
   } else {
-    if (grid) out += integer_section(in);
+    if (grid) out += integer_section(in, shared);
     if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
     if (selected(in, "twenty-four") || selected(in, "group") || selected(in, "encodings")) {
       // The orientation definitions live in the twenty-four section; the group and the encodings
       // need them.
-      std::string section = twenty_four_section(in);
+      std::string section = twenty_four_section(in, from, true);
       if (!selected(in, "twenty-four")) {
         // Only the definitions, not the grid claims.
         section = section.substr(0, section.find("Theorem orientations_count"));
@@ -598,8 +754,8 @@ std::string coq_script(const coq_input& in) {
   }
   if (selected(in, "singularities")) out += coq_singularities_text::section(in);
   if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
-  if (selected(in, "encodings")) out += encodings_section(in);
-  if (selected(in, "group")) out += group_section(in);
+  if (selected(in, "encodings")) out += encodings_section(in, !shared, from);
+  if (selected(in, "group")) out += shared ? group_from_library(in, ranks) : group_section(in);
   // Every main theorem in one term, so that one `Print Assumptions all_claims.` lists the
   // axioms of them all. The script does not print it itself: that costs about 1.5 s (it
   // walks the Reals library), so tests/coq asks for it once, not in every convention's run.
@@ -607,6 +763,33 @@ std::string coq_script(const coq_input& in) {
   out += "Definition all_claims := (";
   for (std::size_t k = 0; k < main.size(); ++k) out += (k > 0 ? ", " : "") + main[k];
   out += ").\n";
+  return out;
+}
+
+std::string coq_library(const coq_input& in) {
+  if (in.step != 90 || in.table.step != 90)
+    throw std::invalid_argument("coq_library(): the library holds the step-90 orientations (not step " +
+                                std::to_string(in.step) + ")");
+  const coq_input cube = cube_input(in);
+  std::string out = std::string("(* rotproof: the shared part of the step-90 Coq proofs (") + library_module +
+                    ".v), the same for every convention:\n"
+                    "   the 24 orientations in one order (by their entries), that they are pairwise different,\n"
+                    "   each one's quaternion and axis-angle pair, and the group (composition table, closure,\n"
+                    "   inverses). Compile it with coqc " + library_module +
+                    ".v; each convention's file (rotproof prove --emit coq)\n"
+                    "   requires it and maps its own orientations onto these. *)\n";
+  std::string p = prelude;
+  const std::string first = "Require Import ZArith Reals Lra List.";
+  p.replace(p.find(first), first.size(), "Require Export ZArith Reals Lra List.");
+  out += p;
+  out += radical_prelude;
+  out += trig_value_lemmas(library_degrees(cube));
+  out += integer_common;
+  out += "\nModule Cube.\n";
+  out += twenty_four_section(cube, nullptr, false);
+  out += encodings_section(cube, false, nullptr);
+  out += group_section(cube);
+  out += "End Cube.\n";
   return out;
 }
 

@@ -23,6 +23,14 @@ std::vector<std::string> coq_theorem_names(const coq_input& in);
 
 /// The script: `coqc FILE` accepts it exactly when every certificate checks. Byte-identical
 /// across runs (every value comes from canonical printers). Throws as coq_theorem_names.
+/// At step 90, when it states the twenty-four, encodings or group theorems, the script requires
+/// the shared library (coq_library) as RotproofCube.vo from its folder.
 std::string coq_script(const coq_input& in);
+
+/// The shared library RotproofCube.v: the 24 step-90 orientations in a convention-free order,
+/// their distinctness, encodings and group. Byte-identical for every convention's input (a
+/// step-90 input with its composition table and encodings). Throws std::invalid_argument
+/// for another step.
+std::string coq_library(const coq_input& in);
 
 }  // namespace rotproof
