@@ -7,6 +7,10 @@ if(NOT ROTPROOF_COQC)
   return()
 endif()
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+# The shared library of the step-90 files (RotproofCube.vo), compiled once before the runs.
+set(library ${CMAKE_CURRENT_BINARY_DIR}/library)
+add_test(NAME coq:library COMMAND bash ${dir}/build_library.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library})
+set_tests_properties(coq:library PROPERTIES FIXTURES_SETUP coq_library)
 set(sequences XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)
 if(ROTPROOF_SANITIZE OR NOT ROTPROOF_EXHAUSTIVE_TESTS)
   # The emitted text is the same from every build (./run compares the reports of g++ and
@@ -31,16 +35,22 @@ foreach(c ${checked})
       set(assumptions assumptions)
     endif()
     add_test(NAME coq:${c}:${mode}
-             COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${c} ${mode} 90 ${assumptions})
+             COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} ${c} ${mode} 90
+                     ${assumptions})
+    set_tests_properties(coq:${c}:${mode} PROPERTIES FIXTURES_REQUIRED coq_library)
   endforeach()
 endforeach()
 # Step 45 (values in Q(sqrt 2), 512 combinations, 208 orientations): heading-attitude-bank,
 # the longest single run (about 9 s), in every build.
 add_test(NAME coq:intrinsic-YZX:active:step45
-         COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} intrinsic-YZX active 45 assumptions)
+         COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} intrinsic-YZX active 45
+                 assumptions)
+set_tests_properties(coq:intrinsic-YZX:active:step45 PROPERTIES FIXTURES_REQUIRED coq_library)
 foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composition singularities-derivative
-             singularities-determinant step45-grid step45-distinct)
-  add_test(NAME coq:refute:${kind} COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${kind})
+             singularities-determinant library-quaternion step45-grid step45-distinct)
+  add_test(NAME coq:refute:${kind}
+           COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} ${kind})
+  set_tests_properties(coq:refute:${kind} PROPERTIES FIXTURES_REQUIRED coq_library)
 endforeach()
 # A self-test of the assumption check: an axiom of our own must be caught.
 add_test(NAME coq:assumptions-self-test COMMAND bash ${dir}/assumptions_self_test.sh ${ROTPROOF_COQC})

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# One Coq proof checked: check_coq.sh ROTPROOF COQC CONVENTION active|passive STEP [assumptions].
+# One Coq proof checked: check_coq.sh ROTPROOF COQC LIBDIR CONVENTION active|passive STEP [assumptions]
+# (LIBDIR holds the compiled shared library RotproofCube.vo, see build_library.sh).
 # Emits `rotproof prove --emit coq`, refuses a file that admits anything or declares its own
 # axioms, and runs coqc on it. With "assumptions", Print Assumptions of the orthogonality
 # theorem and of all_claims (every main theorem) is appended first, and must name only the
 # standard library's real-number axioms (about 1.5 s each, so asked for in a few runs only).
 # Prints the coqc time.
 set -euo pipefail
-rotproof=$1 coqc=$2 convention=$3 mode=$4 step=$5 assumptions=${6:-}
+rotproof=$1 coqc=$2 libdir=$3 convention=$4 mode=$5 step=$6 assumptions=${7:-}
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -20,6 +21,7 @@ fi
 if [ "$assumptions" = assumptions ]; then
   printf 'Print Assumptions orthogonality.\nPrint Assumptions all_claims.\n' >>"$tmp/proofs.v"
 fi
+cp "$libdir/RotproofCube.vo" "$tmp/"
 start=$(date +%s%N)
 if ! (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
   cat "$tmp/coqc.out"; echo "FAIL: coqc rejected the proof of $convention ($mode, step $step)"; exit 1

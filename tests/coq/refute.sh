@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Refutation: refute.sh ROTPROOF COQC KIND. Emits the heading-attitude-bank proof (step 45 for the
+# Refutation: refute.sh ROTPROOF COQC LIBDIR KIND (LIBDIR: the compiled RotproofCube.vo). Emits the heading-attitude-bank proof (step 45 for the
 # step45- kinds, else 90), corrupts one claim of the kind given (sed on the emitted text), and
 # expects coqc to reject the file at the lemma that claim lives in (coqc stops at the first
 # error; its line is inside that lemma).
 set -euo pipefail
-rotproof=$1 coqc=$2 kind=$3
+rotproof=$1 coqc=$2 libdir=$3 kind=$4
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-step=90
-case $kind in step45-*) step=45 ;; esac
-"$rotproof" prove --emit coq --step $step -o "$tmp/proofs.v"
-f=$tmp/proofs.v
+step=90 emit=(--emit coq) file=proofs.v
+case $kind in
+  step45-*) step=45 ;;
+  library-*) emit=(--emit coq-library) file=RotproofCube.v ;;
+esac
+"$rotproof" prove "${emit[@]}" --step $step -o "$tmp/$file"
+cp "$libdir/RotproofCube.vo" "$tmp/"
+f=$tmp/$file
 case $kind in
   closed-form-sign)  # a sign in the stated closed form: entry (2, 2) is cos(t2) cos(t3), not its negative
     lemma=closed_form_22
@@ -36,6 +40,9 @@ case $kind in
   singularities-determinant)  # the Gram determinant said to be 4 t^2 instead of 8 t^2
     lemma=gram_det
     perl -0pi -e 's/(Lemma gram_det : .*?\n.*?\n  mdet \(gram_normal c1 s1 c2 s2 c3 s3\) = )8/${1}4/' "$f" ;;
+  library-quaternion)  # in the shared library: one quaternion component, w of its orientation 2 negated
+    lemma=quaternion_o02
+    perl -pi -e 's/^(Lemma quaternion_o02 : qmat )\(([^)]*\)?[^)]*)\)/$1(-($2))/' "$f" ;;
   step45-grid)  # step 45: one grid combination said to reach the next orientation of the table
     lemma=grid_45_0_90
     perl -pi -e 'if (/^Lemma grid_45_0_90 : .* = o(\d+)\./) { $k = sprintf("%03d", $1 + 1); s/= o\d+\./= o$k./ }
@@ -47,10 +54,10 @@ case $kind in
                  s/^(Theorem orientations_count : length orientations = )(\d+)%nat/$1 . ($2 + 1) . "%nat"/e' "$f" ;;
   *) echo "refute.sh: unknown kind $kind"; exit 2 ;;
 esac
-if cmp -s "$f" <("$rotproof" prove --emit coq --step $step); then
+if cmp -s "$f" <("$rotproof" prove "${emit[@]}" --step $step); then
   echo "FAIL: the corruption $kind changed nothing"; exit 1
 fi
-if (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
+if (cd "$tmp" && "$coqc" -q "$file" >coqc.out 2>&1); then
   echo "FAIL: coqc accepted the file with the $kind corruption"; exit 1
 fi
 line=$(grep -o -m1 'line [0-9]*' "$tmp/coqc.out" | grep -o '[0-9]*' || true)
