@@ -40,9 +40,9 @@ case $kind in
   singularities-determinant)  # the Gram determinant said to be 4 t^2 instead of 8 t^2
     lemma=gram_det
     perl -0pi -e 's/(Lemma gram_det : .*?\n.*?\n  mdet \(gram_normal c1 s1 c2 s2 c3 s3\) = )8/${1}4/' "$f" ;;
-  library-quaternion)  # in the shared library: one quaternion component, w of its orientation 2 negated
+  library-quaternion)  # in the shared library: one quaternion component, z of its orientation 2 (not 0) negated
     lemma=quaternion_o02
-    perl -pi -e 's/^(Lemma quaternion_o02 : qmat )\(([^)]*\)?[^)]*)\)/$1(-($2))/' "$f" ;;
+    perl -pi -e 's/^(Lemma quaternion_o02 : qmat .*)\(((?:[^()]|\([^()]*\))*)\) = o02\./$1(-($2)) = o02./' "$f" ;;
   step45-grid)  # step 45: one grid combination said to reach the next orientation of the table
     lemma=grid_45_0_90
     perl -pi -e 'if (/^Lemma grid_45_0_90 : .* = o(\d+)\./) { $k = sprintf("%03d", $1 + 1); s/= o\d+\./= o$k./ }
