@@ -11,11 +11,17 @@ set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(library ${CMAKE_CURRENT_BINARY_DIR}/library)
 add_test(NAME coq:library COMMAND bash ${dir}/build_library.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library})
 set_tests_properties(coq:library PROPERTIES FIXTURES_SETUP coq_library)
+# A self-test of the assumption check: an axiom of our own must be caught.
+add_test(NAME coq:assumptions-self-test COMMAND bash ${dir}/assumptions_self_test.sh ${ROTPROOF_COQC})
+add_test(NAME coq:cli-refusals COMMAND bash ${dir}/cli_refusals.sh $<TARGET_FILE:rotproof>)
 set(sequences XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)
+# The emitted text is the same from every build (./run compares the reports of g++ and clang++
+# byte for byte, proofs.v and RotproofCube.v among them): the coqc runs are made once, in the
+# g++ build (ROTPROOF_EXHAUSTIVE_TESTS); the clang++ and sanitizer builds check the library and
+# heading-attitude-bank (active, step 90) only, which runs their emitters.
+set(light_build OFF)
 if(ROTPROOF_SANITIZE OR NOT ROTPROOF_EXHAUSTIVE_TESTS)
-  # The emitted text is the same from every build (./run compares the reports of g++ and
-  # clang++ byte for byte): the 48 coqc runs are made once, in the g++ build; the clang++ and
-  # sanitizer builds check heading-attitude-bank (active) and the refutations.
+  set(light_build ON)
   set(checked intrinsic-YZX)
 else()
   set(checked)
@@ -25,7 +31,7 @@ else()
 endif()
 foreach(c ${checked})
   foreach(mode active passive)
-    if((ROTPROOF_SANITIZE OR NOT ROTPROOF_EXHAUSTIVE_TESTS) AND mode STREQUAL passive)
+    if(light_build AND mode STREQUAL passive)
       continue()
     endif()
     # The assumption check on heading-attitude-bank's runs (the statements of every other
@@ -40,8 +46,11 @@ foreach(c ${checked})
     set_tests_properties(coq:${c}:${mode} PROPERTIES FIXTURES_REQUIRED coq_library)
   endforeach()
 endforeach()
+if(light_build)
+  return()
+endif()
 # Step 45 (values in Q(sqrt 2), 512 combinations, 208 orientations): heading-attitude-bank,
-# the longest single run (about 9 s), in every build.
+# the longest single run (about 9 s).
 add_test(NAME coq:intrinsic-YZX:active:step45
          COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} intrinsic-YZX active 45
                  assumptions)
@@ -52,7 +61,3 @@ foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composi
            COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} ${kind})
   set_tests_properties(coq:refute:${kind} PROPERTIES FIXTURES_REQUIRED coq_library)
 endforeach()
-# A self-test of the assumption check: an axiom of our own must be caught.
-add_test(NAME coq:assumptions-self-test COMMAND bash ${dir}/assumptions_self_test.sh ${ROTPROOF_COQC})
-
-add_test(NAME coq:cli-refusals COMMAND bash ${dir}/cli_refusals.sh $<TARGET_FILE:rotproof>)
