@@ -38,9 +38,9 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
                   "the closed form, orthogonality, determinant, grid, distinct orientations,\n"
                   "singularities (Jacobian and Gram determinant), gimbal lock, encodings\n"
                   "(quaternion, axis-angle) and group theorems, each step carrying rotproof's\n"
-                  "certificate; check it with coqc FILE. Step 90 or 45; at step 45 without the\n"
-                  "encodings (nested radicals such as sqrt(2 + sqrt(2)) are not certified yet) and\n"
-                  "the group (a theorem of the step-90 grid). At step 90 the file requires\n"
+                  "certificate; check it with coqc FILE. Step 90, 45 or 30; at 45 and 30 without\n"
+                  "the encodings (radicals such as sqrt(2 + sqrt(2)) are not certified yet) and the\n"
+                  "group (a theorem of the step-90 grid). At step 90 the file requires\n"
                   "RotproofCube.vo in its folder: coq-library writes RotproofCube.v (the 24\n"
                   "orientations, their encodings and group, the same for every convention; compile\n"
                   "it with coqc RotproofCube.v; no theorem name, --step 90 only). Not with --format")
@@ -108,11 +108,11 @@ int run_prove(const prove_options& options) {
       throw usage_error("--emit coq-library writes the whole step-90 library: no theorem name, no --step other than 90");
   }
   if (options.emit == "coq") {
-    if (options.step != 90 && options.step != 45)
-      throw usage_error("--emit coq writes the proofs of the step-90 and step-45 grids only (not --step " +
+    if (options.step != 90 && options.step != 45 && options.step != 30)
+      throw usage_error("--emit coq writes the proofs of the step-90, 45 and 30 grids only (not --step " +
                         std::to_string(options.step) + ")");
-    if (options.step == 45 && (options.theorem == "encodings" || options.theorem == "group"))
-      throw usage_error("--emit coq --step 45 does not state the " + options.theorem +
+    if (options.step != 90 && (options.theorem == "encodings" || options.theorem == "group"))
+      throw usage_error("--emit coq --step " + std::to_string(options.step) + " does not state the " + options.theorem +
                         " theorem (" +
                         (options.theorem == "group" ? std::string("it is about the step-90 grid: use --step 90")
                                                     : std::string("its nested radicals are not certified yet; "

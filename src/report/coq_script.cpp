@@ -23,9 +23,9 @@ bool selected(const coq_input& in, const std::string& theorem) {
 }
 
 void check_input(const coq_input& in) {
-  if ((in.step != 90 && in.step != 45) || in.table.step != in.step)
+  if ((in.step != 90 && in.step != 45 && in.step != 30) || in.table.step != in.step)
     throw std::invalid_argument("coq_script(): step " + std::to_string(in.step) +
-                                ": the Coq script is written for the step-90 and step-45 grids only");
+                                ": the Coq script is written for the step-90, 45 and 30 grids only");
 }
 
 // Definitions every section uses: 3x3 matrices as records, the elementary rotations over a
@@ -375,8 +375,8 @@ std::string twenty_four_section(const coq_input& in, const std::vector<int>* ran
   out += "Qed.\n";
   }
 
-  // Off the step-90 grid the kernel decides it on the matrices over Q(sqrt 2): 21,528 pairs
-  // at step 45 would be as many lemmas here.
+  // Off the step-90 grid the kernel decides it on the matrices over Q(sqrt 2) or Q(sqrt 3):
+  // 21,528 pairs at step 45 would be as many lemmas here.
   if (in.step != 90) return out + coq_sqrt2::distinct(in);
   // Pairwise different: for each pair, one entry (the first that differs) tells them apart.
   for (std::size_t i = 0; i < os.size(); ++i) {
@@ -701,10 +701,12 @@ std::string coq_script(const coq_input& in) {
          "   for a proof." +
          (in.step == 90 ? std::string()
                         : "\n   At step " + std::to_string(in.step) +
-                              " the grid values lie in Q(sqrt 2): the kernel computes on pairs of rationals\n"
-                              "   (a, b) for a + b sqrt 2. Not stated at this step: the encodings (the quaternions and\n"
-                              "   axis-angle pairs of these orientations need nested radicals such as sqrt(2 + sqrt(2))\n"
-                              "   and angles such as acos((2 sqrt(2) - 1)/4), which these certificates do not cover)\n"
+                              " the grid values lie in Q(sqrt " + (in.step == 30 ? "3" : "2") +
+                              "): the kernel computes on pairs of rationals\n   (a, b) for a + b sqrt " +
+                              (in.step == 30 ? "3" : "2") + ". Not stated at this step: the encodings (the quaternions and\n"
+                              "   axis-angle pairs of these orientations need further radicals, such as sqrt(2 + sqrt(2))\n"
+                              "   at step 45, and angles such as acos((2 sqrt(2) - 1)/4), which these certificates do\n"
+                              "   not cover)\n"
                               "   and the group (a theorem about the 24 orientations of the step-90 grid, proven in\n"
                               "   the step-90 file).") +
          " *)\n";
@@ -715,7 +717,7 @@ std::string coq_script(const coq_input& in) {
   } else if (in.step == 90 || !grid) {
     out += prelude;
   } else {
-    // Q and its embedding into R (Q2R) for the values in Q(sqrt 2).
+    // Q and its embedding into R (Q2R) for the values in Q(sqrt 2) or Q(sqrt 3).
     std::string p = prelude;
     const std::string first = "Require Import ZArith Reals Lra List.";
     p.replace(p.find(first), first.size(), "Require Import ZArith Reals Lra List QArith Qreals.");

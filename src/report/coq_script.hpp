@@ -15,10 +15,10 @@ const std::vector<std::string>& coq_supported_theorems();
 
 /// The names of the script's main theorems (those a reader runs `Print Assumptions` on), in
 /// script order, for the theorems selected in in.theorems (empty: all supported ones).
-/// Throws std::invalid_argument when in.step is neither 90 nor 45 or the table is not of that
-/// step. At step 45 the encodings and the group are not stated (their theorems are skipped
-/// even when selected): the quaternions and axis-angle pairs there need nested radicals
-/// (sqrt(2 + sqrt(2))) the certificates do not cover, and the group is a step-90 theorem.
+/// Throws std::invalid_argument when in.step is not 90, 45 or 30 or the table is not of that
+/// step. At steps 45 and 30 the encodings and the group are not stated (their theorems are
+/// skipped even when selected): the quaternions and axis-angle pairs there need radicals
+/// (sqrt(2 + sqrt(2)), sqrt 6) the certificates do not cover, and the group is a step-90 theorem.
 std::vector<std::string> coq_theorem_names(const coq_input& in);
 
 /// The script: `coqc FILE` accepts it exactly when every certificate checks. Byte-identical

@@ -1,6 +1,6 @@
 /// @file
-/// The 45-degree grid in Coq: the kernel multiplies matrices over Q(sqrt 2) (pairs of
-/// rationals) and compares them, so that no lemma needs ring or field per matrix.
+/// The 45- and 30-degree grids in Coq: the kernel multiplies matrices over Q(sqrt 2) or
+/// Q(sqrt 3) (pairs of rationals) and compares them, so that no lemma needs ring or field per matrix.
 #include "report/coq_sqrt2.hpp"
 
 #include "report/coq_text.hpp"
@@ -34,33 +34,46 @@ std::string q_literal(const cln::cl_RA& r) {
   return "(" + n + "#" + integer_text(d) + ")";
 }
 
-// An exact value a + b sqrt 2 as "(Q2 a b)"; anything else is not on the 45-degree grid.
-std::string q2_literal(const exact& value) {
+// An exact value a + b sqrt r as "(Q2 a b)", r the grid's radicand; anything else is not on the grid.
+std::string q2_literal(int r, const exact& value) {
   cln::cl_RA a = 0, b = 0;
   for (const auto& [basis, coefficient] : value.terms()) {
-    if (basis.nested || (basis.radicand != 1 && basis.radicand != 2))
-      throw std::invalid_argument("coq_script(): " + value.to_string() + " is not in Q(sqrt 2)");
+    if (basis.nested || (basis.radicand != 1 && basis.radicand != static_cast<unsigned long>(r)))
+      throw std::invalid_argument("coq_script(): " + value.to_string() + " is not in Q(sqrt " + std::to_string(r) + ")");
     (basis.radicand == 1 ? a : b) = coefficient;
   }
   return "(Q2 " + q_literal(a) + " " + q_literal(b) + ")";
 }
 
-std::string qmatrix(const exact_matrix& m) {
+// The grid's radical: values at multiples of 45 degrees lie in Q(sqrt 2), of 30 in Q(sqrt 3).
+int radicand(const coq_input& in) { return in.step == 30 ? 3 : 2; }
+
+// text with @R@ replaced by the radicand and @S@ by the step.
+std::string with_radicand(const coq_input& in, std::string text) {
+  for (const auto& [mark, value] : {std::pair<std::string, std::string>{"@R@", std::to_string(radicand(in))},
+                                    std::pair<std::string, std::string>{"@S@", std::to_string(in.step)}})
+    for (std::size_t at = text.find(mark); at != std::string::npos; at = text.find(mark, at + value.size()))
+      text.replace(at, mark.size(), value);
+  return text;
+}
+
+std::string qmatrix(const coq_input& in, const exact_matrix& m) {
   std::string out = "QMat";
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out += " " + q2_literal(m[i][j]);
+    for (int j = 0; j < 3; ++j) out += " " + q2_literal(radicand(in), m[i][j]);
   return out;
 }
 
 // The value lemmas, numbered in order of first use: value_K : q2r (Q2 a b) = the exact text.
 class value_lemmas {
  public:
+  explicit value_lemmas(int r) : r_(r) {}
   const std::string& name(const exact& v) {
     const std::string text = v.to_string();
     auto found = names_.find(text);
     if (found == names_.end()) {
       found = names_.emplace(text, "value_" + std::to_string(names_.size() + 1)).first;
-      text_ += "Lemma " + found->second + " : q2r " + q2_literal(v) + " = " + text +
+      text_ += "Lemma " + found->second + " : q2r " + q2_literal(r_, v) + " = " + text +
                ".\nProof. cbv [q2r qa qb Q2R Qnum Qden]. field. Qed.\n";
     }
     return found->second;
@@ -68,6 +81,7 @@ class value_lemmas {
   const std::string& text() const { return text_; }
 
  private:
+  int r_;
   std::map<std::string, std::string> names_;
   std::string text_;
 };
@@ -102,24 +116,24 @@ std::string entrywise(const std::string& head, const std::string& format_left, c
 }  // namespace
 
 std::string library(const coq_input& in) {
-  std::string out = R"((* The grid at multiples of 45 degrees: numbers a + b sqrt 2 with rational a and b. The
+  std::string out = with_radicand(in, R"((* The grid at multiples of @S@ degrees: numbers a + b sqrt @R@ with rational a and b. The
    kernel computes on the pairs (a, b) (exact rational arithmetic) and q2r carries the results
    to R, so each grid matrix is one computation instead of nine ring calls. *)
-Lemma q2_sqrt2 : sqrt 2 * sqrt 2 = 2.
+Lemma q2_sqrt : sqrt @R@ * sqrt @R@ = @R@.
 Proof. apply sqrt_sqrt. lra. Qed.
-Lemma Q2R_two : Q2R 2 = sqrt 2 * sqrt 2.
-Proof. rewrite q2_sqrt2. unfold Q2R. simpl. field. Qed.
+Lemma Q2R_rad : Q2R @R@ = sqrt @R@ * sqrt @R@.
+Proof. rewrite q2_sqrt. unfold Q2R. simpl. field. Qed.
 Record q2 : Type := Q2 { qa : Q; qb : Q }.
-Definition q2r (x : q2) : R := Q2R (qa x) + Q2R (qb x) * sqrt 2.
+Definition q2r (x : q2) : R := Q2R (qa x) + Q2R (qb x) * sqrt @R@.
 Definition q2add (x y : q2) : q2 := Q2 (qa x + qa y) (qb x + qb y).
-Definition q2mul (x y : q2) : q2 := Q2 (qa x * qa y + 2 * (qb x * qb y)) (qa x * qb y + qb x * qa y).
+Definition q2mul (x y : q2) : q2 := Q2 (qa x * qa y + @R@ * (qb x * qb y)) (qa x * qb y + qb x * qa y).
 Definition q2opp (x : q2) : q2 := Q2 (- qa x) (- qb x).
 Definition q2zero : q2 := Q2 0 0.
 Definition q2one : q2 := Q2 1 0.
 Lemma q2r_add : forall x y : q2, q2r (q2add x y) = q2r x + q2r y.
 Proof. intros [a b] [c d]. unfold q2r, q2add. simpl. rewrite !Q2R_plus. ring. Qed.
 Lemma q2r_mul : forall x y : q2, q2r (q2mul x y) = q2r x * q2r y.
-Proof. intros [a b] [c d]. unfold q2r, q2mul. simpl. rewrite !Q2R_plus, !Q2R_mult, Q2R_two. ring. Qed.
+Proof. intros [a b] [c d]. unfold q2r, q2mul. simpl. rewrite !Q2R_plus, !Q2R_mult, Q2R_rad. ring. Qed.
 Lemma q2r_opp : forall x : q2, q2r (q2opp x) = - q2r x.
 Proof. intros [a b]. unfold q2r, q2opp. simpl. rewrite !Q2R_opp. ring. Qed.
 Lemma q2r_zero : q2r q2zero = 0.
@@ -134,20 +148,20 @@ Proof.
   apply Qeq_bool_iff in H1. apply Qeq_bool_iff in H2. unfold q2r. simpl.
   rewrite (Qeq_eqR _ _ H1), (Qeq_eqR _ _ H2). reflexivity.
 Qed.
-(* Different reals: a + b sqrt 2 = c + d sqrt 2 gives (a - c)^2 = 2 (b - d)^2 by squaring, an
-   equation of rationals the kernel refutes for the given pairs (2 is not a rational square). *)
+(* Different reals: a + b sqrt @R@ = c + d sqrt @R@ gives (a - c)^2 = @R@ (b - d)^2 by squaring, an
+   equation of rationals the kernel refutes for the given pairs (@R@ is not a rational square). *)
 Definition q2diffb (x y : q2) : bool :=
-  negb (Qeq_bool ((qa x - qa y) * (qa x - qa y)) (2 * ((qb x - qb y) * (qb x - qb y)))).
+  negb (Qeq_bool ((qa x - qa y) * (qa x - qa y)) (@R@ * ((qb x - qb y) * (qb x - qb y)))).
 Lemma q2diffb_neq : forall x y : q2, q2diffb x y = true -> q2r x <> q2r y.
 Proof.
   intros [a b] [c d] H E. unfold q2diffb in H. simpl in H. unfold q2r in E. simpl in E.
-  assert (K : Q2R ((a - c) * (a - c)) = Q2R (2 * ((b - d) * (b - d)))).
-  { rewrite !Q2R_mult, !Q2R_minus, Q2R_two.
-    replace (Q2R a - Q2R c) with ((Q2R d - Q2R b) * sqrt 2) by lra. ring. }
+  assert (K : Q2R ((a - c) * (a - c)) = Q2R (@R@ * ((b - d) * (b - d)))).
+  { rewrite !Q2R_mult, !Q2R_minus, Q2R_rad.
+    replace (Q2R a - Q2R c) with ((Q2R d - Q2R b) * sqrt @R@) by lra. ring. }
   apply eqR_Qeq, Qeq_bool_iff in K. rewrite K in H. discriminate H.
 Qed.
 Record qmat : Type := QMat { q11 : q2; q12 : q2; q13 : q2; q21 : q2; q22 : q2; q23 : q2; q31 : q2; q32 : q2; q33 : q2 }.
-)";
+)");
   out += qmmul_definition();
   out += R"(Definition to_rq (a : qmat) : mat := Mat (q2r (q11 a)) (q2r (q12 a)) (q2r (q13 a)) (q2r (q21 a))
   (q2r (q22 a)) (q2r (q23 a)) (q2r (q31 a)) (q2r (q32 a)) (q2r (q33 a)).
@@ -213,21 +227,22 @@ Qed.
 }
 
 std::string grid(const coq_input& in) {
-  value_lemmas values;
-  std::string links = "(* cos and sin at the grid angles, as values in Q(sqrt 2). *)\n";
+  const int r = radicand(in);
+  value_lemmas values(r);
+  std::string links = "(* cos and sin at the grid angles, as values in Q(sqrt " + std::to_string(r) + "). *)\n";
   for (int d = 0; d < 360; d += in.step) {
     for (const bool is_cos : {true, false}) {
       const exact v = is_cos ? cos_degrees(d) : sin_degrees(d);
       const std::string f = is_cos ? "cos" : "sin";
       links += "Lemma " + f + "q_" + degrees_name(d) + " : " + f + " (deg " + degrees_literal(d) + ") = q2r " +
-               q2_literal(v) + ".\nProof. rewrite " + f + "_deg_" + degrees_name(d) + ". symmetry. exact " +
+               q2_literal(r, v) + ".\nProof. rewrite " + f + "_deg_" + degrees_name(d) + ". symmetry. exact " +
                values.name(v) + ". Qed.\n";
     }
   }
-  links += "(* The orientations as matrices over Q(sqrt 2). *)\n";
+  links += "(* The orientations as matrices over Q(sqrt " + std::to_string(r) + "). *)\n";
   for (const orientation& o : in.table.orientations) {
     const std::string n = orientation_name(in, o.index);
-    links += "Definition z" + n + " : qmat := " + qmatrix(o.matrix) + ".\n";
+    links += "Definition z" + n + " : qmat := " + qmatrix(in, o.matrix) + ".\n";
     links += "Lemma " + n + "_q : to_rq z" + n + " = " + n + ".\nProof.\n  apply mat_eq; cbv [to_rq z" + n + " " + n +
              " " + qprojections + " " + projections + "].\n";
     for (int i = 0; i < 3; ++i)
@@ -243,8 +258,8 @@ std::string grid(const coq_input& in) {
     out += "Lemma " + grid_name(d) + " : rot (deg " + degrees_literal(d[0]) + ") (deg " + degrees_literal(d[1]) +
            ") (deg " + degrees_literal(d[2]) + ") = " + n + ".\n";
     std::string args;
-    for (int k = 0; k < 3; ++k) args += " " + q2_literal(cos_degrees(d[k])) + " " + q2_literal(sin_degrees(d[k]));
-    // After Coq's values are rewritten in, the kernel multiplies and compares in Q(sqrt 2)
+    for (int k = 0; k < 3; ++k) args += " " + q2_literal(r, cos_degrees(d[k])) + " " + q2_literal(r, sin_degrees(d[k]));
+    // After Coq's values are rewritten in, the kernel multiplies and compares in Q(sqrt r)
     // (vm_compute: the compiled evaluation, also in the kernel's check).
     out += "Proof. unfold rot. rewrite " + rewrite_values(d, "cosq_", "sinq_") + ", <- " + n +
            "_q. apply (grid_by_q" + args + " z" + n + "). vm_compute. reflexivity. Qed.\n";

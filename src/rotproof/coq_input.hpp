@@ -59,7 +59,7 @@ struct coq_singularities {
 /// The data of `rotproof prove --emit coq`.
 struct coq_input {
   convention conv;
-  int step = 90;  ///< the grid step (the emitter supports 90 and 45)
+  int step = 90;  ///< the grid step (the emitter supports 90, 45 and 30)
   /// The stated closed form, each entry a polynomial in c1, s1, c2, s2, c3, s3 (cosine and sine
   /// of the angles in application order), in Coq syntax, e.g. "-c1*s2*c3 + s1*s3".
   std::array<std::array<std::string, 3>, 3> closed_form;

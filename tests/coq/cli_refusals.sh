@@ -12,7 +12,8 @@ expect_refusal() {
     echo "FAIL: rotproof $* gave exit $code and '$err' (expected 2 and '$want')"; status=1
   fi
 }
-expect_refusal "step-90 and step-45 grids only" prove --emit coq --step 30
+expect_refusal "step-90, 45 and 30 grids only" prove --emit coq --step 15
+expect_refusal "does not state the encodings theorem" prove encodings --emit coq --step 30
 expect_refusal "does not state the encodings theorem" prove encodings --emit coq --step 45
 expect_refusal "does not state the group theorem" prove group --emit coq --step 45
 expect_refusal "one convention" prove --emit coq --convention all
