@@ -11,7 +11,8 @@
 namespace rotproof::coq_sqrt2 {
 
 /// Arithmetic on a + b sqrt r (a, b rational; r = 2 at step 45, 3 at step 30), matrices over
-/// it, the convention's product carried to R, and the decision procedure for "these matrices are pairwise different".
+/// it, the convention's product carried to R, and the decision procedure for "these matrices
+/// are pairwise different".
 std::string library(const coq_input& in);
 
 /// The value lemmas (each exact value once), cos and sin at the grid angles as such values, the
