@@ -511,75 +511,155 @@ Lemma in_o24 : In o24 orientations.
 Proof. exact (in_at 23 eq_refl). Qed.
 Theorem orientations_count : length orientations = 24%nat.
 Proof. reflexivity. Qed.
-Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->
-  In (rot (deg a) (deg b) (deg c)) orientations.
+Lemma grid_in_0_0 : forall c : R, In c grid_angles -> In (rot (deg 0) (deg 0) (deg c)) orientations.
 Proof.
-  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb, Hc.
-  destruct Ha as [<- | [<- | [<- | [<- | []]]]]; destruct Hb as [<- | [<- | [<- | [<- | []]]]]; destruct Hc as [<- | [<- | [<- | [<- | []]]]].
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o01 grid_0_0_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o13 grid_0_0_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o17 grid_0_0_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o21 grid_0_0_270).
+Qed.
+Lemma grid_in_0_90 : forall c : R, In c grid_angles -> In (rot (deg 0) (deg 90) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o05 grid_0_90_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o06 grid_0_90_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o07 grid_0_90_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o08 grid_0_90_270).
+Qed.
+Lemma grid_in_0_180 : forall c : R, In c grid_angles -> In (rot (deg 0) (deg 180) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o19 grid_0_180_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o23 grid_0_180_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o03 grid_0_180_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o15 grid_0_180_270).
+Qed.
+Lemma grid_in_0_270 : forall c : R, In c grid_angles -> In (rot (deg 0) (deg 270) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o09 grid_0_270_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o12 grid_0_270_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o11 grid_0_270_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o10 grid_0_270_270).
+Qed.
+Lemma grid_in_90_0 : forall c : R, In c grid_angles -> In (rot (deg 90) (deg 0) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o02 grid_90_0_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o14 grid_90_0_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o18 grid_90_0_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o22 grid_90_0_270).
+Qed.
+Lemma grid_in_90_90 : forall c : R, In c grid_angles -> In (rot (deg 90) (deg 90) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o06 grid_90_90_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o07 grid_90_90_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o08 grid_90_90_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o05 grid_90_90_270).
+Qed.
+Lemma grid_in_90_180 : forall c : R, In c grid_angles -> In (rot (deg 90) (deg 180) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o20 grid_90_180_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o24 grid_90_180_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o04 grid_90_180_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o16 grid_90_180_270).
+Qed.
+Lemma grid_in_90_270 : forall c : R, In c grid_angles -> In (rot (deg 90) (deg 270) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o10 grid_90_270_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o09 grid_90_270_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o12 grid_90_270_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o11 grid_90_270_270).
+Qed.
+Lemma grid_in_180_0 : forall c : R, In c grid_angles -> In (rot (deg 180) (deg 0) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o03 grid_180_0_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o15 grid_180_0_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o19 grid_180_0_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o23 grid_180_0_270).
+Qed.
+Lemma grid_in_180_90 : forall c : R, In c grid_angles -> In (rot (deg 180) (deg 90) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o07 grid_180_90_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o08 grid_180_90_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o05 grid_180_90_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o06 grid_180_90_270).
+Qed.
+Lemma grid_in_180_180 : forall c : R, In c grid_angles -> In (rot (deg 180) (deg 180) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o17 grid_180_180_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o21 grid_180_180_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o01 grid_180_180_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o13 grid_180_180_270).
+Qed.
+Lemma grid_in_180_270 : forall c : R, In c grid_angles -> In (rot (deg 180) (deg 270) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o11 grid_180_270_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o10 grid_180_270_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o09 grid_180_270_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o12 grid_180_270_270).
+Qed.
+Lemma grid_in_270_0 : forall c : R, In c grid_angles -> In (rot (deg 270) (deg 0) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o04 grid_270_0_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o16 grid_270_0_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o20 grid_270_0_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o24 grid_270_0_270).
+Qed.
+Lemma grid_in_270_90 : forall c : R, In c grid_angles -> In (rot (deg 270) (deg 90) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o08 grid_270_90_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o05 grid_270_90_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o06 grid_270_90_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o07 grid_270_90_270).
+Qed.
+Lemma grid_in_270_180 : forall c : R, In c grid_angles -> In (rot (deg 270) (deg 180) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o18 grid_270_180_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o22 grid_270_180_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o02 grid_270_180_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o14 grid_270_180_270).
+Qed.
+Lemma grid_in_270_270 : forall c : R, In c grid_angles -> In (rot (deg 270) (deg 270) (deg c)) orientations.
+Proof.
+  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as [<- | [<- | [<- | [<- | []]]]].
   - exact (eq_ind_r (fun m => In m orientations) in_o12 grid_270_270_0).
   - exact (eq_ind_r (fun m => In m orientations) in_o11 grid_270_270_90).
   - exact (eq_ind_r (fun m => In m orientations) in_o10 grid_270_270_180).
   - exact (eq_ind_r (fun m => In m orientations) in_o09 grid_270_270_270).
+Qed.
+Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->
+  In (rot (deg a) (deg b) (deg c)) orientations.
+Proof.
+  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb.
+  destruct Ha as [<- | [<- | [<- | [<- | []]]]]; destruct Hb as [<- | [<- | [<- | [<- | []]]]].
+  - exact (grid_in_0_0 c Hc).
+  - exact (grid_in_0_90 c Hc).
+  - exact (grid_in_0_180 c Hc).
+  - exact (grid_in_0_270 c Hc).
+  - exact (grid_in_90_0 c Hc).
+  - exact (grid_in_90_90 c Hc).
+  - exact (grid_in_90_180 c Hc).
+  - exact (grid_in_90_270 c Hc).
+  - exact (grid_in_180_0 c Hc).
+  - exact (grid_in_180_90 c Hc).
+  - exact (grid_in_180_180 c Hc).
+  - exact (grid_in_180_270 c Hc).
+  - exact (grid_in_270_0 c Hc).
+  - exact (grid_in_270_90 c Hc).
+  - exact (grid_in_270_180 c Hc).
+  - exact (grid_in_270_270 c Hc).
 Qed.
 Lemma distinct_o01_o02 : o01 <> o02.
 Proof. exact (fun H => Cube.distinct_o15_o24 (eq_sym H)). Qed.

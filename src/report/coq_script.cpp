@@ -354,11 +354,6 @@ std::string twenty_four_section(const coq_input& in, const std::vector<int>* ran
   out += "Theorem orientations_count : length orientations = " + std::to_string(os.size()) + "%nat.\n"
          "Proof. reflexivity. Qed.\n";
 
-  // Every combination reaches one of the listed matrices: each case is its grid lemma and the
-  // membership of the orientation rotproof's table says it reaches.
-  out += "Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->\n"
-         "  In (rot (deg a) (deg b) (deg c)) orientations.\nProof.\n"
-         "  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb, Hc.\n";
   // [<- | [<- | [<- | [<- | []]]]]: one case per grid value, the last (False) closed.
   const std::string pattern = "[" + [&] {
     std::string p;
@@ -367,11 +362,29 @@ std::string twenty_four_section(const coq_input& in, const std::vector<int>* ran
     p += "]";
     return p + std::string(static_cast<std::size_t>(n), ']');
   }();
-  out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + "; destruct Hc as " + pattern + ".\n";
-  for (const combination& c : combinations(in)) {
-    out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(in, c.reaches->index) + " " +
-           grid_name(c.degrees) + ").\n";
+  // Every combination reaches one of the listed matrices: each case is its grid lemma and the
+  // membership of the orientation rotproof's table says it reaches. One lemma per first two
+  // angles with a case per third (one proof with all n^3 cases open at once takes time
+  // quadratic in n^3: 34 s at step 30).
+  const std::vector<combination> all = combinations(in);
+  std::vector<std::string> rows;
+  for (std::size_t k = 0; k < all.size();) {
+    const int a = all[k].degrees[0], b = all[k].degrees[1];
+    const std::string row = "grid_in_" + degrees_name(a) + "_" + degrees_name(b);
+    rows.push_back(row);
+    out += "Lemma " + row + " : forall c : R, In c grid_angles -> In (rot (deg " + degrees_literal(a) + ") (deg " +
+           degrees_literal(b) + ") (deg c)) orientations.\nProof.\n  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as " +
+           pattern + ".\n";
+    for (; k < all.size() && all[k].degrees[0] == a && all[k].degrees[1] == b; ++k)
+      out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(in, all[k].reaches->index) + " " +
+             grid_name(all[k].degrees) + ").\n";
+    out += "Qed.\n";
   }
+  out += "Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->\n"
+         "  In (rot (deg a) (deg b) (deg c)) orientations.\nProof.\n"
+         "  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb.\n";
+  out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + ".\n";
+  for (const std::string& row : rows) out += "  - exact (" + row + " c Hc).\n";
   out += "Qed.\n";
   }
 

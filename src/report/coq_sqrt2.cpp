@@ -271,9 +271,15 @@ std::string distinct(const coq_input& in) {
   const auto& os = in.table.orientations;
   std::string out = "Definition zorientations : list qmat := [";
   for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; z" : "z") + orientation_name(in, os[k].index);
-  out += "].\nLemma orientations_q : orientations = map to_rq zorientations.\nProof.\n  cbv [zorientations map]. rewrite ";
-  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? ", " : "") + orientation_name(in, os[k].index) + "_q";
-  out += ". reflexivity.\nQed.\n"
+  // Member by member, each step on the rest of the lists (744 rewrites of the whole list took
+  // 16 s at step 30, one proof term of nested Forall2_cons 25 s).
+  out += "].\nLemma map_by_members : forall (zl : list qmat) (l : list mat), Forall2 (fun z m => to_rq z = m) zl l ->\n"
+         "  map to_rq zl = l.\nProof. intros zl l H. induction H as [| z m zl l E _ IH]; simpl; [reflexivity | rewrite E, IH; "
+         "reflexivity]. Qed.\nLemma orientations_q : orientations = map to_rq zorientations.\nProof.\n"
+         "  symmetry. apply map_by_members. cbv [zorientations orientations].\n";
+  for (std::size_t k = 0; k < os.size(); ++k)
+    out += "  apply Forall2_cons; [exact " + orientation_name(in, os[k].index) + "_q |].\n";
+  out += "  apply Forall2_nil.\nQed.\n"
          "Theorem orientations_distinct : NoDup orientations.\n"
          "Proof. rewrite orientations_q. apply qalldiff_nodup. vm_compute. reflexivity. Qed.\n\n";
   return out;
