@@ -47,10 +47,12 @@ case $kind in
     lemma=grid_45_0_90
     perl -pi -e 'if (/^Lemma grid_45_0_90 : .* = o(\d+)\./) { $k = sprintf("%03d", $1 + 1); s/= o\d+\./= o$k./ }
                  if ($k && /^Proof\. unfold rot\./) { s/<- o\d+_q/<- o${k}_q/; s/ zo\d+\)/ zo$k)/; $k = "" }' "$f" ;;
-  step45-distinct)  # step 45: the first orientation listed twice (and the count raised to match)
+  step45-distinct)  # step 45: the first orientation listed twice (the count and the member-by-member
+    # proof that the two lists agree raised to match)
     lemma=orientations_distinct
     perl -pi -e 's/^(Definition orientations : list mat := \[o001; .*)\]\./$1; o001]./;
                  s/^(Definition zorientations : list qmat := \[zo001; .*)\]\./$1; zo001]./;
+                 s/^(  apply Forall2_nil\.)$/  apply Forall2_cons; [exact o001_q |].\n$1/;
                  s/^(Theorem orientations_count : length orientations = )(\d+)%nat/$1 . ($2 + 1) . "%nat"/e' "$f" ;;
   *) echo "refute.sh: unknown kind $kind"; exit 2 ;;
 esac
