@@ -36,10 +36,15 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
                   "script that re-derives every claim on its own and prints PASS or FAIL per claim;\n"
                   "run it with maxima -q -r 'batchload(\"FILE\")$' </dev/null. coq: a Coq proof of\n"
                   "the closed form, orthogonality, determinant, grid, distinct orientations,\n"
-                  "gimbal lock, encodings (quaternion, axis-angle) and group theorems (step 90\n"
-                  "only; not the singularities theorem), each step carrying rotproof's\n"
-                  "certificate; check it with coqc FILE. Not with --format")
-      ->check(CLI::IsMember({"maxima", "coq"}))
+                  "singularities (Jacobian and Gram determinant), gimbal lock, encodings\n"
+                  "(quaternion, axis-angle) and group theorems, each step carrying rotproof's\n"
+                  "certificate; check it with coqc FILE. Step 90, 45 or 30; at 45 and 30 without\n"
+                  "the encodings (radicals such as sqrt(2 + sqrt(2)) are not certified yet) and the\n"
+                  "group (a theorem of the step-90 grid). At step 90 the file requires\n"
+                  "RotproofCube.vo in its folder: coq-library writes RotproofCube.v (the 24\n"
+                  "orientations, their encodings and group, the same for every convention; compile\n"
+                  "it with coqc RotproofCube.v; no theorem name, --step 90 only). Not with --format")
+      ->check(CLI::IsMember({"maxima", "coq", "coq-library"}))
       ->excludes(format);
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
@@ -98,10 +103,21 @@ int run_prove(const prove_options& options) {
       throw usage_error("--emit " + options.emit + " writes the script of one convention: name it with --convention");
     return end_process(prove_every_convention(options, chosen));
   }
+  if (options.emit == "coq-library") {
+    if (!options.theorem.empty() || options.step != 90)
+      throw usage_error("--emit coq-library writes the whole step-90 library: no theorem name, no --step other than 90");
+  }
   if (options.emit == "coq") {
-    if (options.step != 90)
-      throw usage_error("--emit coq writes the proofs of the step-90 grid only (not --step " +
+    if (options.step != 90 && options.step != 45 && options.step != 30)
+      throw usage_error("--emit coq writes the proofs of the step-90, 45 and 30 grids only (not --step " +
                         std::to_string(options.step) + ")");
+    if (options.step != 90 && (options.theorem == "encodings" || options.theorem == "group"))
+      throw usage_error("--emit coq --step " + std::to_string(options.step) + " does not state the " + options.theorem +
+                        " theorem (" +
+                        (options.theorem == "group" ? std::string("it is about the step-90 grid: use --step 90")
+                                                    : std::string("its nested radicals are not certified yet; "
+                                                                  "--step 90 states it")) +
+                        ")");
     const auto& supported = coq_supported_theorems();
     if (!options.theorem.empty() && std::find(supported.begin(), supported.end(), options.theorem) == supported.end())
       throw usage_error("--emit coq does not state the " + options.theorem + " theorem (it states " +
@@ -119,6 +135,9 @@ int run_prove(const prove_options& options) {
   } else if (options.emit == "coq") {
     // The Coq proof of the theorems just run, with certificates from the same input.
     emit(options.output, coq_script(make_coq_input(input, options.theorem.empty() ? std::vector<std::string>{} : ran)));
+  } else if (options.emit == "coq-library") {
+    // The convention-free part of the step-90 proofs (the same bytes from every convention).
+    emit(options.output, coq_library(make_coq_input(input, {})));
   } else if (options.format == "json") {
     emit(options.output, certificates_to_json(certificates));
   } else {

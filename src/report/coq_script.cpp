@@ -3,6 +3,10 @@
 /// a fixed tactic script that only checks rotproof's certificate (no tactic searches).
 #include "report/coq_script.hpp"
 
+#include "report/coq_singularities.hpp"
+#include "report/coq_sqrt2.hpp"
+#include "report/coq_text.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <stdexcept>
@@ -10,48 +14,18 @@
 namespace rotproof {
 namespace {
 
-const char* const entry_names[3][3] = {{"m11", "m12", "m13"}, {"m21", "m22", "m23"}, {"m31", "m32", "m33"}};
-const char* const projections = "m11 m12 m13 m21 m22 m23 m31 m32 m33";
-// The polynomial variables: cosine and sine of the angles in application order.
-const char* const variables = "c1 s1 c2 s2 c3 s3";
-const char* const unit_hypotheses =
-    "  s1 ^ 2 + c1 ^ 2 = 1 -> s2 ^ 2 + c2 ^ 2 = 1 -> s3 ^ 2 + c3 ^ 2 = 1 ->\n";
-// The three hypotheses of a polynomial lemma, instantiated at angles t1, t2, t3.
-const char* const at_angles = "(cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3) "
-                              "(unit_circle t1) (unit_circle t2) (unit_circle t3)";
+using namespace coq_text;
 
 bool selected(const coq_input& in, const std::string& theorem) {
+  // Off the step-90 grid the encodings and the group are not stated (see coq_script.hpp).
+  if (in.step != 90 && (theorem == "encodings" || theorem == "group")) return false;
   return in.theorems.empty() || std::find(in.theorems.begin(), in.theorems.end(), theorem) != in.theorems.end();
 }
 
 void check_input(const coq_input& in) {
-  if (in.step != 90 || in.table.step != 90)
+  if ((in.step != 90 && in.step != 45 && in.step != 30) || in.table.step != in.step)
     throw std::invalid_argument("coq_script(): step " + std::to_string(in.step) +
-                                ": the Coq script is written for the step-90 grid only");
-}
-
-// Degrees as a Coq real literal, parenthesised when negative: "90", "(-90)".
-std::string degrees_literal(int d) { return d < 0 ? "(" + std::to_string(d) + ")" : std::to_string(d); }
-// ... and as part of a name: "90", "m90".
-std::string degrees_name(int d) { return d < 0 ? "m" + std::to_string(-d) : std::to_string(d); }
-
-std::string coq_matrix(const exact_matrix& m) {
-  std::string out = "Mat";
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out += " (" + m[i][j].to_string() + ")";
-  return out;
-}
-
-// Orientation index, zero-padded so that names sort in table order: "o07".
-std::string orientation_name(int index) { return std::string("o") + (index < 10 ? "0" : "") + std::to_string(index); }
-
-std::string axis_letter(axis a) {
-  switch (a) {
-    case axis::x: return "x";
-    case axis::y: return "y";
-    case axis::z: break;
-  }
-  return "z";
+                                ": the Coq script is written for the step-90, 45 and 30 grids only");
 }
 
 // Definitions every section uses: 3x3 matrices as records, the elementary rotations over a
@@ -97,17 +71,6 @@ Proof. intros c1 s1 c2 s2 c3 s3 p d q1 q2 q3 H1 H2 H3 H. rewrite H1, H2, H3 in H
 Definition deg (d : R) : R := d * PI / 180.
 )";
 
-// A lemma over the polynomial variables: lhs = rhs given the unit circle for each angle,
-// proven by the certificate and ring.
-std::string certified_lemma(const std::string& name, const std::string& lhs, const std::string& rhs,
-                            const coq_cofactors& q, const std::string& unfold) {
-  std::string out = "Lemma " + name + " : forall " + variables + " : R,\n" + unit_hypotheses + "  " + lhs + " = " +
-                    rhs + ".\nProof.\n  intros " + variables + " H1 H2 H3.\n";
-  out += "  apply (by_certificate " + std::string(variables) + " _ _\n    (" + q.q[0] + ")\n    (" + q.q[1] +
-         ")\n    (" + q.q[2] + ")\n    H1 H2 H3).\n";
-  out += "  cbv [" + unfold + "]. ring.\nQed.\n";
-  return out;
-}
 
 // mat_eq's nine goals, each closed by the entry lemma name_ij at the angles t1, t2, t3.
 std::string by_entry_lemmas(const std::string& prefix) {
@@ -120,16 +83,7 @@ std::string by_entry_lemmas(const std::string& prefix) {
 
 std::string closed_form_section(const coq_input& in) {
   const convention& conv = in.conv;
-  std::array<std::string, 3> factor;
-  for (int i = 0; i < 3; ++i) {
-    const std::string k = std::to_string(i + 1);
-    factor[i] = "(e" + axis_letter(conv.sequence[i]) + " c" + k + " s" + k + ")";
-  }
-  // Intrinsic rotations compose on the right (about the rotated axes), extrinsic ones on the left.
-  if (conv.kind == frame::extrinsic) std::swap(factor[0], factor[2]);
-  std::string product = "mmul (mmul " + factor[0] + " " + factor[1] + ") " + factor[2];
-  // A passive convention rotates the frame: the transposed matrix.
-  if (conv.passive) product = "mtr (" + product + ")";
+  const std::string product = product_term(conv, "e", "mmul", "mtr");
   std::string out = "(* The convention: " + conv.frame_string() + " " + conv.sequence_string() +
                     (conv.passive ? ", passive" : "") + ", R = " + conv.product_string() +
                     "; angles t1, t2, t3 in application order (" + conv.angle_names[0] + ", " +
@@ -186,6 +140,11 @@ std::string determinant_section(const coq_input& in) {
 // the addition formulas (d = (d - 90) + 90) and, below 0, evenness and oddness.
 std::string trig_value_lemmas(const std::vector<int>& degrees) {
   std::string out = "(* Coq's own cosine and sine at the angles used below. *)\n";
+  if (std::find(degrees.begin(), degrees.end(), 45) != degrees.end())
+    out += "Lemma inv_sqrt2 : 1 / sqrt 2 = " + cos_degrees(45).to_string() + ".\n"
+           "Proof.\n  assert (H : sqrt 2 * sqrt 2 = 2) by (apply sqrt_sqrt; lra).\n"
+           "  assert (N : sqrt 2 <> 0) by (intro E; rewrite E in H; lra).\n"
+           "  replace (1 / sqrt 2) with (sqrt 2 / (sqrt 2 * sqrt 2)) by (field; exact N). rewrite H. reflexivity.\nQed.\n";
   for (const int d : degrees) {
     const std::string n = degrees_name(d), lit = degrees_literal(d);
     const exact c = cos_degrees(d), s = sin_degrees(d);
@@ -199,6 +158,10 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
         const std::string angle = d == 30 ? "PI6" : "PI3";
         out += "Proof. unfold deg. replace (" + std::to_string(d) + " * PI / 180) with (PI / " + (d == 30 ? "6" : "3") +
                ") by lra. rewrite " + f + "_" + angle + ". field. Qed.\n";
+      } else if (d == 45) {
+        // Coq's cos_PI4 and sin_PI4 are 1 / sqrt 2.
+        out += "Proof. unfold deg. replace (45 * PI / 180) with (PI / 4) by lra. rewrite " + f +
+               "_PI4. exact inv_sqrt2. Qed.\n";
       } else if (d == 90) {
         out += "Proof. unfold deg. replace (90 * PI / 180) with (PI / 2) by lra. rewrite " + f +
                "_PI2. reflexivity. Qed.\n";
@@ -219,17 +182,12 @@ std::string trig_value_lemmas(const std::vector<int>& degrees) {
 
 // Every angle value the grid, the lock and the lemmas need, each derived once, in an order in
 // which each derivation's predecessors come first.
-std::vector<int> trig_degrees(const coq_input& in) {
-  std::vector<int> wanted;
-  for (int d = 0; d < 360; d += 90) wanted.push_back(d);
-  for (const int p : in.poles) wanted.push_back(p);
-  if (selected(in, "encodings"))
-    for (const coq_encoding& e : in.encodings) wanted.push_back(e.angle_degrees);
-  // Each value with the chain it is derived from: d - 90, d - 180, ... down to 0, 30, 60 or
-  // 90 (negative values from their opposites).
+std::vector<int> trig_chain(const std::vector<int>& wanted) {
+  // Each value with the chain it is derived from: d - 90, d - 180, ... down to 0, 30, 45, 60
+  // or 90 (negative values from their opposites).
   std::vector<int> positive, negative;
   for (const int w : wanted) {
-    if (w % 30 != 0) throw std::invalid_argument("coq_script(): no derivation of cos and sin at " + std::to_string(w));
+    if (w % 30 != 0 && w % 45 != 0) throw std::invalid_argument("coq_script(): no derivation of cos and sin at " + std::to_string(w));
     if (w < 0) negative.push_back(w);
     for (int d = w < 0 ? -w : w; d >= 0; d -= 90) {
       positive.push_back(d);
@@ -244,50 +202,27 @@ std::vector<int> trig_degrees(const coq_input& in) {
   return positive;
 }
 
-std::string rewrite_values(const std::array<int, 3>& d) {
-  std::vector<int> seen;
-  std::string out;
-  for (const int v : d) {
-    if (std::find(seen.begin(), seen.end(), v) != seen.end()) continue;
-    seen.push_back(v);
-    out += std::string(out.empty() ? "" : ", ") + "cos_deg_" + degrees_name(v) + ", sin_deg_" + degrees_name(v);
-  }
-  return out;
+std::vector<int> trig_degrees(const coq_input& in) {
+  std::vector<int> wanted;
+  for (int d = 0; d < 360; d += in.step) wanted.push_back(d);
+  for (const int p : in.poles) wanted.push_back(p);
+  if (selected(in, "encodings"))
+    for (const coq_encoding& e : in.encodings) wanted.push_back(e.angle_degrees);
+  return trig_chain(wanted);
 }
 
-std::string grid_name(const std::array<int, 3>& d) {
-  return "grid_" + degrees_name(d[0]) + "_" + degrees_name(d[1]) + "_" + degrees_name(d[2]);
+// The angles whose values the shared library derives: every step-90 grid value, both poles of
+// either kind of sequence, and the cube's rotation angles (0, 90, 120, 180).
+std::vector<int> library_degrees(const coq_input& cube) {
+  std::vector<int> wanted{0, 90, 180, 270, -90};
+  for (const coq_encoding& e : cube.encodings) wanted.push_back(e.angle_degrees);
+  return trig_chain(wanted);
 }
 
-// Each grid combination, in grid order, with the orientation it reaches.
-struct combination {
-  std::array<int, 3> degrees;
-  const orientation* reaches;
-};
-
-std::vector<combination> combinations(const coq_input& in) {
-  std::vector<combination> out;
-  for (const orientation& o : in.table.orientations)
-    for (const auto& d : o.combinations) out.push_back({d, &o});
-  std::sort(out.begin(), out.end(), [](const combination& a, const combination& b) { return a.degrees < b.degrees; });
-  return out;
-}
-
-// Integer matrices, for the step-90 grid and the group: their entries are integers, so each
-// product is computed in Z by the kernel (eq_refl) and carried to R by to_r_mul, instead of
-// nine ring calls per matrix.
-std::string integer_section(const coq_input& in) {
-  const convention& conv = in.conv;
-  std::array<std::string, 3> factor;
-  for (int i = 0; i < 3; ++i) {
-    const std::string k = std::to_string(i + 1);
-    factor[i] = "(ze" + axis_letter(conv.sequence[i]) + " c" + k + " s" + k + ")";
-  }
-  if (conv.kind == frame::extrinsic) std::swap(factor[0], factor[2]);
-  std::string product = "zmul (zmul " + factor[0] + " " + factor[1] + ") " + factor[2];
-  if (conv.passive) product = "ztr (" + product + ")";
-  std::string out = "(* Integer matrices: products computed by the kernel, carried to R by to_r. *)\n";
-  out += R"(Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
+// Integer matrices: their entries are integers, so each product is computed in Z by the
+// kernel (eq_refl) and carried to R by to_r_mul, instead of nine ring calls per matrix.
+const char* const integer_common = R"((* Integer matrices: products computed by the kernel, carried to R by to_r. *)
+Record zmat : Type := ZMat { z11 : Z; z12 : Z; z13 : Z; z21 : Z; z22 : Z; z23 : Z; z31 : Z; z32 : Z; z33 : Z }.
 Definition zmul (a b : zmat) : zmat := ZMat
   (z11 a * z11 b + z12 a * z21 b + z13 a * z31 b) (z11 a * z12 b + z12 a * z22 b + z13 a * z32 b)
   (z11 a * z13 b + z12 a * z23 b + z13 a * z33 b)
@@ -318,6 +253,13 @@ Proof. intros c s. cbv [ey to_r zey z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrit
 Lemma ez_z : forall c s : Z, ez (IZR c) (IZR s) = to_r (zez c s).
 Proof. intros c s. cbv [ez to_r zez z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrite opp_IZR. reflexivity. Qed.
 )";
+
+// The convention's product in Z, for the step-90 grid (after the common part, here or in the
+// shared library).
+std::string integer_section(const coq_input& in, bool shared) {
+  const convention& conv = in.conv;
+  const std::string product = product_term(conv, "ze", "zmul", "ztr");
+  std::string out = shared ? std::string() : integer_common;
   out += "Definition zproduct (" + std::string(variables) + " : Z) : zmat := " + product + ".\n";
   out += "Lemma product_z : forall " + std::string(variables) +
          " : Z,\n  product (IZR c1) (IZR s1) (IZR c2) (IZR s2) (IZR c3) (IZR s3) = to_r (zproduct " + variables +
@@ -328,7 +270,6 @@ Proof. intros c s. cbv [ez to_r zez z11 z12 z13 z21 z22 z23 z31 z32 z33]. rewrit
          "Proof. intros " + variables + " m H. rewrite product_z, H. reflexivity. Qed.\n\n";
   return out;
 }
-
 std::string grid_section(const coq_input& in) {
   std::string out = "(* grid: each combination of multiples of " + std::to_string(in.step) +
                     " degrees gives the exact matrix of the table, from Coq's values of cos and sin. *)\n";
@@ -349,30 +290,70 @@ std::string grid_section(const coq_input& in) {
   return out + "\n";
 }
 
-std::string twenty_four_section(const coq_input& in) {
+// The shared library's order of the 24 step-90 orientations: by their matrices' printed
+// entries, the same for every convention. ranks[k] is the library index of the table's k-th.
+std::vector<int> cube_ranks(const coq_input& in) {
+  const auto& os = in.table.orientations;
+  auto key = [](const orientation& o) {
+    std::vector<std::string> k;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) k.push_back(o.matrix[r][c].to_string());
+    return k;
+  };
+  std::vector<std::size_t> order(os.size());
+  for (std::size_t k = 0; k < os.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(os[a]) < key(os[b]); });
+  std::vector<int> ranks(os.size());
+  for (std::size_t r = 0; r < order.size(); ++r) ranks[order[r]] = static_cast<int>(r + 1);
+  return ranks;
+}
+
+// The table in the library's order: orientations renumbered, composition and encodings moved.
+coq_input cube_input(const coq_input& in) {
+  const std::vector<int> ranks = cube_ranks(in);
+  coq_input cube = in;
+  const std::size_t n = in.table.orientations.size();
+  if (in.table.composition.size() != n || in.encodings.size() != n)
+    throw std::invalid_argument("coq_library(): the table has no composition table or no encodings");
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t r = static_cast<std::size_t>(ranks[k] - 1);
+    cube.table.orientations[r] = in.table.orientations[k];
+    cube.table.orientations[r].index = ranks[k];
+    cube.encodings[r] = in.encodings[k];
+    for (std::size_t j = 0; j < n; ++j)
+      cube.table.composition[r][static_cast<std::size_t>(ranks[j] - 1)] =
+          ranks[static_cast<std::size_t>(in.table.composition[k][j] - 1)];
+  }
+  return cube;
+}
+
+// The library's name of the orientation at table position k.
+std::string cube_name(const coq_input& in, const std::vector<int>& ranks, std::size_t k) {
+  return "Cube." + orientation_name(in, ranks[k]);
+}
+
+// ranks: prove from the shared library (its Cube module) instead of here. grid_claims: state
+// the count and grid_orientations (the library has no grid).
+std::string twenty_four_section(const coq_input& in, const std::vector<int>* ranks, bool grid_claims) {
   const std::vector<orientation>& os = in.table.orientations;
   std::string out = "(* twenty-four: the distinct orientations of the table. *)\n";
-  for (const orientation& o : os) out += "Definition " + orientation_name(o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
+  for (const orientation& o : os) out += "Definition " + orientation_name(in, o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
   out += "Definition orientations : list mat := [";
-  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + orientation_name(os[k].index);
+  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + orientation_name(in, os[k].index);
   out += "].\nDefinition grid_angles : list R := [";
   for (int d = 0; d < 360; d += in.step) out += (d > 0 ? "; " : "") + std::to_string(d);
   out += "].\n";
-  // Membership of each, as the proof term of its place in the list (In unfolds to nested ors).
-  for (std::size_t k = 0; k < os.size(); ++k) {
-    std::string path = "or_introl eq_refl";
-    for (std::size_t r = 0; r < k; ++r) path = "or_intror (" + path + ")";
-    out += "Lemma in_" + orientation_name(os[k].index) + " : In " + orientation_name(os[k].index) +
-           " orientations.\nProof. exact (" + path + "). Qed.\n";
-  }
+  // Membership of each, as the member at its place in the list: the kernel computes nth (a
+  // proof term of nested ors costs time cubic in the length: 14 s for the 208 of step 45).
+  out += "Lemma in_at : forall k : nat, Nat.ltb k (length orientations) = true -> In (nth k orientations ident) "
+         "orientations.\nProof. intros k H. apply nth_In. apply Nat.ltb_lt. exact H. Qed.\n";
+  for (std::size_t k = 0; k < os.size(); ++k)
+    out += "Lemma in_" + orientation_name(in, os[k].index) + " : In " + orientation_name(in, os[k].index) +
+           " orientations.\nProof. exact (in_at " + std::to_string(k) + " eq_refl). Qed.\n";
+  if (grid_claims) {
   out += "Theorem orientations_count : length orientations = " + std::to_string(os.size()) + "%nat.\n"
          "Proof. reflexivity. Qed.\n";
 
-  // Every combination reaches one of the listed matrices: each case is its grid lemma and the
-  // membership of the orientation rotproof's table says it reaches.
-  out += "Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->\n"
-         "  In (rot (deg a) (deg b) (deg c)) orientations.\nProof.\n"
-         "  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb, Hc.\n";
   // [<- | [<- | [<- | [<- | []]]]]: one case per grid value, the last (False) closed.
   const std::string pattern = "[" + [&] {
     std::string p;
@@ -381,13 +362,35 @@ std::string twenty_four_section(const coq_input& in) {
     p += "]";
     return p + std::string(static_cast<std::size_t>(n), ']');
   }();
-  out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + "; destruct Hc as " + pattern + ".\n";
-  for (const combination& c : combinations(in)) {
-    out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(c.reaches->index) + " " +
-           grid_name(c.degrees) + ").\n";
+  // Every combination reaches one of the listed matrices: each case is its grid lemma and the
+  // membership of the orientation rotproof's table says it reaches. One lemma per first two
+  // angles with a case per third (one proof with all n^3 cases open at once takes time
+  // quadratic in n^3: 34 s at step 30).
+  const std::vector<combination> all = combinations(in);
+  std::vector<std::string> rows;
+  for (std::size_t k = 0; k < all.size();) {
+    const int a = all[k].degrees[0], b = all[k].degrees[1];
+    const std::string row = "grid_in_" + degrees_name(a) + "_" + degrees_name(b);
+    rows.push_back(row);
+    out += "Lemma " + row + " : forall c : R, In c grid_angles -> In (rot (deg " + degrees_literal(a) + ") (deg " +
+           degrees_literal(b) + ") (deg c)) orientations.\nProof.\n  intros c Hc. cbv [grid_angles In] in Hc. destruct Hc as " +
+           pattern + ".\n";
+    for (; k < all.size() && all[k].degrees[0] == a && all[k].degrees[1] == b; ++k)
+      out += "  - exact (eq_ind_r (fun m => In m orientations) in_" + orientation_name(in, all[k].reaches->index) + " " +
+             grid_name(all[k].degrees) + ").\n";
+    out += "Qed.\n";
   }
+  out += "Theorem grid_orientations : forall a b c : R, In a grid_angles -> In b grid_angles -> In c grid_angles ->\n"
+         "  In (rot (deg a) (deg b) (deg c)) orientations.\nProof.\n"
+         "  intros a b c Ha Hb Hc. cbv [grid_angles In] in Ha, Hb.\n";
+  out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + ".\n";
+  for (const std::string& row : rows) out += "  - exact (" + row + " c Hc).\n";
   out += "Qed.\n";
+  }
 
+  // Off the step-90 grid the kernel decides it on the matrices over Q(sqrt 2) or Q(sqrt 3):
+  // 21,528 pairs at step 45 would be as many lemmas here.
+  if (in.step != 90) return out + coq_sqrt2::distinct(in);
   // Pairwise different: for each pair, one entry (the first that differs) tells them apart.
   for (std::size_t i = 0; i < os.size(); ++i) {
     for (std::size_t j = i + 1; j < os.size(); ++j) {
@@ -395,11 +398,20 @@ std::string twenty_four_section(const coq_input& in) {
       for (int r = 0; r < 3 && entry.empty(); ++r)
         for (int k = 0; k < 3 && entry.empty(); ++k)
           if (!(os[i].matrix[r][k] == os[j].matrix[r][k])) entry = entry_names[r][k];
-      if (entry.empty()) throw std::logic_error("coq_script(): orientations " + orientation_name(os[i].index) + " and " +
-                                                orientation_name(os[j].index) + " are equal");
-      const std::string a = orientation_name(os[i].index), b = orientation_name(os[j].index);
-      out += "Lemma distinct_" + a + "_" + b + " : " + a + " <> " + b + ".\nProof. intro H. apply (f_equal " + entry +
-             ") in H. cbv [" + a + " " + b + " " + entry + "] in H. lra. Qed.\n";
+      if (entry.empty()) throw std::logic_error("coq_script(): orientations " + orientation_name(in, os[i].index) + " and " +
+                                                orientation_name(in, os[j].index) + " are equal");
+      const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[j].index);
+      out += "Lemma distinct_" + a + "_" + b + " : " + a + " <> " + b + ".\nProof. ";
+      if (ranks == nullptr) {
+        out += "intro H. apply (f_equal " + entry + ") in H. cbv [" + a + " " + b + " " + entry + "] in H. lra. Qed.\n";
+      } else {
+        // The library's lemma for the pair in its order (a and b unfold to its matrices).
+        const int ra = (*ranks)[i], rb = (*ranks)[j];
+        const std::string ca = cube_name(in, *ranks, i), cb = cube_name(in, *ranks, j);
+        out += ra < rb ? "exact Cube.distinct_" + orientation_name(in, ra) + "_" + orientation_name(in, rb) + ". Qed.\n"
+                       : "exact (fun H => Cube.distinct_" + orientation_name(in, rb) + "_" + orientation_name(in, ra) +
+                             " (eq_sym H)). Qed.\n";
+      }
     }
   }
   // NoDup, element by element: a later member equal to this one contradicts their lemma.
@@ -407,8 +419,8 @@ std::string twenty_four_section(const coq_input& in) {
   for (std::size_t i = 0; i < os.size(); ++i) {
     out += "  apply NoDup_cons.\n  { intro H. cbv [In] in H.";
     for (std::size_t j = i + 1; j < os.size(); ++j)
-      out += "\n    destruct H as [H | H]; [exact (distinct_" + orientation_name(os[i].index) + "_" +
-             orientation_name(os[j].index) + " (eq_sym H)) |].";
+      out += "\n    destruct H as [H | H]; [exact (distinct_" + orientation_name(in, os[i].index) + "_" +
+             orientation_name(in, os[j].index) + " (eq_sym H)) |].";
     out += "\n    destruct H. }\n";
   }
   out += "  apply NoDup_nil.\nQed.\n\n";
@@ -447,20 +459,31 @@ std::string radical_steps(const std::array<std::array<coq_radical_cofactors, 3>,
   return out;
 }
 
-std::string encodings_section(const coq_input& in) {
-  std::string out = radical_prelude;
+// with_radicals: the radical facts and the encodings' definitions first (in the shared library they
+// come before its Cube module). ranks: each lemma from the library's.
+std::string encodings_section(const coq_input& in, bool with_radicals, const std::vector<int>* ranks) {
+  std::string out = with_radicals ? radical_prelude : "(* encodings: each orientation's quaternion and axis-angle pair. *)\n";
   for (std::size_t k = 0; k < in.encodings.size(); ++k) {
     const coq_encoding& e = in.encodings[k];
-    const std::string o = orientation_name(in.table.orientations[k].index);
+    const std::string o = orientation_name(in, in.table.orientations[k].index);
     out += "Lemma quaternion_" + o + " : qmat (" + e.quaternion[0] + ") (" + e.quaternion[1] + ") (" + e.quaternion[2] +
-           ") (" + e.quaternion[3] + ") = " + o + ".\nProof.\n  apply mat_eq; cbv [qmat " + o + " " + projections +
-           "].\n" + radical_steps(e.quaternion_certificate) + "Qed.\n";
+           ") (" + e.quaternion[3] + ") = " + o + ".\nProof.";
+    if (ranks != nullptr) {
+      out += " exact Cube.quaternion_" + orientation_name(in, (*ranks)[k]) + ". Qed.\n";
+    } else {
+      out += "\n  apply mat_eq; cbv [qmat " + o + " " + projections + "].\n" + radical_steps(e.quaternion_certificate) +
+             "Qed.\n";
+    }
     const std::string t = degrees_name(e.angle_degrees);
     out += "Lemma axis_angle_" + o + " : rodrigues (" + e.axis[0] + ") (" + e.axis[1] + ") (" + e.axis[2] +
            ") (cos (deg " + degrees_literal(e.angle_degrees) + ")) (sin (deg " + degrees_literal(e.angle_degrees) +
-           ")) = " + o + ".\nProof.\n  rewrite cos_deg_" + t + ", sin_deg_" + t +
-           ". apply mat_eq; cbv [rodrigues madd mscale cross mmul ident " + o + " " + projections + "].\n" +
-           radical_steps(e.axis_angle_certificate) + "Qed.\n";
+           ")) = " + o + ".\nProof.";
+    if (ranks != nullptr) {
+      out += " exact Cube.axis_angle_" + orientation_name(in, (*ranks)[k]) + ". Qed.\n";
+    } else {
+      out += "\n  rewrite cos_deg_" + t + ", sin_deg_" + t + ". apply mat_eq; cbv [rodrigues madd mscale cross mmul ident " +
+             o + " " + projections + "].\n" + radical_steps(e.axis_angle_certificate) + "Qed.\n";
+    }
   }
   return out + "\n";
 }
@@ -489,15 +512,15 @@ std::string group_section(const coq_input& in) {
   // The quarter-turn matrices are integer: each product is computed in Z by the kernel
   // (eq_refl, see integer_section) and carried to R by to_r_mul.
   for (const orientation& o : os) {
-    out += "Definition z" + orientation_name(o.index) + " : zmat := ZMat";
+    out += "Definition z" + orientation_name(in, o.index) + " : zmat := ZMat";
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) out += " (" + o.matrix[r][k].to_string() + ")";
     out += ".\n";
   }
   for (std::size_t i = 0; i < os.size(); ++i) {
     for (std::size_t j = 0; j < os.size(); ++j) {
-      const std::string a = orientation_name(os[i].index), b = orientation_name(os[j].index);
-      const std::string p = orientation_name(in.table.composition[i][j]);
+      const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[j].index);
+      const std::string p = orientation_name(in, in.table.composition[i][j]);
       out += "Lemma product_" + a + "_" + b + " : mmul " + a + " " + b + " = " + p + ".\nProof. exact (product_by_z z" +
              a + " z" + b + " z" + p + " eq_refl). Qed.\n";
     }
@@ -506,8 +529,8 @@ std::string group_section(const coq_input& in) {
   for (std::size_t i = 0; i < os.size(); ++i) {
     std::size_t k = 0;
     while (k < os.size() && !is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
-    if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(os[i].index) + " has no inverse");
-    const std::string a = orientation_name(os[i].index), b = orientation_name(os[k].index);
+    if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(in, os[i].index) + " has no inverse");
+    const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[k].index);
     out += "Lemma inverse_" + a + " : mmul " + a + " " + b + " = ident /\\ mmul " + b + " " + a + " = ident.\n" +
            "Proof. exact (conj (product_by_z z" + a + " z" + b + " zid eq_refl) (product_by_z z" + b + " z" + a +
            " zid eq_refl)). Qed.\n";
@@ -538,7 +561,7 @@ Proof.
 Qed.
 )";
   out += "Definition zorientations : list zmat := [";
-  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + std::string("z") + orientation_name(os[k].index);
+  for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + std::string("z") + orientation_name(in, os[k].index);
   out += R"(].
 Lemma orientations_z : orientations = map to_r zorientations.
 Proof. reflexivity. Qed.
@@ -566,10 +589,61 @@ Qed.
   for (std::size_t i = 0; i < os.size(); ++i) {
     std::size_t k = 0;
     while (!is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
-    out += "  - exact (ex_intro _ " + orientation_name(os[k].index) + " (conj in_" + orientation_name(os[k].index) +
-           " inverse_" + orientation_name(os[i].index) + ")).\n";
+    out += "  - exact (ex_intro _ " + orientation_name(in, os[k].index) + " (conj in_" + orientation_name(in, os[k].index) +
+           " inverse_" + orientation_name(in, os[i].index) + ")).\n";
   }
   out += "Qed.\n\n";
+  return out;
+}
+
+// The group from the shared library: each product and inverse is the library's lemma for the
+// same matrices, and closure and inverses carry over because the two lists have the same members.
+std::string group_from_library(const coq_input& in, const std::vector<int>& ranks) {
+  const std::vector<orientation>& os = in.table.orientations;
+  if (in.table.composition.size() != os.size())
+    throw std::invalid_argument("coq_script(): the table has no composition table");
+  std::string out = "(* group: the composition table (each product of two orientations is the tabulated one),\n"
+                    "   and every inverse (the transpose, by orthogonality) is among them; from the library. *)\n";
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    for (std::size_t j = 0; j < os.size(); ++j) {
+      const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[j].index);
+      const std::string p = orientation_name(in, in.table.composition[i][j]);
+      out += "Lemma product_" + a + "_" + b + " : mmul " + a + " " + b + " = " + p + ".\nProof. exact Cube.product_" +
+             orientation_name(in, ranks[i]) + "_" + orientation_name(in, ranks[j]) + ". Qed.\n";
+    }
+  }
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    std::size_t k = 0;
+    while (k < os.size() && !is_identity(os[static_cast<std::size_t>(in.table.composition[i][k] - 1)].matrix)) ++k;
+    if (k == os.size()) throw std::logic_error("coq_script(): " + orientation_name(in, os[i].index) + " has no inverse");
+    const std::string a = orientation_name(in, os[i].index), b = orientation_name(in, os[k].index);
+    out += "Lemma inverse_" + a + " : mmul " + a + " " + b + " = ident /\\ mmul " + b + " " + a + " = ident.\n" +
+           "Proof. exact Cube.inverse_" + orientation_name(in, ranks[i]) + ". Qed.\n";
+  }
+  const std::string pattern = [&] {
+    std::string p = "[";
+    for (std::size_t k = 0; k < os.size(); ++k) p += "<- | [";
+    p += "]";
+    return p + std::string(os.size(), ']');
+  }();
+  std::vector<std::size_t> at_rank(os.size());
+  for (std::size_t k = 0; k < os.size(); ++k) at_rank[static_cast<std::size_t>(ranks[k] - 1)] = k;
+  out += "Lemma in_cube : forall m : mat, In m orientations -> In m Cube.orientations.\n"
+         "Proof.\n  intros m H. cbv [orientations In] in H.\n  destruct H as " + pattern + ".\n";
+  for (std::size_t k = 0; k < os.size(); ++k) out += "  - exact " + cube_name(in, ranks, k).insert(5, "in_") + ".\n";
+  out += "Qed.\nLemma from_cube : forall m : mat, In m Cube.orientations -> In m orientations.\n"
+         "Proof.\n  intros m H. cbv [Cube.orientations In] in H.\n  destruct H as " + pattern + ".\n";
+  for (std::size_t r = 0; r < os.size(); ++r) out += "  - exact in_" + orientation_name(in, os[at_rank[r]].index) + ".\n";
+  out += R"(Qed.
+Theorem group_closed : forall a b : mat, In a orientations -> In b orientations -> In (mmul a b) orientations.
+Proof. intros a b Ha Hb. apply from_cube. apply Cube.group_closed; apply in_cube; assumption. Qed.
+Theorem group_inverses : forall a : mat, In a orientations -> exists b : mat, In b orientations /\ mmul a b = ident /\ mmul b a = ident.
+Proof.
+  intros a Ha. destruct (Cube.group_inverses a (in_cube a Ha)) as [b [Hb E]].
+  exists b. split; [apply from_cube; exact Hb | exact E].
+Qed.
+
+)";
   return out;
 }
 
@@ -577,7 +651,7 @@ Qed.
 
 const std::vector<std::string>& coq_supported_theorems() {
   static const std::vector<std::string> names{"closed-form", "orthogonality", "unit-determinant", "grid",
-                                              "twenty-four", "gimbal-lock", "encodings", "group"};
+                                              "twenty-four", "singularities", "gimbal-lock", "encodings", "group"};
   return names;
 }
 
@@ -593,12 +667,14 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
     out.push_back("grid_orientations");
     out.push_back("orientations_distinct");
   }
+  if (selected(in, "singularities"))
+    for (const std::string& name : coq_singularities_text::theorem_names()) out.push_back(name);
   if (selected(in, "gimbal-lock"))
     for (const int p : in.poles) out.push_back("gimbal_lock_at_" + degrees_name(p));
   if (selected(in, "encodings")) {
     for (const orientation& o : in.table.orientations) {
-      out.push_back("quaternion_" + orientation_name(o.index));
-      out.push_back("axis_angle_" + orientation_name(o.index));
+      out.push_back("quaternion_" + orientation_name(in, o.index));
+      out.push_back("axis_angle_" + orientation_name(in, o.index));
     }
   }
   if (selected(in, "group")) {
@@ -608,37 +684,93 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
   return out;
 }
 
+namespace {
+
+// The shared library's module name (the file RotproofCube.v, compiled to RotproofCube.vo).
+const char* const library_module = "RotproofCube";
+
+// Whether the script rests on the shared library: at step 90, for the claims about the 24
+// orientations (their encodings and group are the same for every convention).
+bool uses_library(const coq_input& in) {
+  return in.step == 90 && (selected(in, "twenty-four") || selected(in, "encodings") || selected(in, "group"));
+}
+
+}  // namespace
+
 std::string coq_script(const coq_input& in) {
   const std::vector<std::string> main = coq_theorem_names(in);
   const convention& conv = in.conv;
+  const bool shared = uses_library(in);
   std::string out = "(* rotproof: a Coq proof of what `rotproof prove` certifies for " + conv.name + " (" +
                     conv.full_id() + ", R = " + conv.product_string() + "), step " + std::to_string(in.step) +
-                    ".\n   Check it: coqc FILE. The main theorems are gathered in all_claims at the end (" +
+                    ".\n   Check it: " +
+                    (shared ? std::string("coqc FILE, with ") + library_module + ".vo in the same folder (rotproof prove --emit\n"
+                              "   coq-library -o " + library_module + ".v; coqc " + library_module +
+                              ".v: the 24 orientations' encodings and group,\n   the same for every convention)"
+                            : std::string("coqc FILE")) +
+                    ". The main theorems are gathered in all_claims at the end (" +
                     std::to_string(main.size()) + " of them).\n   Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);\n"
          "   the tactics only check it (ring, field, lra, and the kernel computing in Z), none searches\n"
-         "   for a proof. *)\n";
-  out += prelude;
+         "   for a proof." +
+         (in.step == 90 ? std::string()
+                        : "\n   At step " + std::to_string(in.step) +
+                              " the grid values lie in Q(sqrt " + (in.step == 30 ? "3" : "2") +
+                              "): the kernel computes on pairs of rationals\n   (a, b) for a + b sqrt " +
+                              (in.step == 30 ? "3" : "2") + ". Not stated at this step: the encodings (the quaternions and\n"
+                              "   axis-angle pairs of these orientations need further radicals, such as sqrt(2 + sqrt(2))\n"
+                              "   at step 45, and angles such as acos((2 sqrt(2) - 1)/4), which these certificates do\n"
+                              "   not cover)\n"
+                              "   and the group (a theorem about the 24 orientations of the step-90 grid, proven in\n"
+                              "   the step-90 file).") +
+         " *)\n";
+  const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
+  if (shared) {
+    // The library exports ZArith, Reals, Lra and List, and holds the definitions of the prelude.
+    out += std::string("Require Import ") + library_module + ".\nImport ListNotations.\nOpen Scope R_scope.\n";
+  } else if (in.step == 90 || !grid) {
+    out += prelude;
+  } else {
+    // Q and its embedding into R (Q2R) for the values in Q(sqrt 2) or Q(sqrt 3).
+    std::string p = prelude;
+    const std::string first = "Require Import ZArith Reals Lra List.";
+    p.replace(p.find(first), first.size(), "Require Import ZArith Reals Lra List QArith Qreals.");
+    out += p;
+  }
   out += closed_form_section(in);
   if (selected(in, "orthogonality")) out += orthogonality_section(in);
   if (selected(in, "unit-determinant")) out += determinant_section(in);
-  const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
   const bool orientations = grid || selected(in, "encodings");
-  if (orientations || selected(in, "gimbal-lock")) out += trig_value_lemmas(trig_degrees(in));
-  if (grid) out += integer_section(in);
-  if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
-  if (selected(in, "twenty-four") || selected(in, "group") || selected(in, "encodings")) {
-    // The orientation definitions live in the twenty-four section; the group and the encodings
-    // need them.
-    std::string section = twenty_four_section(in);
-    if (!selected(in, "twenty-four")) {
-      // Only the definitions, not the grid claims.
-      section = section.substr(0, section.find("Theorem orientations_count"));
+  // The library derives every value a step-90 script needs.
+  if (!shared && (orientations || selected(in, "gimbal-lock"))) out += trig_value_lemmas(trig_degrees(in));
+  const std::vector<int> ranks = shared ? cube_ranks(in) : std::vector<int>{};
+  const std::vector<int>* from = shared ? &ranks : nullptr;
+  if (in.step != 90) {
+    if (grid) {
+      // The orientations are defined first: the grid lemmas name them.
+      out += coq_sqrt2::library(in);
+      const std::string section = twenty_four_section(in, nullptr, true);
+      const std::size_t claims = section.find("Theorem orientations_count");
+      out += section.substr(0, claims) + coq_sqrt2::grid(in);
+      if (selected(in, "twenty-four")) out += section.substr(claims);
     }
-    out += section;
+  } else {
+    if (grid) out += integer_section(in, shared);
+    if (selected(in, "grid") || selected(in, "twenty-four")) out += grid_section(in);
+    if (selected(in, "twenty-four") || selected(in, "group") || selected(in, "encodings")) {
+      // The orientation definitions live in the twenty-four section; the group and the encodings
+      // need them.
+      std::string section = twenty_four_section(in, from, true);
+      if (!selected(in, "twenty-four")) {
+        // Only the definitions, not the grid claims.
+        section = section.substr(0, section.find("Theorem orientations_count"));
+      }
+      out += section;
+    }
   }
+  if (selected(in, "singularities")) out += coq_singularities_text::section(in);
   if (selected(in, "gimbal-lock")) out += gimbal_lock_section(in);
-  if (selected(in, "encodings")) out += encodings_section(in);
-  if (selected(in, "group")) out += group_section(in);
+  if (selected(in, "encodings")) out += encodings_section(in, !shared, from);
+  if (selected(in, "group")) out += shared ? group_from_library(in, ranks) : group_section(in);
   // Every main theorem in one term, so that one `Print Assumptions all_claims.` lists the
   // axioms of them all. The script does not print it itself: that costs about 1.5 s (it
   // walks the Reals library), so tests/coq asks for it once, not in every convention's run.
@@ -646,6 +778,33 @@ std::string coq_script(const coq_input& in) {
   out += "Definition all_claims := (";
   for (std::size_t k = 0; k < main.size(); ++k) out += (k > 0 ? ", " : "") + main[k];
   out += ").\n";
+  return out;
+}
+
+std::string coq_library(const coq_input& in) {
+  if (in.step != 90 || in.table.step != 90)
+    throw std::invalid_argument("coq_library(): the library holds the step-90 orientations (not step " +
+                                std::to_string(in.step) + ")");
+  const coq_input cube = cube_input(in);
+  std::string out = std::string("(* rotproof: the shared part of the step-90 Coq proofs (") + library_module +
+                    ".v), the same for every convention:\n"
+                    "   the 24 orientations in one order (by their entries), that they are pairwise different,\n"
+                    "   each one's quaternion and axis-angle pair, and the group (composition table, closure,\n"
+                    "   inverses). Compile it with coqc " + library_module +
+                    ".v; each convention's file (rotproof prove --emit coq)\n"
+                    "   requires it and maps its own orientations onto these. *)\n";
+  std::string p = prelude;
+  const std::string first = "Require Import ZArith Reals Lra List.";
+  p.replace(p.find(first), first.size(), "Require Export ZArith Reals Lra List.");
+  out += p;
+  out += radical_prelude;
+  out += trig_value_lemmas(library_degrees(cube));
+  out += integer_common;
+  out += "\nModule Cube.\n";
+  out += twenty_four_section(cube, nullptr, false);
+  out += encodings_section(cube, false, nullptr);
+  out += group_section(cube);
+  out += "End Cube.\n";
   return out;
 }
 

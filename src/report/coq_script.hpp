@@ -15,11 +15,22 @@ const std::vector<std::string>& coq_supported_theorems();
 
 /// The names of the script's main theorems (those a reader runs `Print Assumptions` on), in
 /// script order, for the theorems selected in in.theorems (empty: all supported ones).
-/// Throws std::invalid_argument when in.step is not 90 or the table is not of that step.
+/// Throws std::invalid_argument when in.step is not 90, 45 or 30 or the table is not of that
+/// step. At steps 45 and 30 the encodings and the group are not stated (their theorems are
+/// skipped even when selected): the quaternions and axis-angle pairs there need radicals
+/// (sqrt(2 + sqrt(2)), sqrt 6) the certificates do not cover, and the group is a step-90 theorem.
 std::vector<std::string> coq_theorem_names(const coq_input& in);
 
 /// The script: `coqc FILE` accepts it exactly when every certificate checks. Byte-identical
 /// across runs (every value comes from canonical printers). Throws as coq_theorem_names.
+/// At step 90, when it states the twenty-four, encodings or group theorems, the script requires
+/// the shared library (coq_library) as RotproofCube.vo from its folder.
 std::string coq_script(const coq_input& in);
+
+/// The shared library RotproofCube.v: the 24 step-90 orientations in a convention-free order,
+/// their distinctness, encodings and group. Byte-identical for every convention's input (a
+/// step-90 input with its composition table and encodings). Throws std::invalid_argument
+/// for another step.
+std::string coq_library(const coq_input& in);
 
 }  // namespace rotproof
