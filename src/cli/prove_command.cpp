@@ -40,12 +40,17 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
                   "(quaternion, axis-angle) and group theorems, each step carrying rotproof's\n"
                   "certificate; check it with coqc FILE. Step 90, 45 or 30; at 45 and 30 without\n"
                   "the encodings (radicals such as sqrt(2 + sqrt(2)) are not certified yet) and the\n"
-                  "group (a theorem of the step-90 grid). At step 90 the file requires\n"
-                  "RotproofCube.vo in its folder: coq-library writes RotproofCube.v (the 24\n"
-                  "orientations, their encodings and group, the same for every convention; compile\n"
-                  "it with coqc RotproofCube.v; no theorem name, --step 90 only). Not with --format")
+                  "group (a theorem of the step-90 grid). The step-90 file includes the\n"
+                  "convention-free library (the 24 orientations, their encodings and group);\n"
+                  "coq-library writes that library alone as RotproofCube.v (compile it with coqc\n"
+                  "RotproofCube.v; no theorem name, --step 90 only), for files written with\n"
+                  "--require-library. Not with --format")
       ->check(CLI::IsMember({"maxima", "coq", "coq-library"}))
       ->excludes(format);
+  sub->add_flag("--require-library", options.require_library,
+                "With --emit coq at step 90: the file requires RotproofCube.vo from its folder\n"
+                "instead of including the library, so that the files of many conventions share one\n"
+                "compiled library (about 2 s of coqc each instead of 4.5)");
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
   add_threads_option(sub, options.threads);
@@ -107,6 +112,8 @@ int run_prove(const prove_options& options) {
     if (!options.theorem.empty() || options.step != 90)
       throw usage_error("--emit coq-library writes the whole step-90 library: no theorem name, no --step other than 90");
   }
+  if (options.require_library && (options.emit != "coq" || options.step != 90))
+    throw usage_error("--require-library is for --emit coq at step 90 (the file that rests on the library)");
   if (options.emit == "coq") {
     if (options.step != 90 && options.step != 45 && options.step != 30)
       throw usage_error("--emit coq writes the proofs of the step-90, 45 and 30 grids only (not --step " +
@@ -134,7 +141,19 @@ int run_prove(const prove_options& options) {
     emit(options.output, maxima_script(make_maxima_input(input, ran)));
   } else if (options.emit == "coq") {
     // The Coq proof of the theorems just run, with certificates from the same input.
-    emit(options.output, coq_script(make_coq_input(input, options.theorem.empty() ? std::vector<std::string>{} : ran)));
+    const coq_input in = make_coq_input(input, options.theorem.empty() ? std::vector<std::string>{} : ran);
+    if (options.require_library || options.step != 90) {
+      emit(options.output, coq_script(in, nullptr));
+    } else if (options.theorem.empty()) {
+      emit(options.output, coq_script(in, &in));
+    } else {
+      // The library states every step-90 orientation's encodings and group: it is made from
+      // every theorem's input, whichever theorem the file is about.
+      std::vector<const theorem*> every;
+      for (const theorem& t : all_theorems()) every.push_back(&t);
+      const coq_input library = make_coq_input(prove_on_genuine_input(input.conv, 90, every).input, {});
+      emit(options.output, coq_script(in, &library));
+    }
   } else if (options.emit == "coq-library") {
     // The convention-free part of the step-90 proofs (the same bytes from every convention).
     emit(options.output, coq_library(make_coq_input(input, {})));

@@ -19,6 +19,7 @@ struct prove_options {
   std::string format = "text";  ///< text or json
   std::string emit;             ///< "maxima": the re-check script, "coq": the Coq proof, instead of certificates
   std::string output;           ///< empty: stdout
+  bool require_library = false; ///< --emit coq at step 90: require RotproofCube.vo instead of including it
 };
 
 /// Registers the subcommand; returns it so main can tell whether it was chosen.

@@ -697,14 +697,20 @@ bool uses_library(const coq_input& in) {
 
 }  // namespace
 
-std::string coq_script(const coq_input& in) {
+std::string coq_script(const coq_input& in, const coq_input* library_source) {
   const std::vector<std::string> main = coq_theorem_names(in);
   const convention& conv = in.conv;
   const bool shared = uses_library(in);
+  const bool included = shared && library_source != nullptr;
   std::string out = "(* rotproof: a Coq proof of what `rotproof prove` certifies for " + conv.name + " (" +
                     conv.full_id() + ", R = " + conv.product_string() + "), step " + std::to_string(in.step) +
                     ".\n   Check it: " +
-                    (shared ? std::string("coqc FILE, with ") + library_module + ".vo in the same folder (rotproof prove --emit\n"
+                    (included ? std::string("coqc FILE. Its first part is the convention-free library (the 24\n"
+                                            "   orientations, their encodings and group, the same for every convention; rotproof\n"
+                                            "   prove --emit coq-library writes it alone as ") + library_module +
+                                    ".v, and --require-library writes\n   this file requiring " + library_module +
+                                    ".vo instead of including it)"
+                     : shared ? std::string("coqc FILE, with ") + library_module + ".vo in the same folder (rotproof prove --emit\n"
                               "   coq-library -o " + library_module + ".v; coqc " + library_module +
                               ".v: the 24 orientations' encodings and group,\n   the same for every convention)"
                             : std::string("coqc FILE")) +
@@ -724,7 +730,11 @@ std::string coq_script(const coq_input& in) {
                               "   the step-90 file).") +
          " *)\n";
   const bool grid = selected(in, "grid") || selected(in, "twenty-four") || selected(in, "group");
-  if (shared) {
+  if (included) {
+    // The library's text itself: what requiring it would bring, in this file.
+    out += coq_library(*library_source);
+    out += "Import ListNotations.\nOpen Scope R_scope.\n";
+  } else if (shared) {
     // The library exports ZArith, Reals, Lra and List, and holds the definitions of the prelude.
     out += std::string("Require Import ") + library_module + ".\nImport ListNotations.\nOpen Scope R_scope.\n";
   } else if (in.step == 90 || !grid) {

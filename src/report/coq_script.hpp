@@ -23,9 +23,12 @@ std::vector<std::string> coq_theorem_names(const coq_input& in);
 
 /// The script: `coqc FILE` accepts it exactly when every certificate checks. Byte-identical
 /// across runs (every value comes from canonical printers). Throws as coq_theorem_names.
-/// At step 90, when it states the twenty-four, encodings or group theorems, the script requires
-/// the shared library (coq_library) as RotproofCube.vo from its folder.
-std::string coq_script(const coq_input& in);
+/// At step 90, when it states the twenty-four, encodings or group theorems, the script rests on
+/// the shared library (coq_library): with library_source it includes that library, made from
+/// library_source (a step-90 input of every theorem, for coq_library), as its first part, so
+/// that the file stands alone; without, it requires the library as RotproofCube.vo from its
+/// folder (many conventions' files then share one compiled library).
+std::string coq_script(const coq_input& in, const coq_input* library_source);
 
 /// The shared library RotproofCube.v: the 24 step-90 orientations in a convention-free order,
 /// their distinctness, encodings and group. Byte-identical for every convention's input (a

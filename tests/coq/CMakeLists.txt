@@ -18,11 +18,15 @@ set(sequences XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)
 # The emitted text is the same from every build (./run compares the reports of g++ and clang++
 # byte for byte, proofs.v and RotproofCube.v among them): the coqc runs are made once, in the
 # g++ build (ROTPROOF_EXHAUSTIVE_TESTS); the clang++ and sanitizer builds check the library and
-# heading-attitude-bank (active, step 90) only, which runs their emitters.
+# heading-attitude-bank's standalone file (active, step 90) only, which runs their emitters.
+# The 48 step-90 runs require the compiled library; coq:standalone checks the file as a user
+# gets it (the library included, as reports/proofs.v), with Print Assumptions.
+add_test(NAME coq:standalone
+         COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} - intrinsic-YZX active 90 assumptions)
 set(light_build OFF)
 if(ROTPROOF_SANITIZE OR NOT ROTPROOF_EXHAUSTIVE_TESTS)
   set(light_build ON)
-  set(checked intrinsic-YZX)
+  set(checked)
 else()
   set(checked)
   foreach(s ${sequences})
@@ -31,18 +35,10 @@ else()
 endif()
 foreach(c ${checked})
   foreach(mode active passive)
-    if(light_build AND mode STREQUAL passive)
-      continue()
-    endif()
-    # The assumption check on heading-attitude-bank's runs (the statements of every other
-    # convention use the same definitions and lemmas of the standard library).
-    set(assumptions "")
-    if(c STREQUAL intrinsic-YZX)
-      set(assumptions assumptions)
-    endif()
+    # The assumption check is made on coq:standalone (the statements of every other convention
+    # use the same definitions and lemmas of the standard library).
     add_test(NAME coq:${c}:${mode}
-             COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} ${c} ${mode} 90
-                     ${assumptions})
+             COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} ${c} ${mode} 90)
     set_tests_properties(coq:${c}:${mode} PROPERTIES FIXTURES_REQUIRED coq_library)
   endforeach()
 endforeach()

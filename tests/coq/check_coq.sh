@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One Coq proof checked: check_coq.sh ROTPROOF COQC LIBDIR CONVENTION active|passive STEP [assumptions]
-# (LIBDIR holds the compiled shared library RotproofCube.vo, see build_library.sh).
+# (LIBDIR holds the compiled shared library RotproofCube.vo, see build_library.sh; a step-90 file
+# is then written with --require-library. LIBDIR "-": the file as a user gets it, standing alone).
 # Emits `rotproof prove --emit coq`, refuses a file that admits anything or declares its own
 # axioms, and runs coqc on it. With "assumptions", Print Assumptions of the orthogonality
 # theorem and of all_claims (every main theorem) is appended first, and must name only the
@@ -13,7 +14,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 passive=()
 [ "$mode" = passive ] && passive=(--passive)
-"$rotproof" prove --emit coq --convention "$convention" "${passive[@]}" --step "$step" -o "$tmp/proofs.v"
+library=()
+[ "$libdir" != - ] && [ "$step" = 90 ] && library=(--require-library)
+"$rotproof" prove --emit coq --convention "$convention" "${passive[@]}" --step "$step" "${library[@]}" -o "$tmp/proofs.v"
 # Nothing assumed in the file itself.
 if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture)\b' "$tmp/proofs.v"; then
   echo "FAIL: the emitted file assumes something (lines above)"; exit 1
@@ -21,7 +24,7 @@ fi
 if [ "$assumptions" = assumptions ]; then
   printf 'Print Assumptions orthogonality.\nPrint Assumptions all_claims.\n' >>"$tmp/proofs.v"
 fi
-cp "$libdir/RotproofCube.vo" "$tmp/"
+[ "$libdir" = - ] || cp "$libdir/RotproofCube.vo" "$tmp/"
 start=$(date +%s%N)
 if ! (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
   cat "$tmp/coqc.out"; echo "FAIL: coqc rejected the proof of $convention ($mode, step $step)"; exit 1

@@ -7,9 +7,9 @@ set -euo pipefail
 rotproof=$1 coqc=$2 libdir=$3 kind=$4
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-step=90 emit=(--emit coq) file=proofs.v
+step=90 emit=(--emit coq --require-library) file=proofs.v
 case $kind in
-  step45-*) step=45 ;;
+  step45-*) step=45 emit=(--emit coq) ;;
   library-*) emit=(--emit coq-library) file=RotproofCube.v ;;
 esac
 "$rotproof" prove "${emit[@]}" --step $step -o "$tmp/$file"

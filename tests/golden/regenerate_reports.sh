@@ -9,10 +9,9 @@ for format in md json csv tex; do
   "$rotproof" table --format "$format" -o "$out/orientations.$format"
 done
 "$rotproof" prove -o "$out/proofs.txt"
-# The Coq proof of the same theorems (heading-attitude-bank, step 90) and the library it
-# requires (coqc RotproofCube.v first); coqc checks them in tests/coq.
+# The Coq proof of the same theorems (heading-attitude-bank, step 90, standing alone); coqc
+# checks it in tests/coq (coq:standalone).
 "$rotproof" prove --emit coq -o "$out/proofs.v"
-"$rotproof" prove --emit coq-library -o "$out/RotproofCube.v"
 # Finer grids of the default convention: the tables people read (md) and load (csv).
 for step in 45 30 15; do
   "$rotproof" table --step "$step" --format md -o "$out/orientations-step$step.md"
