@@ -2,7 +2,7 @@
    Check it: coqc FILE. Its first part is the convention-free library (the 24
    orientations, their encodings and group, the same for every convention; rotproof
    prove --emit coq-library writes it alone as RotproofCube.v, and --require-library writes
-   this file requiring RotproofCube.vo instead of including it). The main theorems are gathered in all_claims at the end (63 of them).
+   this file requiring RotproofCube.vo instead of including it). The main theorems are gathered in all_claims at the end (65 of them).
    Every identity carries rotproof's certificate (cofactors of s^2 + c^2 - 1, computed by GiNaC);
    the tactics only check it (ring, field, lra, and the kernel computing in Z), none searches
    for a proof. *)
@@ -3689,6 +3689,85 @@ Proof.
   - exact (grid_in_270_180 c Hc).
   - exact (grid_in_270_270 c Hc).
 Qed.
+Definition reached (m : mat) : Prop := exists a b c : R,
+  In a grid_angles /\ In b grid_angles /\ In c grid_angles /\ rot (deg a) (deg b) (deg c) = m.
+Lemma reached_o01 : reached o01.
+Proof. exists 0, 0, 0. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | exact grid_0_0_0]]]. Qed.
+Lemma reached_o02 : reached o02.
+Proof. exists 90, 0, 0. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | exact grid_90_0_0]]]. Qed.
+Lemma reached_o03 : reached o03.
+Proof. exists 0, 180, 180. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | exact grid_0_180_180]]]. Qed.
+Lemma reached_o04 : reached o04.
+Proof. exists 90, 180, 180. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | exact grid_90_180_180]]]. Qed.
+Lemma reached_o05 : reached o05.
+Proof. exists 0, 90, 0. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | exact grid_0_90_0]]]. Qed.
+Lemma reached_o06 : reached o06.
+Proof. exists 0, 90, 90. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | exact grid_0_90_90]]]. Qed.
+Lemma reached_o07 : reached o07.
+Proof. exists 0, 90, 180. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | exact grid_0_90_180]]]. Qed.
+Lemma reached_o08 : reached o08.
+Proof. exists 0, 90, 270. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | exact grid_0_90_270]]]. Qed.
+Lemma reached_o09 : reached o09.
+Proof. exists 0, 270, 0. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | exact grid_0_270_0]]]. Qed.
+Lemma reached_o10 : reached o10.
+Proof. exists 0, 270, 270. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | exact grid_0_270_270]]]. Qed.
+Lemma reached_o11 : reached o11.
+Proof. exists 0, 270, 180. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | exact grid_0_270_180]]]. Qed.
+Lemma reached_o12 : reached o12.
+Proof. exists 0, 270, 90. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | exact grid_0_270_90]]]. Qed.
+Lemma reached_o13 : reached o13.
+Proof. exists 0, 0, 90. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | exact grid_0_0_90]]]. Qed.
+Lemma reached_o14 : reached o14.
+Proof. exists 90, 0, 90. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | exact grid_90_0_90]]]. Qed.
+Lemma reached_o15 : reached o15.
+Proof. exists 0, 180, 270. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | exact grid_0_180_270]]]. Qed.
+Lemma reached_o16 : reached o16.
+Proof. exists 90, 180, 270. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | exact grid_90_180_270]]]. Qed.
+Lemma reached_o17 : reached o17.
+Proof. exists 0, 0, 180. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | exact grid_0_0_180]]]. Qed.
+Lemma reached_o18 : reached o18.
+Proof. exists 90, 0, 180. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | exact grid_90_0_180]]]. Qed.
+Lemma reached_o19 : reached o19.
+Proof. exists 0, 180, 0. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | exact grid_0_180_0]]]. Qed.
+Lemma reached_o20 : reached o20.
+Proof. exists 90, 180, 0. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | exact grid_90_180_0]]]. Qed.
+Lemma reached_o21 : reached o21.
+Proof. exists 0, 0, 270. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | exact grid_0_0_270]]]. Qed.
+Lemma reached_o22 : reached o22.
+Proof. exists 90, 0, 270. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; right; left; reflexivity | exact grid_90_0_270]]]. Qed.
+Lemma reached_o23 : reached o23.
+Proof. exists 0, 180, 90. split; [cbv [grid_angles In]; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | exact grid_0_180_90]]]. Qed.
+Lemma reached_o24 : reached o24.
+Proof. exists 90, 180, 90. split; [cbv [grid_angles In]; right; left; reflexivity | split; [cbv [grid_angles In]; right; right; left; reflexivity | split; [cbv [grid_angles In]; right; left; reflexivity | exact grid_90_180_90]]]. Qed.
+Theorem orientations_reached : forall m : mat, In m orientations -> reached m.
+Proof.
+  apply (proj1 (Forall_forall reached orientations)). unfold orientations.
+  apply Forall_cons; [exact reached_o01 |].
+  apply Forall_cons; [exact reached_o02 |].
+  apply Forall_cons; [exact reached_o03 |].
+  apply Forall_cons; [exact reached_o04 |].
+  apply Forall_cons; [exact reached_o05 |].
+  apply Forall_cons; [exact reached_o06 |].
+  apply Forall_cons; [exact reached_o07 |].
+  apply Forall_cons; [exact reached_o08 |].
+  apply Forall_cons; [exact reached_o09 |].
+  apply Forall_cons; [exact reached_o10 |].
+  apply Forall_cons; [exact reached_o11 |].
+  apply Forall_cons; [exact reached_o12 |].
+  apply Forall_cons; [exact reached_o13 |].
+  apply Forall_cons; [exact reached_o14 |].
+  apply Forall_cons; [exact reached_o15 |].
+  apply Forall_cons; [exact reached_o16 |].
+  apply Forall_cons; [exact reached_o17 |].
+  apply Forall_cons; [exact reached_o18 |].
+  apply Forall_cons; [exact reached_o19 |].
+  apply Forall_cons; [exact reached_o20 |].
+  apply Forall_cons; [exact reached_o21 |].
+  apply Forall_cons; [exact reached_o22 |].
+  apply Forall_cons; [exact reached_o23 |].
+  apply Forall_cons; [exact reached_o24 |].
+  apply Forall_nil.
+Qed.
 Lemma distinct_o01_o02 : o01 <> o02.
 Proof. exact (fun H => Cube.distinct_o15_o24 (eq_sym H)). Qed.
 Lemma distinct_o01_o03 : o01 <> o03.
@@ -5170,6 +5249,13 @@ Proof.
   - apply Rsqr_0_uniq. unfold Rsqr. simpl in H. lra.
   - rewrite H. ring.
 Qed.
+Theorem singular_angles : forall t1 t2 t3 : R,
+  mdet (gram (cos t1) (sin t1) (cos t2) (sin t2) (cos t3) (sin t3)) = 0 <-> exists k : Z, t2 = IZR k * PI + PI / 2.
+Proof.
+  intros t1 t2 t3. rewrite (singular_exactly t1 t2 t3). split.
+  - apply cos_eq_0_0.
+  - apply cos_eq_0_1.
+Qed.
 
 (* gimbal-lock: at each pole of the middle angle only t1 + t3 or t1 - t3 matters. *)
 Theorem gimbal_lock_at_90 : forall t1 t3 : R,
@@ -6552,4 +6638,4 @@ Proof.
 Qed.
 
 (* The main theorems together: append Print Assumptions all_claims. to see their axioms. *)
-Definition all_claims := (closed_form, orthogonality, unit_determinant, orientations_count, grid_orientations, orientations_distinct, jacobian_1, jacobian_2, jacobian_3, gram_determinant, singular_exactly, gimbal_lock_at_90, gimbal_lock_at_m90, quaternion_o01, axis_angle_o01, quaternion_o02, axis_angle_o02, quaternion_o03, axis_angle_o03, quaternion_o04, axis_angle_o04, quaternion_o05, axis_angle_o05, quaternion_o06, axis_angle_o06, quaternion_o07, axis_angle_o07, quaternion_o08, axis_angle_o08, quaternion_o09, axis_angle_o09, quaternion_o10, axis_angle_o10, quaternion_o11, axis_angle_o11, quaternion_o12, axis_angle_o12, quaternion_o13, axis_angle_o13, quaternion_o14, axis_angle_o14, quaternion_o15, axis_angle_o15, quaternion_o16, axis_angle_o16, quaternion_o17, axis_angle_o17, quaternion_o18, axis_angle_o18, quaternion_o19, axis_angle_o19, quaternion_o20, axis_angle_o20, quaternion_o21, axis_angle_o21, quaternion_o22, axis_angle_o22, quaternion_o23, axis_angle_o23, quaternion_o24, axis_angle_o24, group_closed, group_inverses).
+Definition all_claims := (closed_form, orthogonality, unit_determinant, orientations_count, grid_orientations, orientations_reached, orientations_distinct, jacobian_1, jacobian_2, jacobian_3, gram_determinant, singular_exactly, singular_angles, gimbal_lock_at_90, gimbal_lock_at_m90, quaternion_o01, axis_angle_o01, quaternion_o02, axis_angle_o02, quaternion_o03, axis_angle_o03, quaternion_o04, axis_angle_o04, quaternion_o05, axis_angle_o05, quaternion_o06, axis_angle_o06, quaternion_o07, axis_angle_o07, quaternion_o08, axis_angle_o08, quaternion_o09, axis_angle_o09, quaternion_o10, axis_angle_o10, quaternion_o11, axis_angle_o11, quaternion_o12, axis_angle_o12, quaternion_o13, axis_angle_o13, quaternion_o14, axis_angle_o14, quaternion_o15, axis_angle_o15, quaternion_o16, axis_angle_o16, quaternion_o17, axis_angle_o17, quaternion_o18, axis_angle_o18, quaternion_o19, axis_angle_o19, quaternion_o20, axis_angle_o20, quaternion_o21, axis_angle_o21, quaternion_o22, axis_angle_o22, quaternion_o23, axis_angle_o23, quaternion_o24, axis_angle_o24, group_closed, group_inverses).

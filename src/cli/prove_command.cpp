@@ -48,9 +48,10 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
       ->check(CLI::IsMember({"maxima", "coq", "coq-library"}))
       ->excludes(format);
   sub->add_flag("--require-library", options.require_library,
-                "With --emit coq at step 90: the file requires RotproofCube.vo from its folder\n"
-                "instead of including the library, so that the files of many conventions share one\n"
-                "compiled library (about 2 s of coqc each instead of 4.5)");
+                "With --emit coq at step 90: a file that states the orientations (all theorems, or\n"
+                "twenty-four, encodings, group) requires RotproofCube.vo from its folder instead of\n"
+                "including the library, so that the files of many conventions share one\n"
+                "compiled library (about 2.6 s of coqc each instead of 5.5)");
   add_convention_options(sub, options.convention, true);
   add_step_option(sub, options.step);
   add_threads_option(sub, options.threads);

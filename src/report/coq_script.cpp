@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 namespace rotproof {
@@ -332,6 +333,38 @@ std::string cube_name(const coq_input& in, const std::vector<int>& ranks, std::s
   return "Cube." + orientation_name(in, ranks[k]);
 }
 
+// Every listed matrix is reached by a combination of the grid (the first the table names for
+// it), so that the list holds the grid's orientations and nothing else: with
+// grid_orientations, the grid gives exactly these.
+std::string reached_claims(const coq_input& in, const std::vector<combination>& all) {
+  const std::vector<orientation>& os = in.table.orientations;
+  std::map<int, const combination*> first;
+  for (const combination& c : all) first.emplace(c.reaches->index, &c);
+  // In d grid_angles: the member at d / step.
+  auto member = [&in](int d) {
+    std::string t = "cbv [grid_angles In]; ";
+    for (int k = 0; k < d / in.step; ++k) t += "right; ";
+    return t + "left; reflexivity";
+  };
+  std::string out = "Definition reached (m : mat) : Prop := exists a b c : R,\n"
+                    "  In a grid_angles /\\ In b grid_angles /\\ In c grid_angles /\\ rot (deg a) (deg b) (deg c) = m.\n";
+  for (const orientation& o : os) {
+    const auto found = first.find(o.index);
+    if (found == first.end())
+      throw std::logic_error("coq_script(): no grid combination reaches orientation " + orientation_name(in, o.index));
+    const std::array<int, 3>& d = found->second->degrees;
+    out += "Lemma reached_" + orientation_name(in, o.index) + " : reached " + orientation_name(in, o.index) +
+           ".\nProof. exists " + degrees_literal(d[0]) + ", " + degrees_literal(d[1]) + ", " + degrees_literal(d[2]) +
+           ". split; [" + member(d[0]) + " | split; [" + member(d[1]) + " | split; [" + member(d[2]) + " | exact " +
+           grid_name(d) + "]]]. Qed.\n";
+  }
+  out += "Theorem orientations_reached : forall m : mat, In m orientations -> reached m.\n"
+         "Proof.\n  apply (proj1 (Forall_forall reached orientations)). unfold orientations.\n";
+  for (const orientation& o : os) out += "  apply Forall_cons; [exact reached_" + orientation_name(in, o.index) + " |].\n";
+  out += "  apply Forall_nil.\nQed.\n";
+  return out;
+}
+
 // ranks: prove from the shared library (its Cube module) instead of here. grid_claims: state
 // the count and grid_orientations (the library has no grid).
 std::string twenty_four_section(const coq_input& in, const std::vector<int>* ranks, bool grid_claims) {
@@ -386,6 +419,7 @@ std::string twenty_four_section(const coq_input& in, const std::vector<int>* ran
   out += "  destruct Ha as " + pattern + "; destruct Hb as " + pattern + ".\n";
   for (const std::string& row : rows) out += "  - exact (" + row + " c Hc).\n";
   out += "Qed.\n";
+  out += reached_claims(in, all);
   }
 
   // Off the step-90 grid the kernel decides it on the matrices over Q(sqrt 2) or Q(sqrt 3):
@@ -665,6 +699,7 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
   if (selected(in, "twenty-four")) {
     out.push_back("orientations_count");
     out.push_back("grid_orientations");
+    out.push_back("orientations_reached");
     out.push_back("orientations_distinct");
   }
   if (selected(in, "singularities"))

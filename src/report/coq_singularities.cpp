@@ -33,7 +33,7 @@ const char* const cos_sin_at_angles = "(cos t1) (sin t1) (cos t2) (sin t2) (cos 
 }  // namespace
 
 std::vector<std::string> theorem_names() {
-  return {"jacobian_1", "jacobian_2", "jacobian_3", "gram_determinant", "singular_exactly"};
+  return {"jacobian_1", "jacobian_2", "jacobian_3", "gram_determinant", "singular_exactly", "singular_angles"};
 }
 
 std::string section(const coq_input& in) {
@@ -131,7 +131,13 @@ Qed.
   out += "Qed.\n";
   out += "Theorem singular_exactly : forall t1 t2 t3 : R,\n  mdet (gram " + std::string(cos_sin_at_angles) +
          ") = 0 <-> " + trig + " t2 = 0.\nProof.\n  intros t1 t2 t3. rewrite gram_determinant. split; intro H.\n"
-         "  - apply Rsqr_0_uniq. unfold Rsqr. simpl in H. lra.\n  - rewrite H. ring.\nQed.\n\n";
+         "  - apply Rsqr_0_uniq. unfold Rsqr. simpl in H. lra.\n  - rewrite H. ring.\nQed.\n";
+  // The singular set as angles: the middle angle at a pole (90 or -90 degrees for Tait-Bryan,
+  // 0 or 180 for proper Euler), up to whole turns; from the standard library's zeros of cos, sin.
+  const std::string at_pole = sg.sine ? "IZR k * PI" : "IZR k * PI + PI / 2";
+  out += "Theorem singular_angles : forall t1 t2 t3 : R,\n  mdet (gram " + std::string(cos_sin_at_angles) +
+         ") = 0 <-> exists k : Z, t2 = " + at_pole + ".\nProof.\n  intros t1 t2 t3. rewrite (singular_exactly t1 t2 t3). split.\n"
+         "  - apply " + trig + "_eq_0_0.\n  - apply " + trig + "_eq_0_1.\nQed.\n\n";
   return out;
 }
 

@@ -52,7 +52,7 @@ add_test(NAME coq:intrinsic-YZX:active:step45
                  assumptions)
 set_tests_properties(coq:intrinsic-YZX:active:step45 PROPERTIES FIXTURES_REQUIRED coq_library)
 foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composition singularities-derivative
-             singularities-determinant library-quaternion step45-grid step45-distinct)
+             singularities-determinant library-quaternion extra-orientation step45-grid step45-distinct)
   add_test(NAME coq:refute:${kind}
            COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} ${kind})
   set_tests_properties(coq:refute:${kind} PROPERTIES FIXTURES_REQUIRED coq_library)

@@ -11,7 +11,7 @@ trap 'rm -rf "$tmp"' EXIT
 if ! "$rotproof" prove --emit coq-library --convention intrinsic-ZXZ --passive | cmp -s - "$tmp/RotproofCube.v"; then
   echo "FAIL: the library differs between heading-attitude-bank and intrinsic-ZXZ passive"; exit 1
 fi
-if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture)\b' "$tmp/RotproofCube.v"; then
+if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture|Context|Section|Let)\b' "$tmp/RotproofCube.v"; then
   echo "FAIL: the library assumes something (lines above)"; exit 1
 fi
 start=$(date +%s%N)

@@ -18,7 +18,7 @@ library=()
 [ "$libdir" != - ] && [ "$step" = 90 ] && library=(--require-library)
 "$rotproof" prove --emit coq --convention "$convention" "${passive[@]}" --step "$step" "${library[@]}" -o "$tmp/proofs.v"
 # Nothing assumed in the file itself.
-if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture)\b' "$tmp/proofs.v"; then
+if grep -nE '\b(Admitted|admit|Axiom|Axioms|Parameter|Parameters|Hypothesis|Hypotheses|Variable|Variables|Conjecture|Context|Section|Let)\b' "$tmp/proofs.v"; then
   echo "FAIL: the emitted file assumes something (lines above)"; exit 1
 fi
 if [ "$assumptions" = assumptions ]; then
@@ -31,7 +31,7 @@ if ! (cd "$tmp" && "$coqc" -q proofs.v >coqc.out 2>&1); then
 fi
 end=$(date +%s%N)
 if [ "$assumptions" = assumptions ]; then
-  bash "$here/check_assumptions.sh" "$tmp/coqc.out"
+  bash "$here/check_assumptions.sh" "$tmp/coqc.out" 2  # orthogonality and all_claims
   cat "$tmp/coqc.out"
 fi
 ms=$(( (end - start) / 1000000 ))

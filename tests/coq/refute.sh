@@ -43,16 +43,21 @@ case $kind in
   library-quaternion)  # in the shared library: one quaternion component, z of its orientation 2 (not 0) negated
     lemma=quaternion_o02
     perl -pi -e 's/^(Lemma quaternion_o02 : qmat .*)\(((?:[^()]|\([^()]*\))*)\) = o02\./$1(-($2)) = o02./' "$f" ;;
+  extra-orientation)  # a 25th orientation listed (2 I, which no combination reaches) and counted
+    lemma=orientations_reached
+    perl -pi -e 's/^(Definition orientations : list mat := \[o01; .*)\]\./Definition o25 : mat := Mat (2) (0) (0) (0) (2) (0) (0) (0) (2).\n$1; o25]./;
+                 s/^(Theorem orientations_count : length orientations = )24%nat/${1}25%nat/' "$f" ;;
   step45-grid)  # step 45: one grid combination said to reach the next orientation of the table
     lemma=grid_45_0_90
     perl -pi -e 'if (/^Lemma grid_45_0_90 : .* = o(\d+)\./) { $k = sprintf("%03d", $1 + 1); s/= o\d+\./= o$k./ }
                  if ($k && /^Proof\. unfold rot\./) { s/<- o\d+_q/<- o${k}_q/; s/ zo\d+\)/ zo$k)/; $k = "" }' "$f" ;;
-  step45-distinct)  # step 45: the first orientation listed twice (the count and the member-by-member
-    # proof that the two lists agree raised to match)
+  step45-distinct)  # step 45: the first orientation listed twice (the count, the member-by-member
+    # proof that the two lists agree and the proof that each is reached raised to match)
     lemma=orientations_distinct
     perl -pi -e 's/^(Definition orientations : list mat := \[o001; .*)\]\./$1; o001]./;
                  s/^(Definition zorientations : list qmat := \[zo001; .*)\]\./$1; zo001]./;
                  s/^(  apply Forall2_nil\.)$/  apply Forall2_cons; [exact o001_q |].\n$1/;
+                 s/^(  apply Forall_nil\.)$/  apply Forall_cons; [exact reached_o001 |].\n$1/;
                  s/^(Theorem orientations_count : length orientations = )(\d+)%nat/$1 . ($2 + 1) . "%nat"/e' "$f" ;;
   *) echo "refute.sh: unknown kind $kind"; exit 2 ;;
 esac
@@ -66,7 +71,8 @@ line=$(grep -o -m1 'line [0-9]*' "$tmp/coqc.out" | grep -o '[0-9]*' || true)
 [ -n "$line" ] || { cat "$tmp/coqc.out"; echo "FAIL: coqc's error names no line"; exit 1; }
 # The lemma whose statement or proof holds that line: the last Lemma/Theorem at or before it.
 failed=$(head -n "$line" "$f" | grep -E '^(Lemma|Theorem) ' | tail -n 1 | awk '{print $2}')
-case $failed in
-  "$lemma"*) echo "coqc rejected the $kind corruption in $failed: $(grep -m1 '^Error' -A1 "$tmp/coqc.out" | tr '\n' ' ')" ;;
-  *) cat "$tmp/coqc.out"; echo "FAIL: coqc failed in $failed, not in $lemma"; exit 1 ;;
-esac
+if [ "$failed" = "$lemma" ]; then
+  echo "coqc rejected the $kind corruption in $failed: $(grep -m1 '^Error' -A1 "$tmp/coqc.out" | tr '\n' ' ')"
+else
+  cat "$tmp/coqc.out"; echo "FAIL: coqc failed in $failed, not in $lemma"; exit 1
+fi
