@@ -7,32 +7,9 @@
 namespace rotproof::handout {
 namespace {
 
-std::string escape(const std::string& plain) {
-  std::string out;
-  for (const char c : plain) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string colour(const rgb& c) {
-  auto channel = [](double v) {
-    char text[8];
-    std::snprintf(text, sizeof text, "%02x", static_cast<unsigned>(v * 255.0 + 0.5));
-    return std::string(text);
-  };
-  return "#" + channel(c.r) + channel(c.g) + channel(c.b);
-}
-
 std::string stroke_attributes(const paint& look) {
   if (look.width <= 0) return " stroke=\"none\"";
-  std::string out = " stroke=\"" + colour(look.stroke) + "\" stroke-width=\"" + two_decimals(look.width) + "\" stroke-linejoin=\"round\"";
+  std::string out = " stroke=\"" + html_colour(look.stroke) + "\" stroke-width=\"" + two_decimals(look.width) + "\" stroke-linejoin=\"round\"";
   if (look.style == dash::dashed) out += " stroke-dasharray=\"3 2\"";
   if (look.style == dash::dotted)
     out += " stroke-dasharray=\"0.01 " + two_decimals(2 * look.width) + "\" stroke-linecap=\"round\"";
@@ -40,14 +17,14 @@ std::string stroke_attributes(const paint& look) {
 }
 
 std::string captioned(const captioned_figure& f) {
-  return "<figure>" + figure_to_svg(f.picture) + "<figcaption>" + escape(f.caption) + "</figcaption></figure>\n";
+  return "<figure>" + figure_to_svg(f.picture) + "<figcaption>" + html_escape(f.caption) + "</figcaption></figure>\n";
 }
 
 std::string matrix_table(const std::array<std::array<std::string, 3>, 3>& entries) {
   std::string out = "<table class=\"matrix\">";
   for (const auto& row : entries) {
     out += "<tr>";
-    for (const std::string& entry : row) out += "<td>" + escape(entry) + "</td>";
+    for (const std::string& entry : row) out += "<td>" + html_escape(entry) + "</td>";
     out += "</tr>";
   }
   return out + "</table>";
@@ -72,6 +49,29 @@ table.matrix td{padding:0 .5em;text-align:right}
 
 }  // namespace
 
+std::string html_escape(const std::string& plain) {
+  std::string out;
+  for (const char c : plain) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string html_colour(const rgb& c) {
+  auto channel = [](double v) {
+    char text[8];
+    std::snprintf(text, sizeof text, "%02x", static_cast<unsigned>(v * 255.0 + 0.5));
+    return std::string(text);
+  };
+  return "#" + channel(c.r) + channel(c.g) + channel(c.b);
+}
+
 std::string figure_to_svg(const figure& fig) {
   const rect& box = fig.box;
   auto at = [&box](const point& p) { return two_decimals(p.x - box.x) + "," + two_decimals(p.y - box.y); };
@@ -81,7 +81,7 @@ std::string figure_to_svg(const figure& fig) {
     if (p.points.empty()) continue;
     out += "<polygon points=\"";
     for (std::size_t i = 0; i < p.points.size(); ++i) out += (i > 0 ? " " : "") + at(p.points[i]);
-    out += "\" fill=\"" + (p.look.filled ? colour(p.look.fill) : std::string("none")) + "\"" + stroke_attributes(p.look) + "/>";
+    out += "\" fill=\"" + (p.look.filled ? html_colour(p.look.fill) : std::string("none")) + "\"" + stroke_attributes(p.look) + "/>";
   }
   for (const segment& s : fig.segments) {
     out += "<line x1=\"" + two_decimals(s.from.x - box.x) + "\" y1=\"" + two_decimals(s.from.y - box.y) + "\" x2=\"" +
@@ -90,7 +90,7 @@ std::string figure_to_svg(const figure& fig) {
   for (const label& l : fig.labels) {
     out += "<text x=\"" + two_decimals(l.at.x - box.x) + "\" y=\"" + two_decimals(l.at.y - box.y + label_baseline_drop * l.size) +
            "\" font-size=\"" + two_decimals(l.size) + "\" text-anchor=\"middle\"" + (l.italic ? " font-style=\"italic\"" : "") +
-           ">" + escape(l.text) + "</text>";
+           ">" + html_escape(l.text) + "</text>";
   }
   return out + "</svg>";
 }
@@ -98,32 +98,32 @@ std::string figure_to_svg(const figure& fig) {
 std::string handout_to_html(const handout_content& content) {
   const intro_page& intro = content.intro;
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-                    escape(intro.title) + "</title>\n<style>\n" + style + "</style>\n</head>\n<body>\n";
-  out += "<h1>" + escape(intro.title) + "</h1>\n<p>" + escape(intro.subtitle) + "</p>\n";
+                    html_escape(intro.title) + "</title>\n<style>\n" + style + "</style>\n</head>\n<body>\n";
+  out += "<h1>" + html_escape(intro.title) + "</h1>\n<p>" + html_escape(intro.subtitle) + "</p>\n";
   out += "<div class=\"intro\">" + captioned(intro.body_axes) + "<div><h2>Body axes and parts</h2><ul>\n";
-  for (const legend_entry& entry : intro.legend) out += "<li>" + escape(entry.text) + "</li>\n";
-  out += "</ul><p class=\"note\">" + escape(intro.projection_note) + "</p></div></div>\n";
+  for (const legend_entry& entry : intro.legend) out += "<li>" + html_escape(entry.text) + "</li>\n";
+  out += "</ul><p class=\"note\">" + html_escape(intro.projection_note) + "</p></div></div>\n";
 
   out += "<h2>The three rotations, in this order</h2>\n<ol>\n";
-  for (const std::string& step : intro.steps) out += "<li>" + escape(step.substr(step.find(' ') + 1)) + "</li>\n";
+  for (const std::string& step : intro.steps) out += "<li>" + html_escape(step.substr(step.find(' ') + 1)) + "</li>\n";
   out += "</ol>\n<div>";
   for (const captioned_figure& f : intro.step_figures) out += captioned(f);
   out += "</div>\n";
 
-  out += "<h2>The matrix</h2>\n<p>" + escape(intro.product) + " = " + matrix_table(intro.matrix_text) + "</p>\n";
-  out += "<p class=\"note\">" + escape(intro.matrix_note) + "</p>\n";
+  out += "<h2>The matrix</h2>\n<p>" + html_escape(intro.product) + " = " + matrix_table(intro.matrix_text) + "</p>\n";
+  out += "<p class=\"note\">" + html_escape(intro.matrix_note) + "</p>\n";
 
-  out += "<h2>Singular cases (gimbal lock)</h2>\n<p>" + escape(intro.singular_text) + "</p>\n<div>";
+  out += "<h2>Singular cases (gimbal lock)</h2>\n<p>" + html_escape(intro.singular_text) + "</p>\n<div>";
   for (const captioned_figure& f : intro.singular_figures) out += captioned(f);
-  out += "</div>\n<p class=\"note\">" + escape(intro.summary) + "</p>\n";
+  out += "</div>\n<p class=\"note\">" + html_escape(intro.summary) + "</p>\n";
 
   out += "<h2>The " + std::to_string(content.cells.size()) + " orientations</h2>\n<div class=\"cells\">\n";
   for (const cell& c : content.cells) {
     out += std::string("<section class=\"cell") + (c.singular ? " singular" : "") + "\" id=\"orientation-" +
            std::to_string(c.index) + "\">" + figure_to_svg(c.picture) + "\n";
-    out += "<p class=\"tag\">" + escape(c.title) + (c.singular ? " &#8212; SINGULAR" : "") + "</p>\n";
-    out += "<p>R = " + matrix_table(c.matrix) + "</p>\n<p>" + escape(c.quaternion) + "</p>\n<p>" +
-           escape(c.axis_angle) + "</p></section>\n";
+    out += "<p class=\"tag\">" + html_escape(c.title) + (c.singular ? " &#8212; SINGULAR" : "") + "</p>\n";
+    out += "<p>R = " + matrix_table(c.matrix) + "</p>\n<p>" + html_escape(c.quaternion) + "</p>\n<p>" +
+           html_escape(c.axis_angle) + "</p></section>\n";
   }
   out += "</div>\n</body>\n</html>\n";
   return out;

@@ -15,4 +15,9 @@ std::string handout_to_html(const handout_content& content);
 /// One figure as an inline <svg> element of its box's size.
 std::string figure_to_svg(const figure& fig);
 
+/// Text made safe inside HTML elements and quoted attributes (& < > " escaped).
+std::string html_escape(const std::string& plain);
+/// A colour as CSS and SVG write it: "#rrggbb".
+std::string html_colour(const rgb& c);
+
 }  // namespace rotproof::handout

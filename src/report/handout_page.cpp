@@ -2,24 +2,12 @@
 /// The interactive page's HTML: the skeleton the script fills, with data, style and script inline.
 #include "report/handout_page.hpp"
 
+#include "report/handout_html.hpp"
+
 #include <string>
 
 namespace rotproof::handout {
 namespace {
-
-std::string page_escape(const std::string& plain) {
-  std::string out;
-  for (const char c : plain) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Inside <script>, only "</" could end the element early; "<\/" means the same in JSON.
 std::string script_safe(const std::string& json_text) {
@@ -39,9 +27,9 @@ std::string handout_to_page(const orientation_table& table, const convention& co
                             ", step " + std::to_string(table.step) + " degrees";
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                     "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-                    page_escape(title) + "</title>\n<style>\n" + handout_page_style() + "</style>\n</head>\n<body>\n";
-  out += "<h1>" + page_escape(title) + "</h1>\n";
-  out += "<p class=\"note\">This page holds one convention, " + page_escape(table.convention_id) +
+                    html_escape(title) + "</title>\n<style>\n" + handout_page_style() + "</style>\n</head>\n<body>\n";
+  out += "<h1>" + html_escape(title) + "</h1>\n";
+  out += "<p class=\"note\">This page holds one convention, " + html_escape(table.convention_id) +
          ": move the sliders through the grid. Every exact value below was computed by rotproof and is looked up, "
          "not computed, here.</p>\n";
   out += "<noscript><p><strong>This page needs JavaScript to draw; the printable handout "

@@ -4,6 +4,7 @@
 
 #include "report/handout_content.hpp"
 #include "report/handout_geometry.hpp"
+#include "report/handout_html.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -34,15 +35,6 @@ std::string page_part_name(role part) {
   }
 }
 
-std::string page_colour(const rgb& c) {
-  auto channel = [](double v) {
-    char text[8];
-    std::snprintf(text, sizeof text, "%02x", static_cast<unsigned>(v * 255.0 + 0.5));
-    return std::string(text);
-  };
-  return "#" + channel(c.r) + channel(c.g) + channel(c.b);
-}
-
 std::string page_dash_name(dash style) {
   return style == dash::dashed ? "dashed" : style == dash::dotted ? "dotted" : "solid";
 }
@@ -55,8 +47,8 @@ json page_model() {
     for (const vec3& v : p.points) points.push_back(json::array({v.x, v.y, v.z}));
     parts.push_back(json{{"part", page_part_name(p.part)},
                          {"points", std::move(points)},
-                         {"fill", look.filled ? page_colour(look.fill) : "none"},
-                         {"stroke", page_colour(look.stroke)},
+                         {"fill", look.filled ? html_colour(look.fill) : "none"},
+                         {"stroke", html_colour(look.stroke)},
                          {"width", look.width},
                          {"dash", page_dash_name(look.style)}});
   }

@@ -28,7 +28,7 @@ find_program(ROTPROOF_NPM npm)
 if(ROTPROOF_NODE AND ROTPROOF_NPM)
   set(threejs_cache ${CMAKE_CURRENT_BINARY_DIR}/threejs)
   add_test(NAME conventions:threejs-install
-           COMMAND bash ${dir}/install_threejs.sh ${threejs_cache} ${ROTPROOF_THREEJS_VERSION})
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/npm/install_npm_package.sh ${threejs_cache} three ${ROTPROOF_THREEJS_VERSION})
   set_tests_properties(conventions:threejs-install PROPERTIES FIXTURES_SETUP threejs TIMEOUT 300 LABELS conventions)
   add_test(NAME conventions:threejs
            COMMAND ${ROTPROOF_NODE} ${dir}/check_threejs.mjs $<TARGET_FILE:rotproof> ${threejs_cache} ${conventions_step})

@@ -28,7 +28,8 @@ find_program(ROTPROOF_NPM npm)
 if(ROTPROOF_NODE AND ROTPROOF_NPM AND NOT ROTPROOF_SANITIZE AND ROTPROOF_EXHAUSTIVE_TESTS)
   set(playwright_cache ${CMAKE_CURRENT_BINARY_DIR}/playwright)
   add_test(NAME handout:page-browser-install
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_playwright.sh ${playwright_cache} ${ROTPROOF_PLAYWRIGHT_VERSION})
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/npm/install_npm_package.sh ${playwright_cache} playwright-core
+                   ${ROTPROOF_PLAYWRIGHT_VERSION})
   set_tests_properties(handout:page-browser-install PROPERTIES FIXTURES_SETUP playwright TIMEOUT 300)
   foreach(mode check self-test)
     set(flag "")

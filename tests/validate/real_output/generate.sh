@@ -9,7 +9,7 @@
 # Prerequisites (installed when missing, with sudo when not root): node and npm, /usr/bin/python3
 #   with python3-numpy and python3-scipy, g++, libeigen3-dev, libglm-dev. three.js is installed
 #   at a pinned version into $THREE_PREFIX (default: a temporary folder) by
-#   tests/conventions/install_threejs.sh.
+#   tests/npm/install_npm_package.sh.
 # The same inputs and library versions give the same bytes on every run.
 set -euo pipefail
 rotproof=${1:?usage: generate.sh ROTPROOF OUTDIR}
@@ -42,7 +42,7 @@ fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 three_prefix=${THREE_PREFIX:-$tmp/three}
-bash "$here/../../conventions/install_threejs.sh" "$three_prefix" "$three_version" >&2
+bash "$here/../../npm/install_npm_package.sh" "$three_prefix" three "$three_version" >&2
 # No -march and no FP contraction: the decoders do exactly the operations the libraries write.
 cxx=(g++ -std=c++17 -O2 -ffp-contract=off -Wall -Wextra)
 "${cxx[@]}" -I/usr/include/eigen3 -o "$tmp/eigen_decode" "$here/eigen_decode.cpp"
