@@ -46,11 +46,10 @@ coq_cofactors certify(const GiNaC::ex& p, const GiNaC::ex& d, const angle_symbol
   return out;
 }
 
-// sqrt 2 and sqrt 3 as symbols (named as Coq writes them, so that canonical_string prints
-// Coq text), and the substitutions that turn GiNaC's radicals into them.
+// sqrt 2, sqrt 3 and sqrt(2 + sqrt 2) as symbols (named as Coq writes them, so that
+// canonical_string prints Coq text).
 struct radicals {
-  angle_symbols sym;  // cos[0] = sqrt 2, cos[1] = sqrt 3; the rest unused
-  GiNaC::lst to_symbols;
+  angle_symbols sym;  // cos[0] = sqrt 2, cos[1] = sqrt 3, cos[2] = sqrt(2 + sqrt 2); the rest unused
 };
 
 const radicals& radical_symbols() {
@@ -58,30 +57,47 @@ const radicals& radical_symbols() {
     radicals out;
     out.sym.cos[0] = GiNaC::realsymbol("sqrt(2)");
     out.sym.cos[1] = GiNaC::realsymbol("sqrt(3)");
-    out.sym.cos[2] = GiNaC::realsymbol("rp_unused_c3");
+    out.sym.cos[2] = GiNaC::realsymbol("sqrt(2 + sqrt(2))");
     for (int i = 0; i < 3; ++i) out.sym.sin[i] = GiNaC::realsymbol("rp_unused_s" + std::to_string(i + 1));
-    const GiNaC::ex r2 = out.sym.cos[0], r3 = out.sym.cos[1];
-    const GiNaC::ex half = GiNaC::numeric(1, 2);
-    out.to_symbols = GiNaC::lst{GiNaC::pow(2, half) == r2, GiNaC::pow(2, -half) == r2 / 2,
-                                GiNaC::pow(3, half) == r3, GiNaC::pow(3, -half) == r3 / 3,
-                                GiNaC::pow(6, half) == r2 * r3, GiNaC::pow(6, -half) == r2 * r3 / 6};
     return out;
   }();
   return r;
 }
 
-// An exact value as a polynomial in the radical symbols.
+// An exact value as a polynomial in the radical symbols, term by term from its basis (sqrt 6
+// is sqrt 2 sqrt 3); a radicand outside 1, 2, 3, 6 has no symbol, and no certificate here.
 GiNaC::ex radical_polynomial(const exact& value) {
-  return to_ex(value).subs(radical_symbols().to_symbols).expand();
+  const radicals& r = radical_symbols();
+  const GiNaC::ex r2 = r.sym.cos[0], r3 = r.sym.cos[1], nested = r.sym.cos[2];
+  GiNaC::ex sum = 0;
+  for (const auto& [basis, coefficient] : value.terms()) {
+    GiNaC::ex term = GiNaC::numeric(cln::cl_N(coefficient));
+    switch (basis.radicand) {
+      case 1: break;
+      case 2: term *= r2; break;
+      case 3: term *= r3; break;
+      case 6: term *= r2 * r3; break;
+      default:
+        throw std::invalid_argument("make_coq_input(): " + value.to_string() + ": sqrt(" +
+                                    std::to_string(basis.radicand) + ") is not among the certified radicals");
+    }
+    if (basis.nested) term *= nested;
+    sum += term;
+  }
+  return sum.expand();
 }
 
-// Cofactors of p - d modulo sqrt(2)^2 = 2 and sqrt(3)^2 = 3 (each relation monic in its
-// radical, so the division is exact); the remainder must be 0.
+// Cofactors of p - d modulo sqrt(2 + sqrt 2)^2 = 2 + sqrt 2, then sqrt(2)^2 = 2 and sqrt(3)^2 = 3
+// (each relation monic in its radical, so the division is exact; the nested radical first,
+// since its relation brings in sqrt 2); the remainder must be 0.
 coq_radical_cofactors certify_radicals(const GiNaC::ex& p, const GiNaC::ex& d, const std::string& what) {
   const radicals& r = radical_symbols();
   coq_radical_cofactors out;
   GiNaC::ex rest = (p - d).expand();
-  const GiNaC::ex r2 = r.sym.cos[0], r3 = r.sym.cos[1];
+  const GiNaC::ex r2 = r.sym.cos[0], r3 = r.sym.cos[1], nested = r.sym.cos[2];
+  const GiNaC::ex nested_relation = GiNaC::pow(nested, 2) - (2 + r2);
+  const GiNaC::ex qr = GiNaC::quo(rest, nested_relation, nested).expand();
+  rest = GiNaC::rem(rest, nested_relation, nested).expand();
   const GiNaC::ex q2 = GiNaC::quo(rest, GiNaC::pow(r2, 2) - 2, r2).expand();
   rest = GiNaC::rem(rest, GiNaC::pow(r2, 2) - 2, r2).expand();
   const GiNaC::ex q3 = GiNaC::quo(rest, GiNaC::pow(r3, 2) - 3, r3).expand();
@@ -89,6 +105,7 @@ coq_radical_cofactors certify_radicals(const GiNaC::ex& p, const GiNaC::ex& d, c
   if (!rest.is_zero())
     throw std::logic_error("make_coq_input(): " + what + " does not hold: the remainder is " +
                            canonical_string(rest, r.sym));
+  out.qr = canonical_string(qr, r.sym);
   out.q2 = canonical_string(q2, r.sym);
   out.q3 = canonical_string(q3, r.sym);
   return out;
@@ -109,32 +126,41 @@ GiNaC::matrix rodrigues_matrix(const std::array<GiNaC::ex, 3>& n, const GiNaC::e
   return id.add(k.mul_scalar(s)).add(k.mul(k).mul_scalar(1 - c));
 }
 
-coq_encoding encode(const orientation& o) {
+// axis_angle: certify the axis-angle pair too (on the quarter-turn lattice only, step 90).
+coq_encoding encode(const orientation& o, bool axis_angle) {
   const std::string label = "orientation " + std::to_string(o.index);
-  if (!(o.rotation.root == exact(1)) || !o.rotation.angle_known)
+  if (axis_angle && (!(o.rotation.root == exact(1)) || !o.rotation.angle_known))
     throw std::logic_error("make_coq_input(): " + label + ": the axis or the angle is off the quarter-turn lattice");
   coq_encoding e;
+  e.axis_angle = axis_angle;
   const std::array<exact, 4> q{o.q.w, o.q.x, o.q.y, o.q.z};
   std::array<GiNaC::ex, 4> qe;
   for (int i = 0; i < 4; ++i) {
     e.quaternion[i] = q[i].to_string();
     qe[i] = radical_polynomial(q[i]);
   }
+  const GiNaC::matrix by_q = quaternion_matrix(qe);
+  for (unsigned i = 0; i < 3; ++i) {
+    for (unsigned j = 0; j < 3; ++j) {
+      const std::string at = " entry (" + std::to_string(i + 1) + ", " + std::to_string(j + 1) + ")";
+      e.quaternion_certificate[i][j] =
+          certify_radicals(by_q(i, j), radical_polynomial(o.matrix[i][j]), label + " quaternion" + at);
+    }
+  }
+  if (!axis_angle) return e;
   std::array<GiNaC::ex, 3> n;
   for (int i = 0; i < 3; ++i) {
     e.axis[i] = o.rotation.axis[i].to_string();
     n[i] = radical_polynomial(o.rotation.axis[i]);
   }
   e.angle_degrees = o.rotation.angle_degrees;
-  const GiNaC::matrix by_q = quaternion_matrix(qe);
   const GiNaC::matrix by_aa = rodrigues_matrix(n, radical_polynomial(cos_degrees(e.angle_degrees)),
                                                radical_polynomial(sin_degrees(e.angle_degrees)));
   for (unsigned i = 0; i < 3; ++i) {
     for (unsigned j = 0; j < 3; ++j) {
-      const GiNaC::ex m = radical_polynomial(o.matrix[i][j]);
       const std::string at = " entry (" + std::to_string(i + 1) + ", " + std::to_string(j + 1) + ")";
-      e.quaternion_certificate[i][j] = certify_radicals(by_q(i, j), m, label + " quaternion" + at);
-      e.axis_angle_certificate[i][j] = certify_radicals(by_aa(i, j), m, label + " axis-angle" + at);
+      e.axis_angle_certificate[i][j] =
+          certify_radicals(by_aa(i, j), radical_polynomial(o.matrix[i][j]), label + " axis-angle" + at);
     }
   }
   return e;
@@ -208,9 +234,9 @@ coq_input make_coq_input(const proof_input& in, const std::vector<std::string>& 
   out.determinant_certificate = certify(closed.determinant(), 1, sym, "det R = 1");
   out.singularities = singularity_data(closed, sym, in.conv.is_proper_euler());
 
-  // The encodings are stated on the step-90 grid only (coq_script.hpp says why).
-  if (in.step == 90)
-    for (const orientation& o : in.table.orientations) out.encodings.push_back(encode(o));
+  // The encodings: at step 90 both, at step 45 the quaternions only (coq_script.hpp says why).
+  if (in.step == 90 || in.step == 45)
+    for (const orientation& o : in.table.orientations) out.encodings.push_back(encode(o, in.step == 90));
 
   out.poles = in.conv.is_proper_euler() ? std::array<int, 2>{0, 180} : std::array<int, 2>{90, -90};
   for (int k = 0; k < 2; ++k) {

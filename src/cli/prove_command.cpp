@@ -39,12 +39,13 @@ CLI::App* setup_prove(CLI::App& app, prove_options& options) {
                   "singularities (Jacobian and Gram determinant), gimbal lock, encodings\n"
                   "(quaternion, axis-angle) and group theorems, each step carrying rotproof's\n"
                   "certificate; check it with coqc FILE. Step 90, 45 or 30; at 45 and 30 without\n"
-                  "the encodings (radicals such as sqrt(2 + sqrt(2)) are not certified yet) and the\n"
-                  "group (a theorem of the step-90 grid). The step-90 file includes the\n"
-                  "convention-free library (the 24 orientations, their encodings and group);\n"
-                  "coq-library writes that library alone as RotproofCube.v (compile it with coqc\n"
-                  "RotproofCube.v; no theorem name, --step 90 only), for files written with\n"
-                  "--require-library. Not with --format")
+                  "the group (a theorem of the step-90 grid) and the axis-angle pairs (radicals such\n"
+                  "as sqrt(7) at 45, and arc cosines off the lattice, are not certified); at 45 with\n"
+                  "the quaternions (in sqrt(2) and sqrt(2 + sqrt(2))), at 30 without them. The\n"
+                  "step-90 file includes the convention-free library (the 24 orientations, their\n"
+                  "encodings and group); coq-library writes that library alone as RotproofCube.v\n"
+                  "(compile it with coqc RotproofCube.v; no theorem name, --step 90 only), for files\n"
+                  "written with --require-library. Not with --format")
       ->check(CLI::IsMember({"maxima", "coq", "coq-library"}))
       ->excludes(format);
   sub->add_flag("--require-library", options.require_library,
@@ -119,12 +120,14 @@ int run_prove(const prove_options& options) {
     if (options.step != 90 && options.step != 45 && options.step != 30)
       throw usage_error("--emit coq writes the proofs of the step-90, 45 and 30 grids only (not --step " +
                         std::to_string(options.step) + ")");
-    if (options.step != 90 && (options.theorem == "encodings" || options.theorem == "group"))
+    // At step 45 `encodings` states the quaternions only (the axis-angle pairs are left out,
+    // as the file's header says); at step 30 neither.
+    if ((options.step != 90 && options.theorem == "group") || (options.step == 30 && options.theorem == "encodings"))
       throw usage_error("--emit coq --step " + std::to_string(options.step) + " does not state the " + options.theorem +
                         " theorem (" +
                         (options.theorem == "group" ? std::string("it is about the step-90 grid: use --step 90")
-                                                    : std::string("its nested radicals are not certified yet; "
-                                                                  "--step 90 states it")) +
+                                                    : std::string("its radicals are not certified at this step; "
+                                                                  "--step 90 states it, --step 45 its quaternions")) +
                         ")");
     const auto& supported = coq_supported_theorems();
     if (!options.theorem.empty() && std::find(supported.begin(), supported.end(), options.theorem) == supported.end())

@@ -18,8 +18,8 @@ namespace {
 using namespace coq_text;
 
 bool selected(const coq_input& in, const std::string& theorem) {
-  // Off the step-90 grid the encodings and the group are not stated (see coq_script.hpp).
-  if (in.step != 90 && (theorem == "encodings" || theorem == "group")) return false;
+  // Off the step-90 grid the group is not stated, nor the encodings at step 30 (see coq_script.hpp).
+  if ((in.step != 90 && theorem == "group") || (in.step == 30 && theorem == "encodings")) return false;
   return in.theorems.empty() || std::find(in.theorems.begin(), in.theorems.end(), theorem) != in.theorems.end();
 }
 
@@ -208,7 +208,8 @@ std::vector<int> trig_degrees(const coq_input& in) {
   for (int d = 0; d < 360; d += in.step) wanted.push_back(d);
   for (const int p : in.poles) wanted.push_back(p);
   if (selected(in, "encodings"))
-    for (const coq_encoding& e : in.encodings) wanted.push_back(e.angle_degrees);
+    for (const coq_encoding& e : in.encodings)
+      if (e.axis_angle) wanted.push_back(e.angle_degrees);
   return trig_chain(wanted);
 }
 
@@ -365,12 +366,18 @@ std::string reached_claims(const coq_input& in, const std::vector<combination>& 
   return out;
 }
 
+std::string orientation_definitions(const coq_input& in) {
+  std::string out;
+  for (const orientation& o : in.table.orientations)
+    out += "Definition " + orientation_name(in, o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
+  return out;
+}
+
 // ranks: prove from the shared library (its Cube module) instead of here. grid_claims: state
 // the count and grid_orientations (the library has no grid).
 std::string twenty_four_section(const coq_input& in, const std::vector<int>* ranks, bool grid_claims) {
   const std::vector<orientation>& os = in.table.orientations;
-  std::string out = "(* twenty-four: the distinct orientations of the table. *)\n";
-  for (const orientation& o : os) out += "Definition " + orientation_name(in, o.index) + " : mat := " + coq_matrix(o.matrix) + ".\n";
+  std::string out = "(* twenty-four: the distinct orientations of the table. *)\n" + orientation_definitions(in);
   out += "Definition orientations : list mat := [";
   for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; " : "") + orientation_name(in, os[k].index);
   out += "].\nDefinition grid_angles : list R := [";
@@ -485,18 +492,49 @@ Definition rodrigues (n1 n2 n3 c s : R) : mat :=
   madd ident (madd (mscale s (cross n1 n2 n3)) (mscale (1 - c) (mmul (cross n1 n2 n3) (cross n1 n2 n3)))).
 )";
 
-std::string radical_steps(const std::array<std::array<coq_radical_cofactors, 3>, 3>& cert) {
+// At step 45: the quaternions' components lie in Q(sqrt 2, sqrt(2 + sqrt 2)) (cos and sin of
+// 22.5-degree multiples); p = d from p - d = qr (sqrt(2 + sqrt 2) ^ 2 - (2 + sqrt 2)) + q2 (...).
+const char* const nested_radical_prelude = R"((* Encodings: the quaternion's matrix, over sqrt 2 and sqrt(2 + sqrt 2). *)
+Lemma sqrt2_sq : sqrt 2 ^ 2 = 2.
+Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
+Lemma sqrt2_nested_sq : sqrt (2 + sqrt 2) ^ 2 = 2 + sqrt 2.
+Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. pose proof (sqrt_pos 2). lra. Qed.
+Lemma by_nested_radicals : forall p d qr q2 : R,
+  p - d = qr * (sqrt (2 + sqrt 2) ^ 2 - (2 + sqrt 2)) + q2 * (sqrt 2 ^ 2 - 2) -> p = d.
+Proof. intros p d qr q2 H. rewrite sqrt2_nested_sq, sqrt2_sq in H. lra. Qed.
+(* The rotation matrix of the unit quaternion w + x i + y j + z k. *)
+Definition qmat (w x y z : R) : mat := Mat
+  (1 - 2 * (y * y + z * z)) (2 * (x * y - z * w)) (2 * (x * z + y * w))
+  (2 * (x * y + z * w)) (1 - 2 * (x * x + z * z)) (2 * (y * z - x * w))
+  (2 * (x * z - y * w)) (2 * (y * z + x * w)) (1 - 2 * (x * x + y * y)).
+)";
+
+// nested: by the step-45 lemma (sqrt 2 and sqrt(2 + sqrt 2)), else by the step-90 one (sqrt 2
+// and sqrt 3); a certificate that needs the other lemma's radical is refused, not written.
+std::string radical_steps(const std::array<std::array<coq_radical_cofactors, 3>, 3>& cert, bool nested) {
   std::string out;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      out += "  - apply (by_radicals _ _ (" + cert[i][j].q2 + ") (" + cert[i][j].q3 + ")). lra.\n";
+    for (int j = 0; j < 3; ++j) {
+      const coq_radical_cofactors& c = cert[i][j];
+      if ((nested ? c.q3 : c.qr) != "0")
+        throw std::invalid_argument(std::string("coq_script(): an encoding's certificate needs ") +
+                                    (nested ? "sqrt 3 with sqrt(2 + sqrt 2)" : "sqrt(2 + sqrt 2) with sqrt 3") +
+                                    ": not covered by this file's radical lemmas");
+      out += nested ? "  - apply (by_nested_radicals _ _ (" + c.qr + ") (" + c.q2 + ")). lra.\n"
+                    : "  - apply (by_radicals _ _ (" + c.q2 + ") (" + c.q3 + ")). lra.\n";
+    }
   return out;
 }
 
 // with_radicals: the radical facts and the encodings' definitions first (in the shared library they
-// come before its Cube module). ranks: each lemma from the library's.
+// come before its Cube module). ranks: each lemma from the library's. Off the step-90 grid
+// (step 45) the quaternions only: their axes and angles need radicals (such as
+// sqrt((7 + 4 sqrt 2)/16), sqrt 7, sqrt 14) and arc cosines off the lattice.
 std::string encodings_section(const coq_input& in, bool with_radicals, const std::vector<int>* ranks) {
-  std::string out = with_radicals ? radical_prelude : "(* encodings: each orientation's quaternion and axis-angle pair. *)\n";
+  const bool nested = in.step != 90;
+  std::string out = with_radicals ? (nested ? nested_radical_prelude : radical_prelude)
+                                  : "(* encodings: each orientation's quaternion and axis-angle pair. *)\n";
+  if (nested) out += "(* encodings: each orientation's quaternion (the axis-angle pairs are not stated at this step). *)\n";
   for (std::size_t k = 0; k < in.encodings.size(); ++k) {
     const coq_encoding& e = in.encodings[k];
     const std::string o = orientation_name(in, in.table.orientations[k].index);
@@ -505,9 +543,10 @@ std::string encodings_section(const coq_input& in, bool with_radicals, const std
     if (ranks != nullptr) {
       out += " exact Cube.quaternion_" + orientation_name(in, (*ranks)[k]) + ". Qed.\n";
     } else {
-      out += "\n  apply mat_eq; cbv [qmat " + o + " " + projections + "].\n" + radical_steps(e.quaternion_certificate) +
-             "Qed.\n";
+      out += "\n  apply mat_eq; cbv [qmat " + o + " " + projections + "].\n" +
+             radical_steps(e.quaternion_certificate, nested) + "Qed.\n";
     }
+    if (!e.axis_angle) continue;
     const std::string t = degrees_name(e.angle_degrees);
     out += "Lemma axis_angle_" + o + " : rodrigues (" + e.axis[0] + ") (" + e.axis[1] + ") (" + e.axis[2] +
            ") (cos (deg " + degrees_literal(e.angle_degrees) + ")) (sin (deg " + degrees_literal(e.angle_degrees) +
@@ -516,7 +555,7 @@ std::string encodings_section(const coq_input& in, bool with_radicals, const std
       out += " exact Cube.axis_angle_" + orientation_name(in, (*ranks)[k]) + ". Qed.\n";
     } else {
       out += "\n  rewrite cos_deg_" + t + ", sin_deg_" + t + ". apply mat_eq; cbv [rodrigues madd mscale cross mmul ident " +
-             o + " " + projections + "].\n" + radical_steps(e.axis_angle_certificate) + "Qed.\n";
+             o + " " + projections + "].\n" + radical_steps(e.axis_angle_certificate, false) + "Qed.\n";
     }
   }
   return out + "\n";
@@ -707,9 +746,10 @@ std::vector<std::string> coq_theorem_names(const coq_input& in) {
   if (selected(in, "gimbal-lock"))
     for (const int p : in.poles) out.push_back("gimbal_lock_at_" + degrees_name(p));
   if (selected(in, "encodings")) {
-    for (const orientation& o : in.table.orientations) {
-      out.push_back("quaternion_" + orientation_name(in, o.index));
-      out.push_back("axis_angle_" + orientation_name(in, o.index));
+    for (std::size_t k = 0; k < in.encodings.size(); ++k) {
+      const int index = in.table.orientations[k].index;
+      out.push_back("quaternion_" + orientation_name(in, index));
+      if (in.encodings[k].axis_angle) out.push_back("axis_angle_" + orientation_name(in, index));
     }
   }
   if (selected(in, "group")) {
@@ -757,10 +797,17 @@ std::string coq_script(const coq_input& in, const coq_input* library_source) {
                         : "\n   At step " + std::to_string(in.step) +
                               " the grid values lie in Q(sqrt " + (in.step == 30 ? "3" : "2") +
                               "): the kernel computes on pairs of rationals\n   (a, b) for a + b sqrt " +
-                              (in.step == 30 ? "3" : "2") + ". Not stated at this step: the encodings (the quaternions and\n"
-                              "   axis-angle pairs of these orientations need further radicals, such as sqrt(2 + sqrt(2))\n"
-                              "   at step 45, and angles such as acos((2 sqrt(2) - 1)/4), which these certificates do\n"
-                              "   not cover)\n"
+                              (in.step == 30 ? "3" : "2") + "." +
+                              (in.step == 45
+                                   ? std::string(" The quaternions are stated, with certificates in sqrt(2) and\n"
+                                                 "   sqrt(2 + sqrt(2)) (r^2 = 2 + sqrt 2 from sqrt_sqrt). Not stated at this step: the\n"
+                                                 "   axis-angle pairs (their axes need radicals such as sqrt((7 + 4 sqrt(2))/16), sqrt(7)\n"
+                                                 "   and sqrt(14), their angles arc cosines of cosines off the lattice, such as\n"
+                                                 "   acos((2 sqrt(2) - 1)/4), which these certificates do not cover)\n")
+                                   : std::string(" Not stated at this step: the encodings (the\n"
+                                                 "   axis-angle pairs need radicals such as sqrt(5) and sqrt(13) and arc cosines off\n"
+                                                 "   the lattice, which these certificates do not cover; the quaternions, in sqrt(2)\n"
+                                                 "   and sqrt(3), are not stated yet)\n")) +
                               "   and the group (a theorem about the 24 orientations of the step-90 grid, proven in\n"
                               "   the step-90 file).") +
          " *)\n";
@@ -797,6 +844,8 @@ std::string coq_script(const coq_input& in, const coq_input* library_source) {
       const std::size_t claims = section.find("Theorem orientations_count");
       out += section.substr(0, claims) + coq_sqrt2::grid(in);
       if (selected(in, "twenty-four")) out += section.substr(claims);
+    } else if (selected(in, "encodings")) {
+      out += "(* The orientations of the table. *)\n" + orientation_definitions(in);
     }
   } else {
     if (grid) out += integer_section(in, shared);

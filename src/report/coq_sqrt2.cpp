@@ -87,7 +87,7 @@ class value_lemmas {
 };
 
 std::string qmmul_definition() {
-  std::string out = "Definition qmmul (a b : qmat) : qmat := QMat";
+  std::string out = "Definition qmmul (a b : q2mat) : q2mat := QMat";
   for (int i = 1; i <= 3; ++i) {
     for (int j = 1; j <= 3; ++j) {
       std::string sum;
@@ -160,22 +160,22 @@ Proof.
     replace (Q2R a - Q2R c) with ((Q2R d - Q2R b) * sqrt @R@) by lra. ring. }
   apply eqR_Qeq, Qeq_bool_iff in K. rewrite K in H. discriminate H.
 Qed.
-Record qmat : Type := QMat { q11 : q2; q12 : q2; q13 : q2; q21 : q2; q22 : q2; q23 : q2; q31 : q2; q32 : q2; q33 : q2 }.
+Record q2mat : Type := QMat { q11 : q2; q12 : q2; q13 : q2; q21 : q2; q22 : q2; q23 : q2; q31 : q2; q32 : q2; q33 : q2 }.
 )");
   out += qmmul_definition();
-  out += R"(Definition to_rq (a : qmat) : mat := Mat (q2r (q11 a)) (q2r (q12 a)) (q2r (q13 a)) (q2r (q21 a))
+  out += R"(Definition to_rq (a : q2mat) : mat := Mat (q2r (q11 a)) (q2r (q12 a)) (q2r (q13 a)) (q2r (q21 a))
   (q2r (q22 a)) (q2r (q23 a)) (q2r (q31 a)) (q2r (q32 a)) (q2r (q33 a)).
-Lemma to_rq_mul : forall a b : qmat, to_rq (qmmul a b) = mmul (to_rq a) (to_rq b).
+Lemma to_rq_mul : forall a b : q2mat, to_rq (qmmul a b) = mmul (to_rq a) (to_rq b).
 Proof.
   intros [] []. cbv [to_rq qmmul mmul q11 q12 q13 q21 q22 q23 q31 q32 q33 m11 m12 m13 m21 m22 m23 m31 m32 m33].
   rewrite !q2r_add, !q2r_mul. reflexivity.
 Qed.
-Definition qtr (a : qmat) : qmat := QMat (q11 a) (q21 a) (q31 a) (q12 a) (q22 a) (q32 a) (q13 a) (q23 a) (q33 a).
-Lemma to_rq_tr : forall a : qmat, to_rq (qtr a) = mtr (to_rq a).
+Definition qtr (a : q2mat) : q2mat := QMat (q11 a) (q21 a) (q31 a) (q12 a) (q22 a) (q32 a) (q13 a) (q23 a) (q33 a).
+Lemma to_rq_tr : forall a : q2mat, to_rq (qtr a) = mtr (to_rq a).
 Proof. intros []. reflexivity. Qed.
-Definition qex (c s : q2) : qmat := QMat q2one q2zero q2zero q2zero c (q2opp s) q2zero s c.
-Definition qey (c s : q2) : qmat := QMat c q2zero s q2zero q2one q2zero (q2opp s) q2zero c.
-Definition qez (c s : q2) : qmat := QMat c (q2opp s) q2zero s c q2zero q2zero q2zero q2one.
+Definition qex (c s : q2) : q2mat := QMat q2one q2zero q2zero q2zero c (q2opp s) q2zero s c.
+Definition qey (c s : q2) : q2mat := QMat c q2zero s q2zero q2one q2zero (q2opp s) q2zero c.
+Definition qez (c s : q2) : q2mat := QMat c (q2opp s) q2zero s c q2zero q2zero q2zero q2one.
 Lemma ex_q : forall c s : q2, ex (q2r c) (q2r s) = to_rq (qex c s).
 Proof. intros c s. cbv [ex to_rq qex q11 q12 q13 q21 q22 q23 q31 q32 q33]. rewrite q2r_opp, q2r_zero, q2r_one. reflexivity. Qed.
 Lemma ey_q : forall c s : q2, ey (q2r c) (q2r s) = to_rq (qey c s).
@@ -183,16 +183,16 @@ Proof. intros c s. cbv [ey to_rq qey q11 q12 q13 q21 q22 q23 q31 q32 q33]. rewri
 Lemma ez_q : forall c s : q2, ez (q2r c) (q2r s) = to_rq (qez c s).
 Proof. intros c s. cbv [ez to_rq qez q11 q12 q13 q21 q22 q23 q31 q32 q33]. rewrite q2r_opp, q2r_zero, q2r_one. reflexivity. Qed.
 )";
-  out += entrywise("Definition qmeqb (a b : qmat) : bool :=", "q2eqb", " &&\n  ") + ".\n";
-  out += R"(Lemma qmeqb_eq : forall a b : qmat, qmeqb a b = true -> to_rq a = to_rq b.
+  out += entrywise("Definition qmeqb (a b : q2mat) : bool :=", "q2eqb", " &&\n  ") + ".\n";
+  out += R"(Lemma qmeqb_eq : forall a b : q2mat, qmeqb a b = true -> to_rq a = to_rq b.
 Proof.
   intros [] [] H. cbv [qmeqb q11 q12 q13 q21 q22 q23 q31 q32 q33] in H. repeat rewrite Bool.andb_true_iff in H.
   destruct H as [[[[[[[[H1 H2] H3] H4] H5] H6] H7] H8] H9].
   cbv [to_rq q11 q12 q13 q21 q22 q23 q31 q32 q33]. f_equal; apply q2eqb_eq; assumption.
 Qed.
 )";
-  out += entrywise("Definition qmdiffb (a b : qmat) : bool :=", "q2diffb", " ||\n  ") + ".\n";
-  out += R"(Lemma qmdiffb_neq : forall a b : qmat, qmdiffb a b = true -> to_rq a <> to_rq b.
+  out += entrywise("Definition qmdiffb (a b : q2mat) : bool :=", "q2diffb", " ||\n  ") + ".\n";
+  out += R"(Lemma qmdiffb_neq : forall a b : q2mat, qmdiffb a b = true -> to_rq a <> to_rq b.
 Proof.
   intros [] [] H E. cbv [qmdiffb q11 q12 q13 q21 q22 q23 q31 q32 q33] in H. repeat rewrite Bool.orb_true_iff in H.
   destruct H as [[[[[[[[H | H] | H] | H] | H] | H] | H] | H] | H].
@@ -202,9 +202,9 @@ Proof.
       out += "  - exact (q2diffb_neq _ _ H (f_equal " + std::string(entry_names[i][j]) + " E)).\n";
   out += R"(Qed.
 (* Pairwise different, as one computation: each member differs from every later one. *)
-Fixpoint qalldiff (l : list qmat) : bool :=
+Fixpoint qalldiff (l : list q2mat) : bool :=
   match l with [] => true | x :: r => forallb (qmdiffb x) r && qalldiff r end.
-Lemma qalldiff_nodup : forall l : list qmat, qalldiff l = true -> NoDup (map to_rq l).
+Lemma qalldiff_nodup : forall l : list q2mat, qalldiff l = true -> NoDup (map to_rq l).
 Proof.
   induction l as [| x r IH]; simpl; intro H.
   - constructor.
@@ -214,13 +214,13 @@ Proof.
     + exact (IH H2).
 Qed.
 )";
-  out += "Definition qproduct (" + std::string(variables) + " : q2) : qmat := " +
+  out += "Definition qproduct (" + std::string(variables) + " : q2) : q2mat := " +
          product_term(in.conv, "qe", "qmmul", "qtr") + ".\n";
   out += "Lemma product_q : forall " + std::string(variables) +
          " : q2,\n  product (q2r c1) (q2r s1) (q2r c2) (q2r s2) (q2r c3) (q2r s3) = to_rq (qproduct " + variables +
          ").\nProof.\n  intros " + variables + ". unfold product, qproduct.\n"
          "  rewrite ?to_rq_tr, ?to_rq_mul, ?ex_q, ?ey_q, ?ez_q. reflexivity.\nQed.\n"
-         "Lemma grid_by_q : forall (" + variables + " : q2) (m : qmat), qmeqb (qproduct " + variables +
+         "Lemma grid_by_q : forall (" + variables + " : q2) (m : q2mat), qmeqb (qproduct " + variables +
          ") m = true ->\n  product (q2r c1) (q2r s1) (q2r c2) (q2r s2) (q2r c3) (q2r s3) = to_rq m.\n"
          "Proof. intros " + variables + " m H. rewrite product_q. exact (qmeqb_eq _ _ H). Qed.\n\n";
   return out;
@@ -242,7 +242,7 @@ std::string grid(const coq_input& in) {
   links += "(* The orientations as matrices over Q(sqrt " + std::to_string(r) + "). *)\n";
   for (const orientation& o : in.table.orientations) {
     const std::string n = orientation_name(in, o.index);
-    links += "Definition z" + n + " : qmat := " + qmatrix(in, o.matrix) + ".\n";
+    links += "Definition z" + n + " : q2mat := " + qmatrix(in, o.matrix) + ".\n";
     links += "Lemma " + n + "_q : to_rq z" + n + " = " + n + ".\nProof.\n  apply mat_eq; cbv [to_rq z" + n + " " + n +
              " " + qprojections + " " + projections + "].\n";
     for (int i = 0; i < 3; ++i)
@@ -269,11 +269,11 @@ std::string grid(const coq_input& in) {
 
 std::string distinct(const coq_input& in) {
   const auto& os = in.table.orientations;
-  std::string out = "Definition zorientations : list qmat := [";
+  std::string out = "Definition zorientations : list q2mat := [";
   for (std::size_t k = 0; k < os.size(); ++k) out += (k > 0 ? "; z" : "z") + orientation_name(in, os[k].index);
   // Member by member, each step on the rest of the lists (744 rewrites of the whole list took
   // 16 s at step 30, one proof term of nested Forall2_cons 25 s).
-  out += "].\nLemma map_by_members : forall (zl : list qmat) (l : list mat), Forall2 (fun z m => to_rq z = m) zl l ->\n"
+  out += "].\nLemma map_by_members : forall (zl : list q2mat) (l : list mat), Forall2 (fun z m => to_rq z = m) zl l ->\n"
          "  map to_rq zl = l.\nProof. intros zl l H. induction H as [| z m zl l E _ IH]; simpl; [reflexivity | rewrite E, IH; "
          "reflexivity]. Qed.\nLemma orientations_q : orientations = map to_rq zorientations.\nProof.\n"
          "  symmetry. apply map_by_members. cbv [zorientations orientations].\n";

@@ -21,17 +21,20 @@ struct coq_cofactors {
   std::array<std::string, 3> q{"0", "0", "0"};
 };
 
-/// A certificate that p = d for real algebraic numbers in sqrt 2 and sqrt 3: the cofactors
-/// with p - d = q2 (sqrt(2)^2 - 2) + q3 (sqrt(3)^2 - 3) as polynomials in sqrt(2) and sqrt(3)
-/// (Coq's `field` checks it, the radicals taken as atoms). Coq syntax, "0" when not needed.
+/// A certificate that p = d for real algebraic numbers in sqrt 2, sqrt 3 and r = sqrt(2 + sqrt 2):
+/// the cofactors with p - d = qr (r^2 - (2 + sqrt 2)) + q2 (sqrt(2)^2 - 2) + q3 (sqrt(3)^2 - 3) as
+/// polynomials in the radicals (Coq's `lra` checks it, the radicals taken as atoms). r occurs
+/// in the step-45 quaternions only. Coq syntax, "0" when not needed.
 struct coq_radical_cofactors {
-  std::string q2 = "0", q3 = "0";
+  std::string qr = "0", q2 = "0", q3 = "0";
 };
 
 /// One orientation's encodings as Coq states them: the quaternion (w, x, y, z) and the
 /// axis-angle pair (unit axis, angle in degrees) in Coq syntax, and the certificates that
-/// each gives the orientation's matrix, entry by entry.
+/// each gives the orientation's matrix, entry by entry. At step 45 the quaternion only
+/// (axis_angle false): the axes and angles need radicals these certificates do not cover.
 struct coq_encoding {
+  bool axis_angle = true;
   std::array<std::string, 4> quaternion;
   std::array<std::string, 3> axis;
   int angle_degrees = 0;
@@ -76,7 +79,7 @@ struct coq_input {
   std::array<int, 2> pole_signs{};
   orientation_table table;  ///< the step's table: orientations, their grid combinations, the group
   coq_singularities singularities;
-  std::vector<coq_encoding> encodings;  ///< one per orientation of the table, in table order; step 90 only
+  std::vector<coq_encoding> encodings;  ///< one per orientation of the table, in table order; steps 90 and 45
   std::vector<std::string> theorems;  ///< state only these theorems' claims; empty: all
 };
 

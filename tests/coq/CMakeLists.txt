@@ -45,14 +45,15 @@ endforeach()
 if(light_build)
   return()
 endif()
-# Step 45 (values in Q(sqrt 2), 512 combinations, 208 orientations): heading-attitude-bank,
-# the longest single run (about 9 s).
+# Step 45 (values in Q(sqrt 2), 512 combinations, 208 orientations, their quaternions in
+# sqrt 2 and sqrt(2 + sqrt 2)): heading-attitude-bank, the longest single run (about 18 s).
 add_test(NAME coq:intrinsic-YZX:active:step45
          COMMAND bash ${dir}/check_coq.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} intrinsic-YZX active 45
                  assumptions)
 set_tests_properties(coq:intrinsic-YZX:active:step45 PROPERTIES FIXTURES_REQUIRED coq_library)
 foreach(kind closed-form-sign grid-entry cofactor gimbal-lock quaternion composition singularities-derivative
-             singularities-determinant library-quaternion extra-orientation step45-grid step45-distinct)
+             singularities-determinant library-quaternion extra-orientation step45-grid step45-distinct
+             step45-quaternion)
   add_test(NAME coq:refute:${kind}
            COMMAND bash ${dir}/refute.sh $<TARGET_FILE:rotproof> ${ROTPROOF_COQC} ${library} ${kind})
   set_tests_properties(coq:refute:${kind} PROPERTIES FIXTURES_REQUIRED coq_library)

@@ -55,10 +55,13 @@ case $kind in
     # proof that the two lists agree and the proof that each is reached raised to match)
     lemma=orientations_distinct
     perl -pi -e 's/^(Definition orientations : list mat := \[o001; .*)\]\./$1; o001]./;
-                 s/^(Definition zorientations : list qmat := \[zo001; .*)\]\./$1; zo001]./;
+                 s/^(Definition zorientations : list q2mat := \[zo001; .*)\]\./$1; zo001]./;
                  s/^(  apply Forall2_nil\.)$/  apply Forall2_cons; [exact o001_q |].\n$1/;
                  s/^(  apply Forall_nil\.)$/  apply Forall_cons; [exact reached_o001 |].\n$1/;
                  s/^(Theorem orientations_count : length orientations = )(\d+)%nat/$1 . ($2 + 1) . "%nat"/e' "$f" ;;
+  step45-quaternion)  # step 45: one quaternion component, w of orientation 2 (sqrt(2 + sqrt(2))/2) negated
+    lemma=quaternion_o002
+    perl -pi -e 's/^(Lemma quaternion_o002 : qmat )(\((?:[^()]++|(?2))*\))/$1(-$2)/' "$f" ;;
   *) echo "refute.sh: unknown kind $kind"; exit 2 ;;
 esac
 if cmp -s "$f" <("$rotproof" prove "${emit[@]}" --step $step); then
