@@ -16,9 +16,10 @@ const std::vector<std::string>& coq_supported_theorems();
 /// The names of the script's main theorems (those a reader runs `Print Assumptions` on), in
 /// script order, for the theorems selected in in.theorems (empty: all supported ones).
 /// Throws std::invalid_argument when in.step is not 90, 45 or 30 or the table is not of that
-/// step. At steps 45 and 30 the encodings and the group are not stated (their theorems are
-/// skipped even when selected): the quaternions and axis-angle pairs there need radicals
-/// (sqrt(2 + sqrt(2)), sqrt 6) the certificates do not cover, and the group is a step-90 theorem.
+/// step. Off step 90 the group is not stated (a step-90 theorem), nor the axis-angle pairs
+/// (their axes need radicals such as sqrt 7 and sqrt 14, their angles arc cosines off the
+/// lattice); at step 45 the encodings are the quaternions (in sqrt 2 and sqrt(2 + sqrt 2)), at
+/// step 30 they are skipped (skipped theorems are left out even when selected).
 std::vector<std::string> coq_theorem_names(const coq_input& in);
 
 /// The script: `coqc FILE` accepts it exactly when every certificate checks. Byte-identical
