@@ -366,6 +366,8 @@ std::string reached_claims(const coq_input& in, const std::vector<combination>& 
   return out;
 }
 
+// The orientations as matrices over R: in the twenty-four section, or alone for a step-45
+// file that states the quaternions only.
 std::string orientation_definitions(const coq_input& in) {
   std::string out;
   for (const orientation& o : in.table.orientations)
@@ -831,7 +833,8 @@ std::string coq_script(const coq_input& in, const coq_input* library_source) {
   out += closed_form_section(in);
   if (selected(in, "orthogonality")) out += orthogonality_section(in);
   if (selected(in, "unit-determinant")) out += determinant_section(in);
-  const bool orientations = grid || selected(in, "encodings");
+  // The axis-angle pairs (step 90 only) need cos and sin at their angles; the quaternions none.
+  const bool orientations = grid || (in.step == 90 && selected(in, "encodings"));
   // The library derives every value a step-90 script needs.
   if (!shared && (orientations || selected(in, "gimbal-lock"))) out += trig_value_lemmas(trig_degrees(in));
   const std::vector<int> ranks = shared ? cube_ranks(in) : std::vector<int>{};
