@@ -470,21 +470,25 @@ std::string twenty_four_section(const coq_input& in, const std::vector<int>* ran
   return out;
 }
 
-// The radical facts, proven from sqrt_sqrt, and the certificate step for values in sqrt 2
-// and sqrt 3: p = d from p - d = q2 (sqrt 2 ^ 2 - 2) + q3 (sqrt 3 ^ 2 - 3).
-const char* const radical_prelude = R"((* Encodings: the quaternion's matrix and Rodrigues' formula. *)
-Lemma sqrt2_sq : sqrt 2 ^ 2 = 2.
+// Shared by both encodings preludes: sqrt 2 squared, and the quaternion's rotation matrix.
+const char* const sqrt2_square = R"(Lemma sqrt2_sq : sqrt 2 ^ 2 = 2.
 Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
-Lemma sqrt3_sq : sqrt 3 ^ 2 = 3.
-Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
-Lemma by_radicals : forall p d q2 q3 : R, p - d = q2 * (sqrt 2 ^ 2 - 2) + q3 * (sqrt 3 ^ 2 - 3) -> p = d.
-Proof. intros p d q2 q3 H. rewrite sqrt2_sq, sqrt3_sq in H. lra. Qed.
-(* The rotation matrix of the unit quaternion w + x i + y j + z k. *)
+)";
+const char* const quaternion_matrix = R"((* The rotation matrix of the unit quaternion w + x i + y j + z k. *)
 Definition qmat (w x y z : R) : mat := Mat
   (1 - 2 * (y * y + z * z)) (2 * (x * y - z * w)) (2 * (x * z + y * w))
   (2 * (x * y + z * w)) (1 - 2 * (x * x + z * z)) (2 * (y * z - x * w))
   (2 * (x * z - y * w)) (2 * (y * z + x * w)) (1 - 2 * (x * x + y * y)).
-(* Rodrigues: I + s K + (1 - c) K^2, K the cross-product matrix of the unit axis. *)
+)";
+
+// The radical facts, proven from sqrt_sqrt, and the certificate step for values in sqrt 2
+// and sqrt 3: p = d from p - d = q2 (sqrt 2 ^ 2 - 2) + q3 (sqrt 3 ^ 2 - 3).
+const std::string radical_prelude = std::string("(* Encodings: the quaternion's matrix and Rodrigues' formula. *)\n") +
+                                    sqrt2_square + R"(Lemma sqrt3_sq : sqrt 3 ^ 2 = 3.
+Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
+Lemma by_radicals : forall p d q2 q3 : R, p - d = q2 * (sqrt 2 ^ 2 - 2) + q3 * (sqrt 3 ^ 2 - 3) -> p = d.
+Proof. intros p d q2 q3 H. rewrite sqrt2_sq, sqrt3_sq in H. lra. Qed.
+)" + quaternion_matrix + R"((* Rodrigues: I + s K + (1 - c) K^2, K the cross-product matrix of the unit axis. *)
 Definition madd (a b : mat) : mat := Mat (m11 a + m11 b) (m12 a + m12 b) (m13 a + m13 b) (m21 a + m21 b)
   (m22 a + m22 b) (m23 a + m23 b) (m31 a + m31 b) (m32 a + m32 b) (m33 a + m33 b).
 Definition mscale (k : R) (a : mat) : mat := Mat (k * m11 a) (k * m12 a) (k * m13 a) (k * m21 a) (k * m22 a)
@@ -496,20 +500,14 @@ Definition rodrigues (n1 n2 n3 c s : R) : mat :=
 
 // At step 45: the quaternions' components lie in Q(sqrt 2, sqrt(2 + sqrt 2)) (cos and sin of
 // 22.5-degree multiples); p = d from p - d = qr (sqrt(2 + sqrt 2) ^ 2 - (2 + sqrt 2)) + q2 (...).
-const char* const nested_radical_prelude = R"((* Encodings: the quaternion's matrix, over sqrt 2 and sqrt(2 + sqrt 2). *)
-Lemma sqrt2_sq : sqrt 2 ^ 2 = 2.
-Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. lra. Qed.
-Lemma sqrt2_nested_sq : sqrt (2 + sqrt 2) ^ 2 = 2 + sqrt 2.
+const std::string nested_radical_prelude =
+    std::string("(* Encodings: the quaternion's matrix, over sqrt 2 and sqrt(2 + sqrt 2). *)\n") + sqrt2_square +
+    R"(Lemma sqrt2_nested_sq : sqrt (2 + sqrt 2) ^ 2 = 2 + sqrt 2.
 Proof. simpl. rewrite Rmult_1_r. apply sqrt_sqrt. pose proof (sqrt_pos 2). lra. Qed.
 Lemma by_nested_radicals : forall p d qr q2 : R,
   p - d = qr * (sqrt (2 + sqrt 2) ^ 2 - (2 + sqrt 2)) + q2 * (sqrt 2 ^ 2 - 2) -> p = d.
 Proof. intros p d qr q2 H. rewrite sqrt2_nested_sq, sqrt2_sq in H. lra. Qed.
-(* The rotation matrix of the unit quaternion w + x i + y j + z k. *)
-Definition qmat (w x y z : R) : mat := Mat
-  (1 - 2 * (y * y + z * z)) (2 * (x * y - z * w)) (2 * (x * z + y * w))
-  (2 * (x * y + z * w)) (1 - 2 * (x * x + z * z)) (2 * (y * z - x * w))
-  (2 * (x * z - y * w)) (2 * (y * z + x * w)) (1 - 2 * (x * x + y * y)).
-)";
+)" + quaternion_matrix;
 
 // nested: by the step-45 lemma (sqrt 2 and sqrt(2 + sqrt 2)), else by the step-90 one (sqrt 2
 // and sqrt 3); a certificate that needs the other lemma's radical is refused, not written.
